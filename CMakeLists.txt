@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.22)
+project(iiwa_compliance_testbed VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TESTBED_BUILD_TESTS "Build the tests" ON)
+option(TESTBED_STRICT_WARNINGS "Treat warnings as errors" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml)
+find_package(mujoco 2.2 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+set(TESTBED_WARNINGS -Wall -Wextra -Wpedantic)
+if(TESTBED_STRICT_WARNINGS)
+  list(APPEND TESTBED_WARNINGS -Werror)
+endif()
+
+# the controller core: Eigen and urdfdom only, never MuJoCo
+add_library(controller
+  controller/circle_trajectory.cpp
+  controller/controller.cpp
+  controller/damped_least_squares.cpp
+  controller/momentum_observer.cpp
+  controller/rigid_body.cpp
+  controller/robot_model.cpp
+  controller/task_priority.cpp
+  controller/viscoelastic_laws.cpp)
+add_library(testbed::controller ALIAS controller)
+target_include_directories(controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(controller PUBLIC Eigen3::Eigen PRIVATE PkgConfig::URDFDOM)
+target_compile_options(controller PRIVATE ${TESTBED_WARNINGS})
+
+# the simulation: MuJoCo scene, emulated robot interface, pushes, scenarios, runs and results
+add_library(sim
+  sim/batch.cpp
+  sim/results.cpp
+  sim/robot_interface.cpp
+  sim/run.cpp
+  sim/scenario.cpp
+  sim/scene.cpp
+  sim/statistics.cpp)
+add_library(testbed::sim ALIAS sim)
+target_include_directories(sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sim PUBLIC controller mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_definitions(sim PUBLIC TESTBED_VERSION="${PROJECT_VERSION}")
+target_compile_options(sim PRIVATE ${TESTBED_WARNINGS})
+
+add_executable(testbed sim/main.cpp)
+target_link_libraries(testbed PRIVATE sim CLI11::CLI11)
+target_compile_options(testbed PRIVATE ${TESTBED_WARNINGS})
+
+if(TESTBED_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,46 @@
+// Damped least-squares inverse (27): J* = J^T (J J^T + lambda^2 I)^-1.
+//
+// It minimises |xd - J qd|^2 + lambda^2 |qd|^2. Damping rule near singularities (Nakamura and
+// Hanafusa; Chiaverini): with sigma_min the smallest singular value of J,
+//   lambda^2 = 0                                         if sigma_min >= epsilon,
+//   lambda^2 = (1 - (sigma_min / epsilon)^2) lambda_max^2  otherwise,
+// so away from singularities J* is the exact pseudo-inverse J^+ and the projectors built from it
+// are exact. With lambda_max = 0 the singular directions (sigma^2 below rank_tolerance) are
+// dropped instead: the truncated pseudo-inverse.
+//
+// Computed from the eigen-decomposition of J J^T (m x m, m the task dimension), in storage
+// allocated at construction: Compute() does not allocate.
+#pragma once
+
+#include <Eigen/Dense>
+
+namespace controller {
+
+struct DlsParams {
+  double epsilon = 0.04;          // singular value below which damping starts (task units / rad)
+  double lambda_max = 0.04;       // damping at a singularity (same units)
+  double rank_tolerance = 1e-12;  // sigma^2 treated as zero when lambda is zero
+
+  void Validate() const;  // throws std::invalid_argument naming the field
+};
+
+struct DlsInfo {
+  double sigma_min = 0.0;  // smallest singular value of J
+  double lambda = 0.0;     // damping applied
+};
+
+class DampedPseudoInverse {
+ public:
+  DampedPseudoInverse(int rows, int cols);
+
+  // J is rows x cols; J_star receives the cols x rows damped inverse.
+  DlsInfo Compute(const Eigen::Ref<const Eigen::MatrixXd>& J, const DlsParams& params,
+                  Eigen::Ref<Eigen::MatrixXd> J_star);
+
+ private:
+  Eigen::MatrixXd JJt_, UD_, W_;
+  Eigen::VectorXd inverse_;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen_;
+};
+
+}  // namespace controller

@@ -1,0 +1,85 @@
+#include "controller/task_priority.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace controller {
+
+double FeasibleScale(const Eigen::VectorXd& qd, const Eigen::VectorXd& delta,
+                     const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+  double s = 1.0;
+  for (int j = 0; j < qd.size(); ++j) {
+    if (delta(j) > 0.0) {
+      s = std::min(s, (upper(j) - qd(j)) / delta(j));
+    } else if (delta(j) < 0.0) {
+      s = std::min(s, (lower(j) - qd(j)) / delta(j));
+    }
+  }
+  return std::clamp(s, 0.0, 1.0);
+}
+
+TaskPrioritySolver::TaskPrioritySolver(int n, const std::vector<int>& dims, const DlsParams& dls)
+    : n_(n),
+      dims_(dims),
+      dls_(dls),
+      P_(n, n),
+      P_last_(n, n),
+      partial_(n, dims.size()),
+      delta_(n),
+      reports_(dims.size()) {
+  if (dims.empty()) throw std::invalid_argument("the task stack has no level");
+  for (size_t i = 0; i < dims.size(); ++i) {
+    const int m = dims[i];
+    if (m < 0 || m > n) throw std::invalid_argument("task dimension out of range");
+    if (m == 0 && i + 1 != dims.size()) {
+      throw std::invalid_argument("a joint-space level leaves no null space: it must be last");
+    }
+    const int rows = std::max(m, 1);
+    inverses_.emplace_back(rows, n);
+    Jbar_.emplace_back(rows, n);
+    Jstar_.emplace_back(n, rows);
+    residual_.emplace_back(rows);
+  }
+}
+
+std::vector<LevelInput> TaskPrioritySolver::MakeInputs() const {
+  std::vector<LevelInput> inputs(dims_.size());
+  for (size_t i = 0; i < dims_.size(); ++i) {
+    inputs[i].joint_space = dims_[i] == 0;
+    const int m = inputs[i].joint_space ? n_ : dims_[i];
+    inputs[i].J = Eigen::MatrixXd::Zero(inputs[i].joint_space ? 0 : m, n_);
+    inputs[i].xd = Eigen::VectorXd::Zero(m);
+  }
+  return inputs;
+}
+
+void TaskPrioritySolver::Solve(const std::vector<LevelInput>& levels, const Eigen::VectorXd& lower,
+                               const Eigen::VectorXd& upper, Eigen::VectorXd& qd) {
+  qd.setZero();
+  P_.setIdentity();
+  for (size_t i = 0; i < dims_.size(); ++i) {
+    const LevelInput& level = levels[i];
+    LevelReport& report = reports_[i];
+    if (i + 1 == dims_.size()) P_last_ = P_;
+    if (dims_[i] == 0) {
+      // joint-space level: Jbar = P, Jbar^+ = P
+      delta_.noalias() = P_ * level.xd;
+      delta_.noalias() -= P_ * qd;
+      report.dls = DlsInfo{};
+      P_.setZero();
+    } else {
+      // Jbar = J P, delta = Jbar* (xd - J qd), P -= Jbar* Jbar
+      Jbar_[i].noalias() = level.J * P_;
+      report.dls = inverses_[i].Compute(Jbar_[i], dls_, Jstar_[i]);
+      residual_[i] = level.xd;
+      residual_[i].noalias() -= level.J * qd;
+      delta_.noalias() = Jstar_[i] * residual_[i];
+      P_.noalias() -= Jstar_[i] * Jbar_[i];
+    }
+    report.scale = FeasibleScale(qd, delta_, lower, upper);
+    qd += report.scale * delta_;
+    partial_.col(i) = qd;
+  }
+}
+
+}  // namespace controller

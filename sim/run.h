@@ -1,0 +1,34 @@
+// One run: one scenario, one repetition (seed), one output directory, no shared state.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "sim/scenario.h"
+#include "sim/statistics.h"
+
+namespace sim {
+
+struct RunOptions {
+  std::string out_dir = "results";  // results go to <out_dir>/case_<case>/rep_<rep>/
+  int rep = 0;                      // repetition: seed = scenario seed + rep, pushes jittered
+  bool write = true;                // write the run's files
+};
+
+struct RunResult {
+  nlohmann::json summary;
+  std::string status;  // "ok", or why the run failed
+  std::string directory;
+  bool ok() const { return status == "ok"; }
+};
+
+// Pushes of repetition `rep`: start times, magnitudes and directions jittered from the seed.
+std::vector<PushSpec> JitteredPushes(const Scenario& s, uint64_t seed);
+
+// Runs a scenario headless. Throws on configuration errors (bad model, bad scenario) before
+// anything is simulated or written; a run that fails while simulating returns its status.
+RunResult RunScenario(const Scenario& s, const RunOptions& options);
+
+std::string RepDirectory(const Scenario& s, const RunOptions& options);
+
+}  // namespace sim

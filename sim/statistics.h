@@ -1,0 +1,44 @@
+// What a run measured (the trace) and the figures of SPEC section 7 computed from it.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "sim/robot_interface.h"
+
+namespace sim {
+
+// One row per control period, preallocated for the whole run.
+struct Trace {
+  Trace(int samples, int n, int levels);
+
+  int size = 0;  // rows filled
+  Eigen::VectorXd t;
+  Eigen::MatrixXd q, qd, q_cmd, qd_cmd, tau, tau_ext_true, tau_ext_hat, q_true;  // size x n
+  Eigen::MatrixXd p_desired, p_tip, p_true, push_force;                          // size x 3
+  Eigen::MatrixXd scale, sigma_min;                                              // size x levels
+  Eigen::VectorXd error;  // |p_tip - p_desired|, p_tip from the measured q
+
+  std::string Csv() const;  // the time series, header first
+};
+
+struct CircleGeometry {
+  Eigen::Vector3d center;
+  double radius = 0.0;
+};
+
+// Circle error statistics and radial deviation of the drawn path.
+nlohmann::json CircleFigures(const Trace& trace, const CircleGeometry& circle);
+
+// Per-push figures (SPEC section 7). `reference` is the same run without pushes (may be null),
+// `projectors[k]` the compliance level's null-space projector at the end of push k, and `Cd` the
+// compliance law's damping (empty without a compliance level).
+nlohmann::json PushFigures(const Trace& trace, const Trace* reference,
+                           const std::vector<Push>& pushes,
+                           const std::vector<Eigen::MatrixXd>& projectors,
+                           const Eigen::VectorXd& Cd);
+
+}  // namespace sim

@@ -1,0 +1,32 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# testbed_add_test(NAME LABEL SOURCES... [LIBS ...])
+function(testbed_add_test name label)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             TESTBED_BINARY="$<TARGET_FILE:testbed>")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+testbed_add_test(controller_tests unit
+  unit/damped_least_squares_test.cpp
+  unit/task_priority_test.cpp
+  unit/rigid_body_test.cpp
+  unit/viscoelastic_laws_test.cpp
+  unit/momentum_observer_test.cpp
+  unit/circle_trajectory_test.cpp
+  unit/controller_test.cpp
+  LIBS controller)
+
+testbed_add_test(sim_tests unit
+  unit/model_vs_mujoco_test.cpp
+  unit/scenario_test.cpp
+  LIBS sim)
+
+testbed_add_test(case_tests integration
+  integration/case_test.cpp
+  LIBS sim)
+add_dependencies(case_tests testbed)

@@ -1,0 +1,81 @@
+// Runs the paper's cases through the whole testbed and checks their figures.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sim/results.h"
+#include "sim/run.h"
+
+namespace sim {
+namespace {
+
+std::string Scenario(const std::string& name) {
+  return std::string(TESTBED_SOURCE_DIR) + "/scenarios/" + name;
+}
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(CaseI, DrawsTheCircleWithinItsThresholdAndNeverExceedsALimit) {
+  const sim::Scenario s = LoadScenario(Scenario("case_1.yaml"));
+  RunOptions options;
+  options.write = false;
+  const RunResult r = RunScenario(s, options);
+  ASSERT_TRUE(r.ok()) << r.status;
+  const auto& j = r.summary;
+  EXPECT_LT(j["circle_error_rms_m"].get<double>(), 1e-4);
+  EXPECT_LT(j["circle_error_max_m"].get<double>(), 3e-4);
+  EXPECT_LT(j["radial_error_rms_m"].get<double>(), 1e-4);
+  EXPECT_LE(j["max_velocity_ratio"].get<double>(), 1.0);
+  EXPECT_LE(j["max_torque_ratio"].get<double>(), 1.0);
+  EXPECT_GT(j["min_range_margin_rad"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(j["main_task_min_scale"].get<double>(), 1.0);
+  EXPECT_NEAR(j["duration_s"].get<double>(), 17.3, 1e-9);
+}
+
+TEST(CaseI, CommandLineRunWritesTheResultsAndIsBitIdenticalWhenRepeated) {
+  const std::string out = std::filesystem::temp_directory_path() / "testbed_case1";
+  std::filesystem::remove_all(out);
+  const std::string cmd = std::string(TESTBED_BINARY) + " run " + Scenario("case_1.yaml") +
+                          " --out " + out + " --quiet";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string dir = out + "/case_I/rep_00";
+  const std::string first = Slurp(dir + "/timeseries.csv");
+  const nlohmann::json summary = ReadJson(dir + "/summary.json");
+  for (const char* key : {"case", "seed", "duration_s", "circle_error_rms_m", "circle_error_mean_m",
+                          "circle_error_max_m", "radial_error_rms_m", "max_velocity_ratio",
+                          "max_torque_ratio", "min_range_margin_rad", "wall_time_s",
+                          "realtime_factor"}) {
+    EXPECT_TRUE(summary.contains(key)) << key;
+  }
+  EXPECT_EQ(first.substr(0, 8), "t,q1,q2,");
+  EXPECT_GT(std::count(first.begin(), first.end(), '\n'), 8000);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/scenario.yaml"));
+
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(Slurp(dir + "/timeseries.csv"), first);
+  // nothing left behind: no staging directories
+  for (const auto& e : std::filesystem::directory_iterator(out + "/case_I")) {
+    EXPECT_EQ(e.path().filename().string().rfind(".", 0), std::string::npos) << e.path();
+  }
+}
+
+TEST(CommandLine, BadScenarioExitsWithTwoAndWritesNothing) {
+  const std::string out = std::filesystem::temp_directory_path() / "testbed_bad";
+  std::filesystem::remove_all(out);
+  const std::string cmd = std::string(TESTBED_BINARY) + " run " + Scenario("case_1.yaml") +
+                          " --out " + out + " --set circle.radius=0.2 2>/dev/null";
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace
+}  // namespace sim

@@ -1,0 +1,157 @@
+#include "controller/controller.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "test_robot.h"
+
+// counts heap allocations while enabled
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (g_counting) ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void* operator new(std::size_t size, std::align_val_t align) {
+  if (g_counting) ++g_allocations;
+  if (void* p = std::aligned_alloc(static_cast<size_t>(align),
+                                   (size + static_cast<size_t>(align) - 1) &
+                                       ~(static_cast<size_t>(align) - 1)))
+    return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size, std::align_val_t align) { return operator new(size, align); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+namespace controller {
+namespace {
+
+using testing_support::Iiwa;
+
+Eigen::VectorXd StartPosture() {
+  Eigen::VectorXd q(7);
+  q << 0.0, 58.8988137565, 0.0, -82.3506486010, 0.0, 38.7505376424, 0.0;
+  return q * M_PI / 180.0;
+}
+
+ControllerParams CaseSix() {
+  ControllerParams p;
+  TaskSpec circle, wag, maxwell;
+  circle.type = TaskSpec::Type::kTipPosition;
+  wag.type = TaskSpec::Type::kJointTracking;
+  wag.joint = 0;
+  wag.gain_per_s = 10.0;
+  maxwell.type = TaskSpec::Type::kMaxwell;
+  maxwell.viscoelastic = {Eigen::VectorXd::Constant(7, 2.0), Eigen::VectorXd::Constant(7, 60.0),
+                          Eigen::VectorXd::Constant(7, 100.0)};
+  p.tasks = {circle, wag, maxwell};
+  return p;
+}
+
+// a perfect kinematic robot: it moves exactly as commanded, and is measured exactly
+double TrackPerfectly(const ControllerParams& params, Eigen::VectorXd tau_ext, long* allocations) {
+  const RobotModel& m = Iiwa();
+  Controller c(m, params);
+  Measurement meas{0.0, StartPosture(), Eigen::VectorXd::Zero(7), Eigen::VectorXd::Zero(7)};
+  RobotData data(m);
+  Eigen::VectorXd g(7);
+  ForwardKinematics(m, data, meas.q);
+  Gravity(m, data, g);
+  meas.tau = g;
+  c.Reset(meas);
+  double worst = 0.0;
+  g_allocations = 0;
+  for (int k = 0; k * params.period_s < params.circle.duration_s; ++k) {
+    meas.t = k * params.period_s;
+    // the external torque acts for half a second (the torque sensors read less by as much)
+    if (k > 0) {
+      ForwardKinematics(m, data, meas.q);
+      Gravity(m, data, g);
+      meas.tau = (meas.t >= 2.0 && meas.t < 2.5) ? Eigen::VectorXd(g - tau_ext) : g;
+    }
+    g_counting = true;
+    const Command& cmd = c.Step(meas);
+    g_counting = false;
+    worst = std::max(worst, (c.report().p_tip - c.report().p_desired).norm());
+    meas.q = cmd.q;
+    meas.qd = cmd.qd;
+  }
+  *allocations = g_allocations;
+  return worst;
+}
+
+TEST(Controller, PerfectKinematicRobotTracksTheCircleToAMicrometre) {
+  ControllerParams params = CaseSix();
+  params.tasks.resize(1);
+  long allocations = 0;
+  EXPECT_LT(TrackPerfectly(params, Eigen::VectorXd::Zero(7), &allocations), 1e-6);
+}
+
+TEST(Controller, ThreeLevelStackKeepsTheCircleWhileTheWagIsScaled) {
+  // Fast null-space motion (the wag at up to 1.4 rad/s) is integrated over finite periods: a
+  // step along the curved self-motion manifold leaves the task manifold by O(dt^2 |qd_null|^2),
+  // which the CLIK feedback then removes. That is the method's own discretization error, tens of
+  // micrometres, still well inside the paper's figures.
+  long allocations = 0;
+  Eigen::VectorXd push = Eigen::VectorXd::Zero(7);
+  push(0) = 10.0;
+  push(2) = -5.0;
+  const double three_levels = TrackPerfectly(CaseSix(), push, &allocations);
+  ControllerParams two = CaseSix();
+  two.tasks.erase(two.tasks.begin() + 1);  // circle + Maxwell, no wag
+  const double two_levels = TrackPerfectly(two, push, &allocations);
+  EXPECT_LT(three_levels, 1e-4);
+  EXPECT_LT(two_levels, three_levels);
+}
+
+TEST(Controller, AControlStepAllocatesNoHeapMemory) {
+  long allocations = -1;
+  TrackPerfectly(CaseSix(), Eigen::VectorXd::Zero(7), &allocations);
+  EXPECT_EQ(allocations, 0);
+  // the counter works: an allocation while counting is seen
+  g_allocations = 0;
+  g_counting = true;
+  auto* probe = new Eigen::VectorXd(100);
+  g_counting = false;
+  delete probe;
+  EXPECT_GT(g_allocations.load(), 0);
+}
+
+TEST(Controller, CommandsStayWithinTheVelocityLimits) {
+  const RobotModel& m = Iiwa();
+  ControllerParams params = CaseSix();
+  params.tasks.pop_back();  // circle + wagging: the wag asks for 2.09 rad/s on joint 1
+  Controller c(m, params);
+  Measurement meas{0.0, StartPosture(), Eigen::VectorXd::Zero(7), Eigen::VectorXd::Zero(7)};
+  c.Reset(meas);
+  double min_wag_scale = 1.0;
+  for (int k = 0; k * params.period_s < 6.0; ++k) {
+    meas.t = k * params.period_s;
+    const Command& cmd = c.Step(meas);
+    for (int j = 0; j < 7; ++j) {
+      ASSERT_LE(std::abs(cmd.qd(j)), params.velocity_limit_fraction * m.limits[j].velocity + 1e-12);
+    }
+    EXPECT_DOUBLE_EQ(c.report().levels[0].scale, 1.0);
+    min_wag_scale = std::min(min_wag_scale, c.report().levels[1].scale);
+    meas.q = cmd.q;
+  }
+  EXPECT_LT(min_wag_scale, 0.9);  // the wag was cut back
+}
+
+}  // namespace
+}  // namespace controller

@@ -1,0 +1,82 @@
+// The controller's model from the URDF against MuJoCo's model of the generated scene.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "controller/rigid_body.h"
+#include "sim/scene.h"
+#include "test_robot.h"
+
+namespace sim {
+namespace {
+
+using testing_support::Iiwa;
+using testing_support::RandomConfiguration;
+using testing_support::RandomVector;
+using testing_support::SourcePath;
+
+ModelPtr Scene() {
+  return CompileXml(ComposeSceneXml(SourcePath("models/iiwa14_pen.urdf"), Iiwa(), SceneParams{}),
+                    "scene");
+}
+
+TEST(ModelVsMuJoCo, SceneLoadsWithoutWarningsWithTheRobotCamerasAndBoard) {
+  const ModelPtr m = Scene();
+  EXPECT_EQ(m->nv, 7);
+  EXPECT_EQ(m->nu, 7);
+  for (const char* camera : {"overview", "side", "top"}) {
+    EXPECT_GE(mj_name2id(m.get(), mjOBJ_CAMERA, camera), 0) << camera;
+  }
+  EXPECT_GE(mj_name2id(m.get(), mjOBJ_GEOM, "whiteboard"), 0);
+  EXPECT_GE(mj_name2id(m.get(), mjOBJ_BODY, "pen_tip"), 0);
+  EXPECT_NEAR(m->actuator_ctrlrange[2 * 5 + 1], 40.0, 1e-12);
+  EXPECT_NEAR(m->dof_armature[0], Iiwa().armature(0), 1e-12);
+}
+
+TEST(ModelVsMuJoCo, KinematicsAndDynamicsAgreeAtSeededStates) {
+  const controller::RobotModel& robot = Iiwa();
+  const ModelPtr m = Scene();
+  DataPtr d(mj_makeData(m.get()));
+  controller::RobotData data(robot);
+  const int tip = mj_name2id(m.get(), mjOBJ_BODY, "pen_tip");
+  std::mt19937_64 rng(2022);
+  Eigen::MatrixXd J(6, 7), M(7, 7);
+  Eigen::VectorXd bias(7);
+  Eigen::Matrix<double, 3, 7, Eigen::RowMajor> jacp, jacr;
+  Eigen::Matrix<double, 7, 7, Eigen::RowMajor> M_mj;
+  for (int trial = 0; trial < 120; ++trial) {
+    const Eigen::VectorXd q = RandomConfiguration(robot, rng);
+    const Eigen::VectorXd qd = RandomVector(7, 2.0, rng);
+    for (int i = 0; i < 7; ++i) d->qpos[i] = q(i), d->qvel[i] = qd(i);
+    mj_forward(m.get(), d.get());
+
+    controller::ForwardKinematics(robot, data, q);
+    controller::ForwardVelocities(robot, data, qd);
+    const Eigen::Vector3d p = controller::FramePose(data, robot.tool).translation();
+    EXPECT_LT((p - Eigen::Vector3d(d->xpos + 3 * tip)).norm(), 1e-9);
+
+    controller::FrameJacobian(robot, data, robot.tool, J);
+    mj_jac(m.get(), d.get(), jacp.data(), jacr.data(), d->xpos + 3 * tip, tip);
+    EXPECT_LT((J.topRows<3>() - jacp).norm(), 1e-9);
+    EXPECT_LT((J.bottomRows<3>() - jacr).norm(), 1e-9);
+
+    controller::MassMatrix(robot, data, M);
+    M.diagonal() += robot.armature;
+    mj_fullM(m.get(), M_mj.data(), d->qM);
+    EXPECT_LT((M - M_mj).norm() / M_mj.norm(), 1e-8);
+
+    controller::InverseDynamics(robot, data, qd, Eigen::VectorXd::Zero(7), true, bias);
+    const Eigen::Map<const Eigen::VectorXd> bias_mj(d->qfrc_bias, 7);
+    EXPECT_LT((bias - bias_mj).norm() / bias_mj.norm(), 1e-8);
+  }
+}
+
+TEST(ModelVsMuJoCo, ImportedUrdfKeepsEveryLinkAsABody) {
+  const ModelPtr m = ImportUrdf(SourcePath("models/iiwa14_pen.urdf"));
+  for (const char* body : {"iiwa_link_7", "media_flange", "pen_holder", "marker", "pen_tip"}) {
+    EXPECT_GE(mj_name2id(m.get(), mjOBJ_BODY, body), 0) << body;
+  }
+}
+
+}  // namespace
+}  // namespace sim

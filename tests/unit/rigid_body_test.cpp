@@ -1,0 +1,164 @@
+#include "controller/rigid_body.h"
+
+#include <gtest/gtest.h>
+
+#include "test_robot.h"
+
+namespace controller {
+namespace {
+
+using testing_support::Iiwa;
+using testing_support::RandomConfiguration;
+using testing_support::RandomVector;
+
+TEST(RigidBody, StraightUpPostureHasTheDatasheetFlangeHeight) {
+  const RobotModel& m = Iiwa();
+  RobotData d(m);
+  ForwardKinematics(m, d, Eigen::VectorXd::Zero(m.n));
+  // 0.36 + 0.42 + 0.40 + 0.126 = 1.306 m to the bare flange, + 0.026 media flange + 0.105 pen
+  const Eigen::Vector3d tip = FramePose(d, m.tool).translation();
+  EXPECT_NEAR(tip.x(), 0.0, 1e-15);
+  EXPECT_NEAR(tip.y(), 0.0, 1e-15);
+  EXPECT_NEAR(tip.z(), 1.306 + 0.026 + 0.105, 1e-12);
+}
+
+TEST(RigidBody, JacobianMatchesFiniteDifferencesOfTheTipPose) {
+  const RobotModel& m = Iiwa();
+  RobotData d(m);
+  std::mt19937_64 rng(3);
+  Eigen::MatrixXd J(6, m.n);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = RandomConfiguration(m, rng);
+    ForwardKinematics(m, d, q);
+    FrameJacobian(m, d, m.tool, J);
+    const Eigen::Isometry3d X = FramePose(d, m.tool);
+    const double h = 1e-7;
+    for (int j = 0; j < m.n; ++j) {
+      Eigen::VectorXd qp = q;
+      qp(j) += h;
+      ForwardKinematics(m, d, qp);
+      const Eigen::Isometry3d Xp = FramePose(d, m.tool);
+      const Eigen::Vector3d v = (Xp.translation() - X.translation()) / h;
+      const Eigen::AngleAxisd w(Xp.linear() * X.linear().transpose());
+      EXPECT_LT((v - J.col(j).head<3>()).norm(), 1e-6);
+      EXPECT_LT((w.angle() / h * w.axis() - J.col(j).tail<3>()).norm(), 1e-6);
+    }
+  }
+}
+
+TEST(RigidBody, InverseDynamicsIsMassMatrixTimesAccelerationPlusBias) {
+  const RobotModel& m = Iiwa();
+  RobotData d(m);
+  std::mt19937_64 rng(5);
+  Eigen::MatrixXd M(m.n, m.n);
+  Eigen::VectorXd tau(m.n), bias(m.n), g(m.n), g_id(m.n);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = RandomConfiguration(m, rng);
+    const Eigen::VectorXd qd = RandomVector(m.n, 2.0, rng);
+    const Eigen::VectorXd qdd = RandomVector(m.n, 5.0, rng);
+    ForwardKinematics(m, d, q);
+    ForwardVelocities(m, d, qd);
+    MassMatrix(m, d, M);
+    InverseDynamics(m, d, qd, qdd, true, tau);
+    InverseDynamics(m, d, qd, Eigen::VectorXd::Zero(m.n), true, bias);
+    EXPECT_LT((tau - M * qdd - bias).norm(), 1e-10 * (1.0 + tau.norm()));
+    EXPECT_LT((M - M.transpose()).norm(), 1e-14);
+    EXPECT_GT(M.llt().info() == Eigen::Success, 0);
+    // g(q) from the composite inertias equals Newton-Euler at rest
+    Gravity(m, d, g);
+    ForwardVelocities(m, d, Eigen::VectorXd::Zero(m.n));
+    InverseDynamics(m, d, Eigen::VectorXd::Zero(m.n), Eigen::VectorXd::Zero(m.n), true, g_id);
+    EXPECT_LT((g - g_id).norm(), 1e-10 * (1.0 + g.norm()));
+  }
+}
+
+TEST(RigidBody, GravityIsTheGradientOfThePotentialEnergy) {
+  const RobotModel& m = Iiwa();
+  RobotData d(m);
+  std::mt19937_64 rng(9);
+  auto potential = [&](const Eigen::VectorXd& q) {
+    ForwardKinematics(m, d, q);
+    double V = 0.0;
+    for (int i = 1; i <= m.n; ++i) V -= d.I_W[i].h.dot(m.gravity);  // -m g . c
+    return V;
+  };
+  Eigen::VectorXd g(m.n);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd q = RandomConfiguration(m, rng);
+    ForwardKinematics(m, d, q);
+    Gravity(m, d, g);
+    for (int j = 0; j < m.n; ++j) {
+      Eigen::VectorXd qp = q, qm = q;
+      qp(j) += 1e-6;
+      qm(j) -= 1e-6;
+      EXPECT_NEAR((potential(qp) - potential(qm)) / 2e-6, g(j), 1e-6);
+    }
+  }
+}
+
+TEST(RigidBody, CoriolisTransposeEqualsMdotQdMinusCQd) {
+  // dM/dt = C + C^T, so C^T qd = dM/dt qd - C qd, with dM/dt from central differences along qd
+  const RobotModel& m = Iiwa();
+  RobotData d(m);
+  std::mt19937_64 rng(13);
+  Eigen::MatrixXd Mp(m.n, m.n), Mm(m.n, m.n);
+  Eigen::VectorXd Cqd(m.n), CTqd(m.n);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = RandomConfiguration(m, rng);
+    const Eigen::VectorXd qd = RandomVector(m.n, 2.0, rng);
+    const double h = 1e-6;
+    ForwardKinematics(m, d, q + h * qd);
+    MassMatrix(m, d, Mp);
+    ForwardKinematics(m, d, q - h * qd);
+    MassMatrix(m, d, Mm);
+    const Eigen::MatrixXd Mdot = (Mp - Mm) / (2.0 * h);
+    ForwardKinematics(m, d, q);
+    ForwardVelocities(m, d, qd);
+    InverseDynamics(m, d, qd, Eigen::VectorXd::Zero(m.n), false, Cqd);
+    CoriolisTransposeTimesVelocity(m, d, CTqd);
+    EXPECT_LT((CTqd - (Mdot * qd - Cqd)).norm(), 1e-6 * (1.0 + CTqd.norm()));
+    EXPECT_GT(CTqd.norm(), 1e-3);  // not trivially zero
+  }
+}
+
+TEST(RobotModel, ReadsLimitsDrivesAndTheMergedToolFromTheUrdf) {
+  const RobotModel& m = Iiwa();
+  ASSERT_EQ(m.n, 7);
+  EXPECT_NEAR(m.limits[0].upper, 170.0 * M_PI / 180.0, 1e-9);
+  EXPECT_NEAR(m.limits[6].upper, 175.0 * M_PI / 180.0, 1e-9);
+  EXPECT_NEAR(m.limits[3].velocity, 75.0 * M_PI / 180.0, 1e-12);
+  EXPECT_DOUBLE_EQ(m.limits[5].effort, 40.0);
+  EXPECT_NEAR(m.armature(0), 160.0 * 160.0 * 1.321e-4, 1e-12);
+  EXPECT_NEAR(m.armature(4), 100.0 * 100.0 * 1.321e-4, 1e-12);
+  // link 7 (1.2 kg) carries the media flange, the holder and the marker
+  EXPECT_NEAR(m.mass[7], 1.2 + 0.35 + 0.06 + 0.015, 1e-12);
+  EXPECT_EQ(m.tool.body, 7);
+}
+
+TEST(RobotModel, BrokenUrdfsGetMessagesNamingTheProblem) {
+  const std::string base =
+      "<robot name='r'><link name='a'><inertial><mass value='1'/>"
+      "<inertia ixx='1' iyy='1' izz='1' ixy='0' ixz='0' iyz='0'/></inertial></link>"
+      "<joint name='j' type='revolute'><parent link='a'/><child link='b'/><axis xyz='0 0 1'/>"
+      "<limit lower='-1' upper='1' velocity='1' effort='1'/></joint>";
+  auto expect_error = [](const std::string& xml, const std::string& tool, const std::string& words) {
+    try {
+      ParseUrdf(xml, tool, "test.urdf");
+      ADD_FAILURE() << "no error for " << words;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("test.urdf"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  expect_error(base + "<link name='b'/></robot>", "b", "no mass");
+  expect_error(base + "<link name='b'><inertial><mass value='1'/><inertia ixx='1' iyy='1' izz='3' "
+                      "ixy='0' ixz='0' iyz='0'/></inertial></link></robot>",
+               "b", "triangle inequality");
+  expect_error(base + "<link name='b'><inertial><mass value='1'/><inertia ixx='1' iyy='1' izz='1' "
+                      "ixy='0' ixz='0' iyz='0'/></inertial></link></robot>",
+               "tip", "tool link 'tip'");
+  expect_error("<robot name='r'><link name='a'></robot>", "a", "urdfdom");
+}
+
+}  // namespace
+}  // namespace controller

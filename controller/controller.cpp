@@ -73,9 +73,16 @@ class JointTrackingTask : public Task {
 
   void Update(double t, double, const Eigen::VectorXd& q, const RobotData&,
               const Eigen::VectorXd&, LevelInput& out) override {
-    const double q_d = offset_ + spec_.amplitude_rad * std::sin(spec_.omega_rad_per_s * t);
-    const double qd_d = spec_.amplitude_rad * spec_.omega_rad_per_s *
-                        std::cos(spec_.omega_rad_per_s * t);
+    // faded amplitude a(t) and its rate
+    double a = spec_.amplitude_rad, da = 0.0;
+    if (spec_.fade_in_s > 0.0 && t < spec_.fade_in_s) {
+      const double u = std::max(0.0, t / spec_.fade_in_s);
+      a *= u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+      da = spec_.amplitude_rad * 30.0 * u * u * (1.0 - u) * (1.0 - u) / spec_.fade_in_s;
+    }
+    const double w = spec_.omega_rad_per_s;
+    const double q_d = offset_ + a * std::sin(w * t);
+    const double qd_d = a * w * std::cos(w * t) + da * std::sin(w * t);
     out.J.setZero();
     out.J(0, spec_.joint) = 1.0;
     out.xd(0) = qd_d + spec_.gain_per_s * (q_d - q(spec_.joint));

@@ -35,12 +35,15 @@ struct TaskSpec {
   double gain_per_s = 50.0;            // position feedback gain, 1/s
   double orientation_gain_per_s = 50.0;  // pose only: orientation feedback gain, 1/s
 
-  // joint tracking: q_d(t) = offset + amplitude sin(omega t); qd = qd_d + gain (q_d - q)
+  // joint tracking: q_d(t) = offset + a(t) sin(omega t); qd = qd_d + gain (q_d - q), with the
+  // amplitude a(t) faded in by a quintic from 0 to `amplitude_rad` over `fade_in_s` (a joint
+  // cannot step its speed from 0 to the wag's 2.09 rad/s: the servo would saturate)
   int joint = 0;                     // 0-based joint index
   double amplitude_rad = M_PI / 3.0;
   double omega_rad_per_s = 2.0;
   bool offset_from_start = true;     // offset = the joint's start position (else offset_rad)
   double offset_rad = 0.0;
+  double fade_in_s = 1.0;            // the amplitude rises smoothly from 0 over this time
 
   // Voigt / Maxwell null-space compliance, driven by tau_ext_hat + tau_s (28)
   ViscoelasticParams viscoelastic;

@@ -35,6 +35,6 @@ controller:
   velocity_limit_fraction: 0.95
   dls: {epsilon: 0.04, lambda_max: 0.04}
 
-tasks:
+tasks:   # highest priority first
   - type: tip_position
     gain_per_s: 50

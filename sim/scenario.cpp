@@ -233,6 +233,7 @@ controller::TaskSpec ReadTask(MapReader& r, int n) {
       t.amplitude_rad = r.Number("amplitude_deg", 60.0, 0.0, 360.0, "a number in [0, 360]") * kDeg;
       t.omega_rad_per_s = r.NonNegative("omega_rad_per_s", 2.0);
       t.gain_per_s = r.NonNegative("gain_per_s", 10.0);
+      t.fade_in_s = r.NonNegative("fade_in_s", 1.0);
       t.offset_from_start = !r.Has("offset_deg");
       t.offset_rad = r.Get<double>("offset_deg", 0.0) * kDeg;
       break;

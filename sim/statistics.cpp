@@ -156,11 +156,16 @@ nlohmann::json PushFigures(const Trace& trace, const Trace* reference,
       const double settled = (offset(k2) - base).norm();
       j["peak_displacement_rad"] = peak;
       j["settled_displacement_rad"] = settled;
+      const Eigen::VectorXd settled_offset = offset(k2) - base;
+      j["settled_offset_rad"] = std::vector<double>(settled_offset.data(), settled_offset.data() + n);
       j["settle_time_s"] = trace.t(k2) - trace.t(k1);
       largest_peak = std::max(largest_peak, peak);
       largest_settled = std::max(largest_settled, settled);
       if (Cd.size() == n && p < projectors.size()) {
-        const double predicted = (projectors[p] * integral.cwiseQuotient(Cd)).norm();
+        const Eigen::VectorXd predicted_offset = projectors[p] * integral.cwiseQuotient(Cd);
+        const double predicted = predicted_offset.norm();
+        j["predicted_plastic_offset_vector_rad"] =
+            std::vector<double>(predicted_offset.data(), predicted_offset.data() + n);
         j["predicted_plastic_offset_rad"] = predicted;
         j["plastic_ratio"] = predicted > 0.0 ? settled / predicted : 0.0;
         j["ringing_ratio"] = settled > 0.0 ? peak / settled : 0.0;

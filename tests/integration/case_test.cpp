@@ -79,3 +79,65 @@ TEST(CommandLine, BadScenarioExitsWithTwoAndWritesNothing) {
 
 }  // namespace
 }  // namespace sim
+
+namespace sim {
+namespace {
+
+RunResult RunQuietly(const std::string& path) {
+  RunOptions options;
+  options.write = false;
+  return RunScenario(LoadScenario(path), options);
+}
+
+std::string Isolated(const std::string& law) {
+  return std::string(TESTBED_SOURCE_DIR) + "/tests/integration/scenarios/isolated_" + law + ".yaml";
+}
+
+TEST(IsolatedPush, VoigtSpringsBackAndMaxwellKeepsThePredictedOffsetInThePushDirection) {
+  const RunResult voigt = RunQuietly(Isolated("voigt"));
+  const RunResult maxwell = RunQuietly(Isolated("maxwell"));
+  ASSERT_TRUE(voigt.ok()) << voigt.status;
+  ASSERT_TRUE(maxwell.ok()) << maxwell.status;
+  const auto& v = voigt.summary["pushes"][0];
+  const auto& m = maxwell.summary["pushes"][0];
+  // the push is of the paper's size: tens of newton-metres on joint 1
+  EXPECT_GT(std::abs(v["peak_tau_ext_true_nm"][0].get<double>()), 20.0);
+  EXPECT_LT(std::abs(v["peak_tau_ext_true_nm"][0].get<double>()), 60.0);
+  // it moved the arm, and then: elastic return against plastic offset
+  EXPECT_GT(v["peak_displacement_rad"].get<double>(), 0.02);
+  EXPECT_LT(v["plastic_ratio"].get<double>(), 0.1);
+  EXPECT_GT(m["plastic_ratio"].get<double>(), 0.8);
+  EXPECT_LT(m["plastic_ratio"].get<double>(), 1.2);
+  const std::vector<double> settled = m["settled_offset_rad"];
+  const std::vector<double> predicted = m["predicted_plastic_offset_vector_rad"];
+  double dot = 0.0;
+  for (size_t i = 0; i < settled.size(); ++i) dot += settled[i] * predicted[i];
+  EXPECT_GT(dot, 0.0);
+  // the observer tracks the true external torque
+  EXPECT_LT(v["observer_rms_error_fraction"].get<double>(), 0.10);
+  EXPECT_LT(m["observer_rms_error_fraction"].get<double>(), 0.10);
+  // and the pen keeps drawing
+  EXPECT_LT(maxwell.summary["circle_error_rms_m"].get<double>(), 2e-4);
+  EXPECT_LT(voigt.summary["circle_error_rms_m"].get<double>(), 2e-4);
+}
+
+TEST(PaperSchedules, CasesThreeAndFourKeepDrawingWithinTheLimits) {
+  for (const char* file : {"case_3.yaml", "case_4.yaml"}) {
+    const RunResult r = RunQuietly(Scenario(file));
+    ASSERT_TRUE(r.ok()) << file << ": " << r.status;
+    EXPECT_LT(r.summary["circle_error_rms_m"].get<double>(), 2e-4) << file;
+    EXPECT_LE(r.summary["max_velocity_ratio"].get<double>(), 1.0) << file;
+    EXPECT_LE(r.summary["max_torque_ratio"].get<double>(), 1.0) << file;
+    EXPECT_EQ(r.summary["pushes"].size(), 6u) << file;
+  }
+}
+
+TEST(Determinism, SameScenarioAndSeedGiveTheSameFiguresWithPushes) {
+  const RunResult a = RunQuietly(Scenario("case_4.yaml"));
+  const RunResult b = RunQuietly(Scenario("case_4.yaml"));
+  EXPECT_EQ(a.summary["circle_error_rms_m"].get<double>(), b.summary["circle_error_rms_m"].get<double>());
+  EXPECT_EQ(a.summary["pushes"].dump(), b.summary["pushes"].dump());
+}
+
+}  // namespace
+}  // namespace sim

@@ -30,3 +30,7 @@ testbed_add_test(case_tests integration
   integration/case_test.cpp
   LIBS sim)
 add_dependencies(case_tests testbed)
+
+testbed_add_test(regression_tests regression
+  regression/case_figures_test.cpp
+  LIBS sim)

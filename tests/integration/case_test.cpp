@@ -23,23 +23,6 @@ std::string Slurp(const std::string& path) {
   return s.str();
 }
 
-TEST(CaseI, DrawsTheCircleWithinItsThresholdAndNeverExceedsALimit) {
-  const sim::Scenario s = LoadScenario(Scenario("case_1.yaml"));
-  RunOptions options;
-  options.write = false;
-  const RunResult r = RunScenario(s, options);
-  ASSERT_TRUE(r.ok()) << r.status;
-  const auto& j = r.summary;
-  EXPECT_LT(j["circle_error_rms_m"].get<double>(), 1e-4);
-  EXPECT_LT(j["circle_error_max_m"].get<double>(), 3e-4);
-  EXPECT_LT(j["radial_error_rms_m"].get<double>(), 1e-4);
-  EXPECT_LE(j["max_velocity_ratio"].get<double>(), 1.0);
-  EXPECT_LE(j["max_torque_ratio"].get<double>(), 1.0);
-  EXPECT_GT(j["min_range_margin_rad"].get<double>(), 0.0);
-  EXPECT_DOUBLE_EQ(j["main_task_min_scale"].get<double>(), 1.0);
-  EXPECT_NEAR(j["duration_s"].get<double>(), 17.3, 1e-9);
-}
-
 TEST(CaseI, CommandLineRunWritesTheResultsAndIsBitIdenticalWhenRepeated) {
   const std::string out = std::filesystem::temp_directory_path() / "testbed_case1";
   std::filesystem::remove_all(out);
@@ -119,17 +102,6 @@ TEST(IsolatedPush, VoigtSpringsBackAndMaxwellKeepsThePredictedOffsetInThePushDir
   // and the pen keeps drawing
   EXPECT_LT(maxwell.summary["circle_error_rms_m"].get<double>(), 2e-4);
   EXPECT_LT(voigt.summary["circle_error_rms_m"].get<double>(), 2e-4);
-}
-
-TEST(PaperSchedules, CasesThreeAndFourKeepDrawingWithinTheLimits) {
-  for (const char* file : {"case_3.yaml", "case_4.yaml"}) {
-    const RunResult r = RunQuietly(Scenario(file));
-    ASSERT_TRUE(r.ok()) << file << ": " << r.status;
-    EXPECT_LT(r.summary["circle_error_rms_m"].get<double>(), 2e-4) << file;
-    EXPECT_LE(r.summary["max_velocity_ratio"].get<double>(), 1.0) << file;
-    EXPECT_LE(r.summary["max_torque_ratio"].get<double>(), 1.0) << file;
-    EXPECT_EQ(r.summary["pushes"].size(), 6u) << file;
-  }
 }
 
 TEST(Determinism, SameScenarioAndSeedGiveTheSameFiguresWithPushes) {

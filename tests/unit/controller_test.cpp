@@ -102,6 +102,31 @@ TEST(Controller, PerfectKinematicRobotTracksTheCircleToAMicrometre) {
   EXPECT_LT(TrackPerfectly(params, Eigen::VectorXd::Zero(7), &allocations), 1e-6);
 }
 
+TEST(Controller, PoseTaskTracksTheCircleAndHoldsThePenOrientation) {
+  const RobotModel& m = Iiwa();
+  ControllerParams params = CaseSix();
+  params.tasks.resize(1);
+  params.tasks[0].type = TaskSpec::Type::kTipPose;
+  Controller c(m, params);
+  Measurement meas{0.0, StartPosture(), Eigen::VectorXd::Zero(7), Eigen::VectorXd::Zero(7)};
+  c.Reset(meas);
+  RobotData data(m);
+  ForwardKinematics(m, data, meas.q);
+  const Eigen::Matrix3d R0 = FramePose(data, m.tool).linear();
+  double worst_position = 0.0, worst_angle = 0.0;
+  for (int k = 0; k * params.period_s < params.circle.duration_s; ++k) {
+    meas.t = k * params.period_s;
+    const Command& cmd = c.Step(meas);
+    worst_position = std::max(worst_position, (c.report().p_tip - c.report().p_desired).norm());
+    ForwardKinematics(m, data, meas.q);
+    worst_angle = std::max(worst_angle,
+                           Eigen::AngleAxisd(FramePose(data, m.tool).linear() * R0.transpose()).angle());
+    meas.q = cmd.q;
+  }
+  EXPECT_LT(worst_position, 2e-6);  // 6-D: the CLIK lag is shared with the orientation rows
+  EXPECT_LT(worst_angle, 1e-6);
+}
+
 TEST(Controller, ThreeLevelStackKeepsTheCircleWhileTheWagIsScaled) {
   // Fast null-space motion (the wag at up to 1.4 rad/s) is integrated over finite periods: a
   // step along the curved self-motion manifold leaves the task manifold by O(dt^2 |qd_null|^2),

@@ -21,5 +21,4 @@ if ((${#missing[@]})); then
 fi
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTESTBED_BUILD_TESTS=ON >/dev/null
-cmake --build build -j"$(nproc)" -- --no-print-directory | grep -v -E "^\[ *[0-9]+%\] (Built|Building|Linking)" || true
-test -x build/testbed
+cmake --build build -j"$(nproc)" -- --no-print-directory --quiet

@@ -12,10 +12,8 @@ void DlsParams::Validate() const {
   if (!(rank_tolerance > 0.0)) throw std::invalid_argument("dls.rank_tolerance must be > 0");
 }
 
-DampedPseudoInverse::DampedPseudoInverse(int rows, int cols)
-    : JJt_(rows, rows), UD_(rows, rows), W_(rows, rows), inverse_(rows), eigen_(rows) {
-  (void)cols;
-}
+DampedPseudoInverse::DampedPseudoInverse(int rows)
+    : JJt_(rows, rows), UD_(rows, rows), W_(rows, rows), inverse_(rows), eigen_(rows) {}
 
 DlsInfo DampedPseudoInverse::Compute(const Eigen::Ref<const Eigen::MatrixXd>& J,
                                      const DlsParams& params, Eigen::Ref<Eigen::MatrixXd> J_star) {

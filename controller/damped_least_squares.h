@@ -31,7 +31,7 @@ struct DlsInfo {
 
 class DampedPseudoInverse {
  public:
-  DampedPseudoInverse(int rows, int cols);
+  explicit DampedPseudoInverse(int rows);  // rows: the task dimension
 
   // J is rows x cols; J_star receives the cols x rows damped inverse.
   DlsInfo Compute(const Eigen::Ref<const Eigen::MatrixXd>& J, const DlsParams& params,

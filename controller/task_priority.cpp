@@ -35,7 +35,7 @@ TaskPrioritySolver::TaskPrioritySolver(int n, const std::vector<int>& dims, cons
       throw std::invalid_argument("a joint-space level leaves no null space: it must be last");
     }
     const int rows = std::max(m, 1);
-    inverses_.emplace_back(rows, n);
+    inverses_.emplace_back(rows);
     Jbar_.emplace_back(rows, n);
     Jstar_.emplace_back(n, rows);
     residual_.emplace_back(rows);

@@ -19,7 +19,7 @@ Eigen::MatrixXd RandomMatrix(int m, int n, unsigned seed) {
 TEST(DampedLeastSquares, FarFromSingularIsThePseudoInverseWithItsFourProperties) {
   for (unsigned seed = 0; seed < 20; ++seed) {
     const Eigen::MatrixXd J = RandomMatrix(3, 7, seed);
-    DampedPseudoInverse dls(3, 7);
+    DampedPseudoInverse dls(3);
     Eigen::MatrixXd Jp(7, 3);
     const DlsInfo info = dls.Compute(J, DlsParams{0.01, 0.05, 1e-12}, Jp);
     ASSERT_GT(info.sigma_min, 0.01);
@@ -41,7 +41,7 @@ TEST(DampedLeastSquares, KnownJacobianHasClosedFormDampedInverse) {
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(2, 3);
   J(0, 0) = 2.0;
   J(1, 1) = s;
-  DampedPseudoInverse dls(2, 3);
+  DampedPseudoInverse dls(2);
   Eigen::MatrixXd Jd(3, 2);
   const DlsInfo info = dls.Compute(J, DlsParams{eps, lambda_max, 1e-12}, Jd);
   const double l2 = (1.0 - (s / eps) * (s / eps)) * lambda_max * lambda_max;
@@ -58,7 +58,7 @@ TEST(DampedLeastSquares, KnownJacobianHasClosedFormDampedInverse) {
 TEST(DampedLeastSquares, ExactlySingularRowIsDroppedWithoutDamping) {
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(2, 3);
   J(0, 0) = 1.0;  // second row is zero
-  DampedPseudoInverse dls(2, 3);
+  DampedPseudoInverse dls(2);
   Eigen::MatrixXd Jd(3, 2);
   dls.Compute(J, DlsParams{0.0, 0.0, 1e-12}, Jd);
   EXPECT_TRUE(Jd.allFinite());

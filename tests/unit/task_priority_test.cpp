@@ -42,35 +42,36 @@ Stack Solve(TaskPrioritySolver& solver, const RobotModel& m, std::mt19937_64& rn
   return s;
 }
 
-TEST(TaskPriority, ProjectorsAreIdempotentAndAnnihilateTheHigherTasks) {
+// 50 random postures and task velocities of the stack {tip position, joint 1, joint space},
+// solved with the exact inverse and no limits
+template <typename Check>
+void ForRandomStacks(unsigned seed, Check check) {
   const RobotModel& m = Iiwa();
-  std::mt19937_64 rng(7);
+  std::mt19937_64 rng(seed);
   const Eigen::VectorXd big = Eigen::VectorXd::Constant(m.n, 1e9);
   TaskPrioritySolver solver(m.n, {3, 1, 0}, DlsParams{0.0, 0.0, 1e-12});
-  for (int trial = 0; trial < 50; ++trial) {
-    const Stack s = Solve(solver, m, rng, -big, big);
+  for (int trial = 0; trial < 50; ++trial) check(Solve(solver, m, rng, -big, big), solver);
+}
+
+TEST(TaskPriority, ProjectorsAreIdempotentAndAnnihilateTheHigherTasks) {
+  ForRandomStacks(7, [](const Stack& s, const TaskPrioritySolver& solver) {
     const Eigen::MatrixXd& P2 = solver.last_level_projector();
-    Eigen::MatrixXd JA(4, m.n);
+    Eigen::MatrixXd JA(4, s.J1.cols());
     JA << s.J1, s.J2;
     EXPECT_LT((JA * P2).norm(), 1e-10);          // J_i P = 0
     EXPECT_LT((P2 * P2 - P2).norm(), 1e-10);     // P^2 = P
     EXPECT_LT((P2 - P2.transpose()).norm(), 1e-10);
-  }
+  });
 }
 
 TEST(TaskPriority, LowerLevelsLeaveHigherOnesUntouchedWithTheExactInverse) {
-  const RobotModel& m = Iiwa();
-  std::mt19937_64 rng(11);
-  const Eigen::VectorXd big = Eigen::VectorXd::Constant(m.n, 1e9);
-  TaskPrioritySolver solver(m.n, {3, 1, 0}, DlsParams{0.0, 0.0, 1e-12});
-  for (int trial = 0; trial < 50; ++trial) {
-    const Stack s = Solve(solver, m, rng, -big, big);
+  ForRandomStacks(11, [](const Stack& s, const TaskPrioritySolver& solver) {
     const Eigen::MatrixXd& partial = solver.partial_solutions();
     // level 1 is met exactly, and levels 2 and 3 add nothing to it; level 3 adds nothing to 2
     EXPECT_LT((s.J1 * partial.col(0) - s.in[0].xd).norm(), 1e-10);
     EXPECT_LT((s.J1 * (s.qd - partial.col(0))).norm(), 1e-9);
     EXPECT_LT((s.J2 * (s.qd - partial.col(1))).norm(), 1e-9);
-  }
+  });
 }
 
 TEST(TaskPriority, DampedInverseLeakIntoTheMainTaskIsMeasuredAndBounded) {

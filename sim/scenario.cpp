@@ -125,6 +125,12 @@ class MapReader {
 
   const std::string& file() const { return file_; }
 
+  // replaces what the resolved scenario records for `key`
+  template <typename T>
+  void Record(const std::string& key, const T& value) {
+    resolved_[key] = value;
+  }
+
  private:
   template <typename T>
   T Convert(const YAML::Node& n, const std::string& key) const {
@@ -338,6 +344,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   if (!std::filesystem::exists(s.urdf)) {
     robot.Fail(robot.At("urdf"), "urdf", "model file '" + s.urdf + "' does not exist");
   }
+  robot.Record("urdf", std::filesystem::absolute(s.urdf).lexically_normal().string());
   s.tool_link = robot.Get<std::string>("tool_link", "pen_tip");
   const std::vector<double> q0 = robot.Require<std::vector<double>>("start_q_deg");
   s.q0 = Eigen::Map<const Eigen::VectorXd>(q0.data(), q0.size()) * kDeg;

@@ -26,6 +26,7 @@ endif()
 
 # the controller core: Eigen and urdfdom only, never MuJoCo
 add_library(controller
+  controller/box_projection.cpp
   controller/circle_trajectory.cpp
   controller/controller.cpp
   controller/damped_least_squares.cpp

@@ -165,6 +165,10 @@ void ControllerParams::Validate(const RobotModel& model) const {
   }
   circle.Validate();
   dls.Validate();
+  if (acceleration_limits.size() != 0 &&
+      (acceleration_limits.size() != model.n || !(acceleration_limits.array() > 0.0).all())) {
+    fail("acceleration_limits must have one value > 0 per joint");
+  }
   for (size_t i = 0; i < tasks.size(); ++i) {
     const TaskSpec& t = tasks[i];
     const std::string where = "tasks[" + std::to_string(i) + "]";
@@ -195,6 +199,7 @@ Controller::Controller(const RobotModel& model, const ControllerParams& params)
       data_(model),
       observer_(model.n, params.observer_gain_per_s),
       solver_(model.n, Dimensions(params), params.dls),
+      box_(std::max(1, params.tasks.empty() ? 1 : params.tasks[0].dimension()), model.n, params.dls),
       circle_(std::make_unique<CircleTrajectory>(params.circle, Eigen::Vector3d::Zero())),
       M_(model.n, model.n),
       momentum_(model.n),
@@ -202,7 +207,8 @@ Controller::Controller(const RobotModel& model, const ControllerParams& params)
       gravity_(model.n),
       lower_(model.n),
       upper_(model.n),
-      vmax_(params.velocity_limit_fraction * model.velocity_limits()) {
+      vmax_(params.velocity_limit_fraction * model.velocity_limits()),
+      qd_prev_(Eigen::VectorXd::Zero(model.n)) {
   params.Validate(model);
   for (const TaskSpec& spec : params.tasks) {
     switch (spec.type) {
@@ -273,8 +279,29 @@ const Command& Controller::Step(const Measurement& m) {
     lower_(j) = std::min(0.0, std::max(-vmax_(j), (lim.lower - command_.q(j)) / dt));
   }
 
-  // task priority, then the command
+  // task priority
+  qd_prev_ = command_.qd;
   solver_.Solve(inputs_, lower_, upper_, command_.qd);
+
+  // the acceleration limits around the last command, keeping the main task
+  report_.acceleration_limited = report_.acceleration_overridden = false;
+  if (params_.acceleration_limits.size() == model_.n) {
+    for (int j = 0; j < model_.n; ++j) {
+      const double step = dt * params_.acceleration_limits(j);
+      const double hi = std::min(upper_(j), qd_prev_(j) + step);
+      lower_(j) = std::min(hi, std::max(lower_(j), qd_prev_(j) - step));
+      upper_(j) = hi;
+    }
+    const bool inside = ((command_.qd.array() >= lower_.array()) &&
+                         (command_.qd.array() <= upper_.array())).all();
+    if (!inside) {
+      report_.acceleration_limited = true;
+      report_.acceleration_overridden = !box_.Project(inputs_[0].J, solver_.main_task_projector(),
+                                                         qd_prev_, lower_, upper_, command_.qd);
+    }
+  }
+
+  // the command
   command_.q += dt * command_.qd;
 
   // report

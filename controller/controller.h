@@ -7,7 +7,8 @@
 //   2. the momentum observer's estimate of tau_ext (momentum_observer.h),
 //   3. each level of the task stack gives its Jacobian and task velocity (tasks below),
 //   4. recursive task priority with damped inverses and task scaling (task_priority.h),
-//   5. the command: qd_cmd, and q_cmd += dt qd_cmd.
+//   5. the acceleration limits, by saturation in the main task's null space (box_projection.h),
+//   6. the command: qd_cmd, and q_cmd += dt qd_cmd.
 // Step() allocates no heap memory and does not throw.
 #pragma once
 
@@ -16,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "controller/box_projection.h"
 #include "controller/circle_trajectory.h"
 #include "controller/damped_least_squares.h"
 #include "controller/momentum_observer.h"
@@ -61,6 +63,8 @@ struct ControllerParams {
   DlsParams dls;
   double observer_gain_per_s = 50.0;     // K_obs of (13)
   double velocity_limit_fraction = 0.95; // commands stay within this fraction of Table 1 speeds
+  // joint acceleration limits of the command, rad/s^2 (empty: none); see box_projection.h
+  Eigen::VectorXd acceleration_limits;
 
   void Validate(const RobotModel& model) const;  // throws std::invalid_argument naming the field
 };
@@ -86,6 +90,8 @@ struct StepReport {
   Eigen::VectorXd compliance_displacement;              // the law's state dq, rad
   Eigen::VectorXd compliance_integral;                  // Maxwell: int tau dt, N m s
   std::vector<LevelReport> levels;
+  bool acceleration_limited = false;  // the acceleration limits were met with the main task kept
+  bool acceleration_overridden = false;  // they could not be: the main task was given priority
 };
 
 // Builds the task Jacobians and velocities of one level.
@@ -124,11 +130,12 @@ class Controller {
   RobotData data_;
   MomentumObserver observer_;
   TaskPrioritySolver solver_;
+  MainTaskBoxProjection box_;
   std::unique_ptr<CircleTrajectory> circle_;
   std::vector<std::unique_ptr<Task>> tasks_;
   std::vector<LevelInput> inputs_;
   Eigen::MatrixXd M_;
-  Eigen::VectorXd momentum_, coriolis_T_qd_, gravity_, lower_, upper_, vmax_;
+  Eigen::VectorXd momentum_, coriolis_T_qd_, gravity_, lower_, upper_, vmax_, qd_prev_;
   Command command_;
   StepReport report_;
   double t0_ = 0.0;

@@ -23,6 +23,7 @@ TaskPrioritySolver::TaskPrioritySolver(int n, const std::vector<int>& dims, cons
       dims_(dims),
       dls_(dls),
       P_(n, n),
+      P_first_(n, n),
       P_last_(n, n),
       partial_(n, dims.size()),
       delta_(n),
@@ -79,6 +80,7 @@ void TaskPrioritySolver::Solve(const std::vector<LevelInput>& levels, const Eige
     report.scale = FeasibleScale(qd, delta_, lower, upper);
     qd += report.scale * delta_;
     partial_.col(i) = qd;
+    if (i == 0) P_first_ = P_;
   }
 }
 

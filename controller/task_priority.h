@@ -48,6 +48,8 @@ class TaskPrioritySolver {
   const std::vector<LevelReport>& reports() const { return reports_; }
   // qd after level i (column i), for diagnostics and tests
   const Eigen::MatrixXd& partial_solutions() const { return partial_; }
+  // the projector onto the main task's null space, P_1
+  const Eigen::MatrixXd& main_task_projector() const { return P_first_; }
   // the projector the last level acted in, P_{L-1}
   const Eigen::MatrixXd& last_level_projector() const { return P_last_; }
 
@@ -58,7 +60,7 @@ class TaskPrioritySolver {
   std::vector<DampedPseudoInverse> inverses_;
   std::vector<Eigen::MatrixXd> Jbar_, Jstar_;
   std::vector<Eigen::VectorXd> residual_;
-  Eigen::MatrixXd P_, P_last_, partial_;
+  Eigen::MatrixXd P_, P_first_, P_last_, partial_;
   Eigen::VectorXd delta_;
   std::vector<LevelReport> reports_;
 };

@@ -399,6 +399,12 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   }
   s.controller.velocity_limit_fraction =
       ctrl.Number("velocity_limit_fraction", 0.95, 1e-3, 1.0, "a fraction in (0, 1]");
+  if (ctrl.Has("acceleration_limits_rad_s2")) {
+    s.controller.acceleration_limits =
+        PerJoint(ctrl, "acceleration_limits_rad_s2", Eigen::VectorXd(), n, 1.0, true);
+  } else {
+    ctrl.Get<std::vector<double>>("acceleration_limits_rad_s2", {});
+  }
   MapReader dls = ctrl.Child("dls");
   s.controller.dls.epsilon = dls.NonNegative("epsilon", s.controller.dls.epsilon);
   s.controller.dls.lambda_max = dls.NonNegative("lambda_max", s.controller.dls.lambda_max);

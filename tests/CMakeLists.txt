@@ -14,6 +14,7 @@ endfunction()
 testbed_add_test(controller_tests unit
   unit/damped_least_squares_test.cpp
   unit/task_priority_test.cpp
+  unit/box_projection_test.cpp
   unit/rigid_body_test.cpp
   unit/viscoelastic_laws_test.cpp
   unit/momentum_observer_test.cpp

@@ -60,6 +60,8 @@ ControllerParams CaseSix() {
   maxwell.viscoelastic = {Eigen::VectorXd::Constant(7, 2.0), Eigen::VectorXd::Constant(7, 60.0),
                           Eigen::VectorXd::Constant(7, 100.0)};
   p.tasks = {circle, wag, maxwell};
+  p.acceleration_limits.resize(7);
+  p.acceleration_limits << 8.57, 8.57, 8.74, 11.36, 12.23, 15.72, 15.72;
   return p;
 }
 
@@ -157,7 +159,7 @@ TEST(Controller, AControlStepAllocatesNoHeapMemory) {
   EXPECT_GT(g_allocations.load(), 0);
 }
 
-TEST(Controller, CommandsStayWithinTheVelocityLimits) {
+TEST(Controller, CommandsStayWithinTheVelocityAndAccelerationLimits) {
   const RobotModel& m = Iiwa();
   ControllerParams params = CaseSix();
   params.tasks.pop_back();  // circle + wagging: the wag asks for 2.09 rad/s on joint 1
@@ -165,17 +167,26 @@ TEST(Controller, CommandsStayWithinTheVelocityLimits) {
   Measurement meas{0.0, StartPosture(), Eigen::VectorXd::Zero(7), Eigen::VectorXd::Zero(7)};
   c.Reset(meas);
   double min_wag_scale = 1.0;
+  Eigen::VectorXd qd_prev = Eigen::VectorXd::Zero(7);
+  int overridden = 0;
   for (int k = 0; k * params.period_s < 6.0; ++k) {
     meas.t = k * params.period_s;
     const Command& cmd = c.Step(meas);
     for (int j = 0; j < 7; ++j) {
       ASSERT_LE(std::abs(cmd.qd(j)), params.velocity_limit_fraction * m.limits[j].velocity + 1e-12);
+      if (!c.report().acceleration_overridden) {
+        ASSERT_LE(std::abs(cmd.qd(j) - qd_prev(j)), params.period_s * params.acceleration_limits(j) + 1e-9)
+            << "t = " << meas.t << " joint " << j + 1;
+      }
     }
+    overridden += c.report().acceleration_overridden;
+    qd_prev = cmd.qd;
     EXPECT_DOUBLE_EQ(c.report().levels[0].scale, 1.0);
     min_wag_scale = std::min(min_wag_scale, c.report().levels[1].scale);
     meas.q = cmd.q;
   }
   EXPECT_LT(min_wag_scale, 0.9);  // the wag was cut back
+  EXPECT_LT(overridden, 5);       // and the acceleration limits held nearly always
 }
 
 }  // namespace

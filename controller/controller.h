@@ -61,7 +61,7 @@ struct ControllerParams {
   std::vector<TaskSpec> tasks;           // priority order, highest first
   CircleParams circle;                   // the main task's reference
   DlsParams dls;
-  double observer_gain_per_s = 50.0;     // K_obs of (13)
+  double observer_gain_per_s = 100.0;    // K_obs of (13), 1/s
   double velocity_limit_fraction = 0.95; // commands stay within this fraction of Table 1 speeds
   // joint acceleration limits of the command, rad/s^2 (empty: none); see box_projection.h
   Eigen::VectorXd acceleration_limits;

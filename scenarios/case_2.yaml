@@ -31,7 +31,7 @@ circle:
   duration_s: 17.3
 
 controller:
-  observer_gain_per_s: 50
+  observer_gain_per_s: 100
   velocity_limit_fraction: 0.95
   # joint accelerations of the command (Drake's iiwa14 figures, from Larsen 2019)
   acceleration_limits_rad_s2: [8.57, 8.57, 8.74, 11.36, 12.23, 15.72, 15.72]

@@ -31,7 +31,7 @@ circle:
   duration_s: 17.3
 
 controller:
-  observer_gain_per_s: 50
+  observer_gain_per_s: 100
   velocity_limit_fraction: 0.95
   # joint accelerations of the command (Drake's iiwa14 figures, from Larsen 2019)
   acceleration_limits_rad_s2: [8.57, 8.57, 8.74, 11.36, 12.23, 15.72, 15.72]
@@ -54,10 +54,10 @@ tasks:   # highest priority first
 
 pushes:   # scripted hand pushes: horizontal, on the elbow (link 4) and the upper arm (link 3)
   - {start_s: 2.29, duration_s: 0.45, body: iiwa_link_4, point_m: [0, 0, 0], force_n: [0, -95, 0], profile: half_sine}
-  - {start_s: 5.31, duration_s: 0.45, body: iiwa_link_3, point_m: [0, 0, 0.1], force_n: [0, 90, 0], profile: half_sine}
-  - {start_s: 7.33, duration_s: 0.45, body: iiwa_link_4, point_m: [0, 0, 0], force_n: [70, 0, 0], profile: half_sine}
+  - {start_s: 5.31, duration_s: 0.45, body: iiwa_link_3, point_m: [0, 0, 0.15], force_n: [0, 112, 0], profile: half_sine}
+  - {start_s: 7.33, duration_s: 0.45, body: iiwa_link_4, point_m: [0, 0, 0], force_n: [140, 0, 0], profile: half_sine}
   - {start_s: 10.18, duration_s: 0.45, body: iiwa_link_4, point_m: [0, 0, 0], force_n: [0, 95, 0], profile: half_sine}
-  - {start_s: 14.51, duration_s: 0.45, body: iiwa_link_3, point_m: [0, 0, 0.1], force_n: [0, -90, 0], profile: half_sine}
+  - {start_s: 14.51, duration_s: 0.45, body: iiwa_link_3, point_m: [0, 0, 0.15], force_n: [0, -112, 0], profile: half_sine}
 
 repetitions:
   jitter: {time_s: 0.10, amplitude_fraction: 0.10, direction_deg: 10}

@@ -136,8 +136,9 @@ bool SimulatedRobot::Advance(const controller::Command& command) {
 
     // the link-side torque sensors; the true state against the limits
     for (int i = 0; i < n_; ++i) {
-      tau_joint_(i) = tau_motor_(i) + tau_friction_(i) + data_->qfrc_constraint[i] -
-                      model_->dof_armature[i] * data_->qacc[i];
+      const double tau_j = tau_motor_(i) + tau_friction_(i) + data_->qfrc_constraint[i] -
+                           model_->dof_armature[i] * data_->qacc[i];
+      tau_joint_(i) = (s == 0 ? 0.0 : tau_joint_(i)) + tau_j / substeps_;
       const double q = data_->qpos[i];
       monitor_.max_measured_velocity_ratio =
           std::max(monitor_.max_measured_velocity_ratio, std::abs(data_->qvel[i]) / vlim_(i));

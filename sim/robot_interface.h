@@ -66,7 +66,7 @@ class SimulatedRobot {
   Eigen::Map<const Eigen::VectorXd> qd() const { return {data_->qvel, n_}; }
   Eigen::Vector3d tip_position() const;
   const Eigen::VectorXd& tau_ext_true() const { return tau_ext_; }   // at the last physics step
-  const Eigen::VectorXd& tau_joint() const { return tau_joint_; }    // at the last physics step
+  const Eigen::VectorXd& tau_joint() const { return tau_joint_; }    // mean over the last period
   const Eigen::VectorXd& tau_motor() const { return tau_motor_; }
   const Eigen::Vector3d& push_force() const { return push_force_; }  // total applied, W
   const LimitMonitor& monitor() const { return monitor_; }

@@ -1,6 +1,7 @@
 #include "sim/run.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <random>
@@ -164,6 +165,11 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   for (const PushSpec& p : pushes) applied.push_back(Push{p});
   j.update(PushFigures(run.trace, reference ? &reference->trace : nullptr, applied,
                        run.push_projectors, Cd));
+  {
+    const Trace& tr = run.trace;
+    const double err2 = (tr.tau_ext_hat.topRows(tr.size) - tr.tau_ext_true.topRows(tr.size)).squaredNorm();
+    j["observer_rms_error_run_nm"] = tr.size ? std::sqrt(err2 / tr.size) : 0.0;
+  }
   j["wall_time_s"] = wall;
   j["realtime_factor"] = wall > 0.0 ? j["duration_s"].get<double>() / wall : 0.0;
   if (run.status == "ok" && run.monitor.max_torque_ratio > 1.0) {

@@ -392,7 +392,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
 
   // controller
   MapReader ctrl = top.Child("controller");
-  s.controller.observer_gain_per_s = ctrl.Positive("observer_gain_per_s", 50.0);
+  s.controller.observer_gain_per_s = ctrl.Positive("observer_gain_per_s", 100.0);
   if (s.controller.observer_gain_per_s * s.controller.period_s >= 1.0) {
     ctrl.Fail(ctrl.At("observer_gain_per_s"), "observer_gain_per_s",
               "expected a gain below 1 / control_period_s");

@@ -33,14 +33,31 @@ TEST(CaseI, DrawsTheCircleWithinItsThresholdAndNeverExceedsALimit) {
   EXPECT_NEAR(j["duration_s"].get<double>(), 17.3, 1e-9);
 }
 
-TEST(PaperSchedules, CasesThreeAndFourKeepDrawingWithinTheLimits) {
-  for (const char* file : {"case_3.yaml", "case_4.yaml"}) {
+TEST(CaseII, TheObserverReadsNoExternalTorqueWhileTheWagMovesTheArmFast) {
+  // no push: whatever the observer reads is model, sensor and discretization error
+  const RunResult r = RunQuietly(Scenario("case_2.yaml"));
+  ASSERT_TRUE(r.ok()) << r.status;
+  EXPECT_LT(r.summary["observer_rms_error_run_nm"].get<double>(), 0.2);
+  EXPECT_LT(r.summary["circle_error_rms_m"].get<double>(), 2e-4);
+  EXPECT_LE(r.summary["max_torque_ratio"].get<double>(), 1.0);
+}
+
+TEST(PaperSchedules, CasesThreeToSixKeepDrawingWithinTheLimits) {
+  for (const char* file : {"case_3.yaml", "case_4.yaml", "case_5.yaml", "case_6.yaml"}) {
     const RunResult r = RunQuietly(Scenario(file));
     ASSERT_TRUE(r.ok()) << file << ": " << r.status;
     EXPECT_LT(r.summary["circle_error_rms_m"].get<double>(), 2e-4) << file;
     EXPECT_LE(r.summary["max_velocity_ratio"].get<double>(), 1.0) << file;
     EXPECT_LE(r.summary["max_torque_ratio"].get<double>(), 1.0) << file;
-    EXPECT_EQ(r.summary["pushes"].size(), 6u) << file;
+    EXPECT_GE(r.summary["pushes"].size(), 5u) << file;
+    // the observer tracks the true external torque of every push
+    EXPECT_LT(r.summary["max_observer_rms_error_fraction"].get<double>(), 0.10) << file;
+    for (const auto& p : r.summary["pushes"]) {
+      double peak = 0.0;
+      for (double v : p["peak_tau_ext_true_nm"]) peak = std::max(peak, std::abs(v));
+      EXPECT_GT(peak, 15.0) << file;  // the paper's tens of newton-metres
+      EXPECT_LT(peak, 60.0) << file;
+    }
   }
 }
 

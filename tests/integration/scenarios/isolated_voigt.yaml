@@ -31,7 +31,7 @@ circle:
   duration_s: 17.3
 
 controller:
-  observer_gain_per_s: 50
+  observer_gain_per_s: 100
   velocity_limit_fraction: 0.95
   dls: {epsilon: 0.04, lambda_max: 0.04}
 

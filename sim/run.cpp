@@ -36,6 +36,7 @@ Simulation Simulate(const Scenario& s, const controller::RobotModel& robot, cons
   controller::Measurement meas{0.0, Eigen::VectorXd(robot.n), Eigen::VectorXd(robot.n),
                                Eigen::VectorXd(robot.n)};
   Trace& tr = out.trace;
+  Eigen::VectorXd law_prev = Eigen::VectorXd::Zero(robot.n);
   size_t next_push_end = 0;
   for (int k = 0; k < steps; ++k) {
     // sense, control
@@ -62,6 +63,14 @@ Simulation Simulate(const Scenario& s, const controller::RobotModel& robot, cons
     for (size_t i = 0; i < rep.levels.size(); ++i) {
       tr.scale(k, i) = rep.levels[i].scale;
       tr.sigma_min(k, i) = rep.levels[i].dls.sigma_min;
+    }
+    if (k == 0) {
+      tr.law_motion.row(k).setZero();
+      law_prev = rep.compliance_displacement;
+    } else {
+      tr.law_motion.row(k) = tr.law_motion.row(k - 1) +
+                             (ctrl.compliance_projector() * (rep.compliance_displacement - law_prev)).transpose();
+      law_prev = rep.compliance_displacement;
     }
     tr.size = k + 1;
     while (next_push_end < pushes.size() &&

@@ -24,7 +24,8 @@ Trace::Trace(int samples, int n, int levels)
       push_force(samples, 3),
       scale(samples, levels),
       sigma_min(samples, levels),
-      error(samples) {}
+      error(samples),
+      law_motion(samples, n) {}
 
 std::string Trace::Csv() const {
   const int n = static_cast<int>(q.cols());
@@ -161,6 +162,11 @@ nlohmann::json PushFigures(const Trace& trace, const Trace* reference,
       j["settle_time_s"] = trace.t(k2) - trace.t(k1);
       largest_peak = std::max(largest_peak, peak);
       largest_settled = std::max(largest_settled, settled);
+      if (Cd.size() == n) {
+        const double commanded = (trace.law_motion.row(k2) - trace.law_motion.row(k0)).norm();
+        j["commanded_offset_rad"] = commanded;
+        j["commanded_ratio"] = commanded > 0.0 ? settled / commanded : 0.0;
+      }
       if (Cd.size() == n && p < projectors.size()) {
         const Eigen::VectorXd predicted_offset = projectors[p] * integral.cwiseQuotient(Cd);
         const double predicted = predicted_offset.norm();

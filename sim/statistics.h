@@ -21,6 +21,8 @@ struct Trace {
   Eigen::MatrixXd p_desired, p_tip, p_true, push_force;                          // size x 3
   Eigen::MatrixXd scale, sigma_min;                                              // size x levels
   Eigen::VectorXd error;  // |p_tip - p_desired|, p_tip from the measured q
+  // the compliance law's motion as commanded: sum over steps of P_k (dq_law_k - dq_law_k-1)
+  Eigen::MatrixXd law_motion;  // size x n
 
   std::string Csv() const;  // the time series, header first
 };

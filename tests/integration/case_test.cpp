@@ -104,6 +104,26 @@ TEST(IsolatedPush, VoigtSpringsBackAndMaxwellKeepsThePredictedOffsetInThePushDir
   EXPECT_LT(voigt.summary["circle_error_rms_m"].get<double>(), 2e-4);
 }
 
+TEST(IsolatedPush, UnderTheWagMaxwellStillKeepsAnOffsetAndVoigtStillReturns) {
+  // With the wag (cases V, VI) the null space left to the compliance is 3-D and turns with the
+  // wagging posture, and the circle + wag solution itself drifts differently from a displaced
+  // posture: the displacement against the push-free run is not the law's alone, and the SPEC's
+  // predicted offset |P (1/Cd) int tau| does not bound it (README, "Figures"). What holds:
+  const RunResult voigt = RunQuietly(Isolated("voigt_wag"));
+  const RunResult maxwell = RunQuietly(Isolated("maxwell_wag"));
+  ASSERT_TRUE(voigt.ok()) << voigt.status;
+  ASSERT_TRUE(maxwell.ok()) << maxwell.status;
+  const auto& v = voigt.summary["pushes"][0];
+  const auto& m = maxwell.summary["pushes"][0];
+  EXPECT_GT(m["settled_displacement_rad"].get<double>(), 5.0 * v["settled_displacement_rad"].get<double>());
+  EXPECT_LT(v["settled_displacement_rad"].get<double>(), 0.5 * v["peak_displacement_rad"].get<double>());
+  EXPECT_GT(m["settled_displacement_rad"].get<double>(), 0.8 * m["commanded_offset_rad"].get<double>());
+  EXPECT_LT(v["observer_rms_error_fraction"].get<double>(), 0.10);
+  EXPECT_LT(m["observer_rms_error_fraction"].get<double>(), 0.10);
+  EXPECT_LT(maxwell.summary["circle_error_rms_m"].get<double>(), 2e-4);
+  EXPECT_LT(voigt.summary["circle_error_rms_m"].get<double>(), 2e-4);
+}
+
 TEST(Determinism, SameScenarioAndSeedGiveTheSameFiguresWithPushes) {
   const RunResult a = RunQuietly(Scenario("case_4.yaml"));
   const RunResult b = RunQuietly(Scenario("case_4.yaml"));

@@ -43,6 +43,7 @@ target_compile_options(controller PRIVATE ${TESTBED_WARNINGS})
 # the simulation: MuJoCo scene, emulated robot interface, pushes, scenarios, runs and results
 add_library(sim
   sim/batch.cpp
+  sim/regression.cpp
   sim/results.cpp
   sim/robot_interface.cpp
   sim/run.cpp

@@ -4,12 +4,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <yaml-cpp/yaml.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
 
@@ -24,43 +26,221 @@ namespace sim {
 namespace {
 
 struct Job {
-  std::string scenario, label;
-  int rep = 0;
+  std::vector<std::string> args;  // the whole command line
+  std::string label;
 };
 
-pid_t Spawn(const BatchOptions& o, const Job& job) {
-  std::vector<std::string> args = {o.executable, "run", job.scenario, "--out", o.out_dir,
-                                   "--rep", std::to_string(job.rep), "--quiet"};
-  for (const std::string& s : o.overrides) {
-    args.push_back("--set");
-    args.push_back(s);
+std::string ShellQuote(const std::string& s) {
+  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                        "0123456789_-./=:,+") == std::string::npos) {
+    return s;
   }
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+pid_t Spawn(const Job& job) {
+  std::vector<std::string> args = job.args;
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
-  if (posix_spawn(&pid, o.executable.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
-    throw std::runtime_error("cannot start " + o.executable);
+  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) {
+    throw std::runtime_error("cannot start " + job.args[0]);
   }
   return pid;
 }
 
+// the sweep's grid: every combination of the parameters' values
+std::vector<std::vector<std::string>> Grid(const std::vector<SweepParameter>& sweep) {
+  std::vector<std::vector<std::string>> points{{}};
+  for (const SweepParameter& p : sweep) {
+    std::vector<std::vector<std::string>> next;
+    for (const auto& point : points) {
+      for (const std::string& v : p.values) {
+        next.push_back(point);
+        next.back().push_back(v);
+      }
+    }
+    points = next;
+  }
+  return points;
+}
+
+std::string PointName(size_t index) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "point_%03zu", index);
+  return buf;
+}
+
+struct RunRecord {
+  std::string point, case_name;
+  int rep = 0;
+  nlohmann::json summary;
+};
+
+std::vector<RunRecord> CollectRuns(const fs::path& dir, const std::string& point) {
+  std::vector<RunRecord> runs;
+  std::vector<fs::path> cases;
+  for (const auto& c : fs::directory_iterator(dir)) {
+    if (c.is_directory() && c.path().filename().string().rfind("case_", 0) == 0) cases.push_back(c.path());
+  }
+  std::sort(cases.begin(), cases.end());
+  for (const fs::path& c : cases) {
+    std::vector<fs::path> reps;
+    for (const auto& r : fs::directory_iterator(c)) {
+      if (r.path().filename().string().rfind("rep_", 0) == 0 && fs::exists(r.path() / "summary.json")) {
+        reps.push_back(r.path());
+      }
+    }
+    std::sort(reps.begin(), reps.end());
+    for (const fs::path& r : reps) {
+      RunRecord rec;
+      rec.point = point;
+      rec.case_name = c.filename().string().substr(5);
+      rec.rep = std::stoi(r.filename().string().substr(4));
+      rec.summary = ReadJson((r / "summary.json").string());
+      runs.push_back(rec);
+    }
+  }
+  return runs;
+}
+
+// numeric top-level figures, in a stable order
+std::set<std::string> Figures(const std::vector<RunRecord>& runs) {
+  std::set<std::string> figures;
+  for (const RunRecord& r : runs) {
+    for (const auto& [key, value] : r.summary.items()) {
+      if (value.is_number() && key != "rep" && key != "seed") figures.insert(key);
+    }
+  }
+  return figures;
+}
+
+std::string Cell(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
 }  // namespace
 
+SweepParameter ParseSweep(const std::string& text) {
+  const size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size()) {
+    throw ScenarioError("--sweep '" + text + "': expected key.path=value1,value2,...");
+  }
+  SweepParameter p;
+  p.key = text.substr(0, eq);
+  std::string current;
+  int depth = 0;
+  for (char c : text.substr(eq + 1)) {
+    if (c == '[' || c == '{') ++depth;
+    if (c == ']' || c == '}') --depth;
+    if (c == ',' && depth == 0) {
+      p.values.push_back(current);
+      current.clear();
+    } else {
+      current += c;
+    }
+  }
+  p.values.push_back(current);
+  for (const std::string& v : p.values) {
+    if (v.empty()) throw ScenarioError("--sweep '" + text + "': an empty value");
+  }
+  return p;
+}
+
+std::vector<SweepParameter> ReadSweepFile(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(path + ": cannot read the sweep file: " + e.msg);
+  }
+  if (!root.IsMap()) throw ScenarioError(path + ": expected a mapping of key.path: [values]");
+  std::vector<SweepParameter> sweep;
+  for (const auto& kv : root) {
+    SweepParameter p;
+    p.key = kv.first.as<std::string>();
+    if (!kv.second.IsSequence() || kv.second.size() == 0) {
+      throw ScenarioError(path + ":" + std::to_string(kv.second.Mark().line + 1) + ": '" + p.key +
+                          "': expected a list of values");
+    }
+    for (const auto& v : kv.second) {
+      YAML::Emitter e;
+      e << YAML::Flow << v;
+      p.values.push_back(e.c_str());
+    }
+    sweep.push_back(p);
+  }
+  return sweep;
+}
+
 int RunBatch(const BatchOptions& o) {
-  // validate every scenario before anything runs
+  const fs::path out = fs::absolute(o.out_dir).lexically_normal();
+  const auto points = Grid(o.sweep);
+  const bool is_sweep = !o.sweep.empty();
+
+  // every job, each scenario and point checked before anything runs
   std::vector<Job> jobs;
-  for (const std::string& path : o.scenarios) {
-    const Scenario s = LoadScenario(path, o.overrides);
-    for (int r = 0; r < o.reps; ++r) jobs.push_back(Job{path, s.directory_name(), r});
+  YAML::Node sweep_record(YAML::NodeType::Sequence);
+  for (size_t p = 0; p < points.size(); ++p) {
+    std::vector<std::string> overrides = o.overrides;
+    YAML::Node record;
+    record["point"] = PointName(p);
+    for (size_t k = 0; k < o.sweep.size(); ++k) {
+      overrides.push_back(o.sweep[k].key + "=" + points[p][k]);
+      record["parameters"][o.sweep[k].key] = points[p][k];
+    }
+    sweep_record.push_back(record);
+    const fs::path dir = is_sweep ? out / PointName(p) : out;
+    for (const std::string& path : o.scenarios) {
+      const Scenario s = LoadScenario(path, overrides);
+      for (int r = 0; r < o.reps; ++r) {
+        Job job;
+        job.args = {o.executable, "run", fs::absolute(path).lexically_normal().string(), "--out",
+                    dir.string(), "--rep", std::to_string(r), "--quiet"};
+        for (const std::string& set : overrides) {
+          job.args.push_back("--set");
+          job.args.push_back(set);
+        }
+        char rep[16];
+        std::snprintf(rep, sizeof(rep), "rep_%02d", r);
+        job.label = (is_sweep ? PointName(p) + "/" : "") + s.directory_name() + "/" + rep;
+        jobs.push_back(job);
+      }
+    }
+  }
+  fs::create_directories(out);
+  if (is_sweep) {
+    YAML::Emitter e;
+    e << sweep_record;
+    WriteFileAtomic((out / "sweep.yaml").string(), std::string(e.c_str()) + "\n");
   }
 
+  // emitted: one command per line, for another engine
+  if (!o.emit_jobs.empty()) {
+    std::string lines;
+    for (const Job& job : jobs) {
+      for (size_t i = 0; i < job.args.size(); ++i) lines += (i ? " " : "") + ShellQuote(job.args[i]);
+      lines += "\n";
+    }
+    WriteFileAtomic(o.emit_jobs, lines);
+    std::fprintf(stderr, "%zu jobs written to %s; then: %s summary %s\n", jobs.size(),
+                 o.emit_jobs.c_str(), o.executable.c_str(), out.string().c_str());
+    return 0;
+  }
+
+  // run them, --jobs at a time
   const auto start = std::chrono::steady_clock::now();
-  std::map<pid_t, Job> running;
+  std::map<pid_t, const Job*> running;
   size_t next = 0, done = 0, failed = 0;
   while (done < jobs.size()) {
     while (running.size() < static_cast<size_t>(std::max(1, o.jobs)) && next < jobs.size()) {
-      running[Spawn(o, jobs[next])] = jobs[next];
+      running[Spawn(jobs[next])] = &jobs[next];
       ++next;
     }
     int status = 0;
@@ -73,52 +253,66 @@ int RunBatch(const BatchOptions& o) {
     if (!ok) ++failed;
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(stderr, "[%zu/%zu] %s rep_%02d %s  (%.1f s elapsed)\n", done, jobs.size(),
-                 it->second.label.c_str(), it->second.rep,
-                 ok ? "ok" : (WIFEXITED(status) ? "FAILED" : "CRASHED"), elapsed);
+    std::fprintf(stderr, "[%zu/%zu] %s %s  (%.1f s elapsed)\n", done, jobs.size(),
+                 it->second->label.c_str(), ok ? "ok" : (WIFEXITED(status) ? "FAILED" : "CRASHED"),
+                 elapsed);
     running.erase(it);
   }
-  const std::string summary = WriteBatchSummary(o.out_dir);
+  const std::string summary = WriteBatchSummary(out.string());
   std::fprintf(stderr, "%zu runs, %zu failed; summary: %s\n", jobs.size(), failed, summary.c_str());
   return failed == 0 ? 0 : 3;
 }
 
 std::string WriteBatchSummary(const std::string& out_dir) {
-  // gather every rep's summary.json per case
-  std::map<std::string, std::vector<nlohmann::json>> cases;
   if (!fs::is_directory(out_dir)) throw std::runtime_error(out_dir + ": no such results directory");
-  for (const auto& c : fs::directory_iterator(out_dir)) {
-    if (!c.is_directory() || c.path().filename().string().rfind("case_", 0) != 0) continue;
-    for (const auto& r : fs::directory_iterator(c.path())) {
-      const fs::path file = r.path() / "summary.json";
-      if (r.path().filename().string().rfind("rep_", 0) == 0 && fs::exists(file)) {
-        cases[c.path().filename().string()].push_back(ReadJson(file.string()));
-      }
+  const fs::path out(out_dir);
+
+  // the runs, per sweep point if this is a sweep
+  std::vector<std::pair<std::string, YAML::Node>> points;  // name, parameters
+  if (fs::exists(out / "sweep.yaml")) {
+    for (const auto& p : YAML::LoadFile((out / "sweep.yaml").string())) {
+      points.emplace_back(p["point"].as<std::string>(), p["parameters"]);
     }
+  } else {
+    points.emplace_back("", YAML::Node());
+  }
+  std::vector<RunRecord> runs;
+  for (const auto& [name, params] : points) {
+    const fs::path dir = name.empty() ? out : out / name;
+    if (!fs::is_directory(dir)) continue;
+    for (RunRecord& r : CollectRuns(dir, name)) runs.push_back(std::move(r));
+  }
+  const std::set<std::string> figures = Figures(runs);
+  const bool is_sweep = !points.front().first.empty();
+  std::vector<std::string> keys;
+  if (is_sweep) {
+    for (const auto& kv : points.front().second) keys.push_back(kv.first.as<std::string>());
   }
 
-  // numeric top-level figures, in a stable order
-  std::set<std::string> figures;
-  for (const auto& [name, reps] : cases) {
-    for (const auto& j : reps) {
-      for (const auto& [key, value] : j.items()) {
-        if (value.is_number() && key != "rep" && key != "seed") figures.insert(key);
-      }
-    }
-  }
-  std::string csv = "case,reps,failed";
+  // summary.csv: per (point,) case, mean/min/max over the repetitions
+  std::string csv = is_sweep ? "point," : "";
+  for (const std::string& k : keys) csv += Cell(k) + ",";
+  csv += "case,reps,failed";
   for (const std::string& f : figures) csv += "," + f + "_mean," + f + "_min," + f + "_max";
   csv += "\n";
-  for (const auto& [name, reps] : cases) {
+  std::map<std::pair<std::string, std::string>, std::vector<const RunRecord*>> groups;
+  for (const RunRecord& r : runs) groups[{r.point, r.case_name}].push_back(&r);
+  std::map<std::string, YAML::Node> params_of;
+  for (const auto& [name, params] : points) params_of[name] = params;
+  for (const auto& [key, reps] : groups) {
+    if (is_sweep) {
+      csv += key.first + ",";
+      for (const std::string& k : keys) csv += Cell(params_of[key.first][k].as<std::string>()) + ",";
+    }
     int failed = 0;
-    for (const auto& j : reps) failed += j.value("status", "") != "ok";
-    csv += name.substr(5) + "," + std::to_string(reps.size()) + "," + std::to_string(failed);
+    for (const RunRecord* r : reps) failed += r->summary.value("status", "") != "ok";
+    csv += key.second + "," + std::to_string(reps.size()) + "," + std::to_string(failed);
     for (const std::string& f : figures) {
       double sum = 0.0, lo = INFINITY, hi = -INFINITY;
       int count = 0;
-      for (const auto& j : reps) {
-        if (!j.contains(f) || !j[f].is_number()) continue;
-        const double v = j[f].get<double>();
+      for (const RunRecord* r : reps) {
+        if (!r->summary.contains(f) || !r->summary[f].is_number()) continue;
+        const double v = r->summary[f].get<double>();
         sum += v, lo = std::min(lo, v), hi = std::max(hi, v), ++count;
       }
       for (double v : {count ? sum / count : NAN, count ? lo : NAN, count ? hi : NAN}) {
@@ -128,8 +322,30 @@ std::string WriteBatchSummary(const std::string& out_dir) {
     }
     csv += "\n";
   }
-  const std::string path = (fs::path(out_dir) / "summary.csv").string();
+  const std::string path = (out / "summary.csv").string();
   WriteFileAtomic(path, csv);
+
+  // sweep.csv: tidy, one row per point and repetition
+  if (is_sweep) {
+    std::string tidy = "point,";
+    for (const std::string& k : keys) tidy += Cell(k) + ",";
+    tidy += "case,rep,seed,status";
+    for (const std::string& f : figures) tidy += "," + f;
+    tidy += "\n";
+    for (const RunRecord& r : runs) {
+      tidy += r.point + ",";
+      for (const std::string& k : keys) tidy += Cell(params_of[r.point][k].as<std::string>()) + ",";
+      tidy += r.case_name + "," + std::to_string(r.rep) + "," +
+              std::to_string(r.summary.value("seed", 0ULL)) + "," +
+              Cell(r.summary.value("status", "")) ;
+      for (const std::string& f : figures) {
+        tidy += ',';
+        if (r.summary.contains(f) && r.summary[f].is_number()) AppendNumber(tidy, r.summary[f].get<double>());
+      }
+      tidy += "\n";
+    }
+    WriteFileAtomic((out / "sweep.csv").string(), tidy);
+  }
   return path;
 }
 

@@ -1,5 +1,16 @@
-// Batches: every scenario x repetition as a separate `testbed run` process, N at a time, then
-// the per-case table summary.csv (mean, min and max over the repetitions of every figure).
+// Batches: every scenario x repetition (x sweep point) as a separate `testbed run` process,
+// N at a time, then the tables.
+//
+// A run is a self-contained unit (one scenario, one seed, one output directory), so the same
+// command lines can be run by any engine: `--emit-jobs FILE` writes them, one per line, instead
+// of running them (GNU parallel, a Slurm job array; README), and `testbed summary DIR` then
+// writes the tables of whatever finished.
+//
+// Layout: <out>/case_<case>/rep_<k>/ for a batch; for a sweep, <out>/point_<p>/case_<case>/rep_<k>/
+// with <out>/sweep.yaml naming each point's parameter values.
+// Tables: <out>/summary.csv (one row per case: mean, min and max over the repetitions of every
+// figure; for a sweep one row per point and case), and for a sweep <out>/sweep.csv (tidy: one row
+// per point and repetition, one column per parameter and per figure).
 #pragma once
 
 #include <string>
@@ -7,19 +18,32 @@
 
 namespace sim {
 
+struct SweepParameter {
+  std::string key;                  // key.path in the scenario
+  std::vector<std::string> values;  // YAML values
+};
+
 struct BatchOptions {
   std::vector<std::string> scenarios;
   int reps = 10;
   int jobs = 1;
   std::string out_dir = "results";
   std::vector<std::string> overrides;  // --set, passed to every run
+  std::vector<SweepParameter> sweep;   // the grid is their product
+  std::string emit_jobs;               // if set: write the command lines here, run nothing
   std::string executable;              // path of the testbed binary
 };
+
+// "key.path=v1,v2,..." (values split at top-level commas, so "[1, 2],[3, 4]" gives two lists)
+SweepParameter ParseSweep(const std::string& text);
+// A sweep file: YAML mapping key.path -> list of values.
+std::vector<SweepParameter> ReadSweepFile(const std::string& path);
 
 // Returns the process exit code: 0 if every run is ok, 3 if some failed.
 int RunBatch(const BatchOptions& options);
 
-// summary.csv from <out_dir>/case_*/rep_*/summary.json; returns its path.
+// The tables from the runs found under out_dir (summary.csv, and sweep.csv for a sweep).
+// Returns the path of summary.csv.
 std::string WriteBatchSummary(const std::string& out_dir);
 
 }  // namespace sim

@@ -2,10 +2,14 @@
 //
 //   testbed run SCENARIO [--out DIR] [--seed N] [--rep K] [--set key.path=value ...]
 //   testbed batch SCENARIO... [--reps 10] [--jobs N] [--out DIR] [--set ...]
+//                 [--sweep key.path=v1,v2 ...] [--sweep-file FILE] [--emit-jobs FILE]
+//   testbed summary DIR                          the tables of the runs under DIR
+//   testbed check DIR --baseline FILE [--junit FILE] [--update]   the regression gate
 //   testbed scene SCENARIO [-o scene.xml]      the generated MuJoCo scene, for viewing
 //
-// Exit codes: 0 success; 2 bad input (scenario, model, command line), nothing run or written;
-// 3 a run failed (unstable, limit violated): its summary says why; 1 an unexpected error.
+// Exit codes: 0 success; 1 the regression gate found a figure worse than its tolerance;
+// 2 bad input (scenario, model, baseline, results directory, command line), nothing run or
+// written; 3 a run failed (unstable, limit violated): its summary says why.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +18,7 @@
 
 #include "controller/robot_model.h"
 #include "sim/batch.h"
+#include "sim/regression.h"
 #include "sim/results.h"
 #include "sim/run.h"
 #include "sim/scenario.h"
@@ -33,8 +38,9 @@ int main(int argc, char** argv) {
   CLI::App app{"Null-space compliance testbed: KUKA LBR iiwa 14 in MuJoCo"};
   app.require_subcommand(1);
 
-  std::string scenario_path, out_dir = "results", scene_out;
-  std::vector<std::string> overrides, scenarios;
+  std::string scenario_path, out_dir = "results", scene_out, emit_jobs, sweep_file, baseline, junit;
+  std::vector<std::string> overrides, scenarios, sweeps;
+  bool update = false;
   uint64_t seed = 0;
   int rep = 0, reps = 10, jobs = 1;
   bool quiet = false;
@@ -53,6 +59,18 @@ int main(int argc, char** argv) {
   batch->add_option("--jobs", jobs, "parallel runs (default 1)")->check(CLI::Range(1, 256));
   batch->add_option("--out", out_dir, "results directory (default: results)");
   batch->add_option("--set", overrides, "override a scenario value in every run: key.path=value");
+  batch->add_option("--sweep", sweeps, "sweep a value over a grid: key.path=v1,v2,... (repeatable)");
+  batch->add_option("--sweep-file", sweep_file, "sweep file: YAML key.path: [values]")->check(CLI::ExistingFile);
+  batch->add_option("--emit-jobs", emit_jobs, "write the run commands to FILE, one per line, and run nothing");
+
+  CLI::App* summary = app.add_subcommand("summary", "write summary.csv (and sweep.csv) for the runs under DIR");
+  summary->add_option("dir", out_dir, "results directory")->required();
+
+  CLI::App* check = app.add_subcommand("check", "compare a batch's figures with a baseline");
+  check->add_option("dir", out_dir, "results directory")->required();
+  check->add_option("--baseline", baseline, "baseline YAML file")->required();
+  check->add_option("--junit", junit, "JUnit XML output (default: DIR/junit.xml)");
+  check->add_flag("--update", update, "rewrite the baseline from the results");
 
   CLI::App* scene = app.add_subcommand("scene", "write the generated MuJoCo scene of a scenario");
   scene->add_option("scenario", scenario_path, "scenario YAML file")->required()->check(CLI::ExistingFile);
@@ -88,8 +106,24 @@ int main(int argc, char** argv) {
       options.jobs = jobs;
       options.out_dir = out_dir;
       options.overrides = overrides;
+      for (const std::string& text : sweeps) options.sweep.push_back(sim::ParseSweep(text));
+      if (!sweep_file.empty()) {
+        for (auto& p : sim::ReadSweepFile(sweep_file)) options.sweep.push_back(p);
+      }
+      options.emit_jobs = emit_jobs;
       options.executable = SelfPath(argv[0]);
       return sim::RunBatch(options);
+    }
+    if (*summary) {
+      std::printf("%s\n", sim::WriteBatchSummary(out_dir).c_str());
+      return 0;
+    }
+    if (*check) {
+      sim::GateOptions options{out_dir, baseline, junit, update};
+      std::string report;
+      const int code = sim::CheckRegression(options, &report);
+      std::printf("%s", report.c_str());
+      return code;
     }
     if (*scene) {
       const sim::Scenario s = sim::LoadScenario(scenario_path);

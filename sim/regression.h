@@ -1,0 +1,34 @@
+// The regression gate: a batch's figures against a committed baseline.
+//
+// The baseline (YAML, see tests/regression/baseline.yaml) lists per case the figures to watch,
+// each with the statistic over the repetitions (mean, max or min), its baseline value, its
+// tolerance and how it can be worse:
+//   lower_is_better: worse when current > value + tolerance,
+//   band:            worse when |current - value| > tolerance.
+// Every case also requires all its runs to have status ok. The check prints a table of every
+// figure, writes a JUnit XML file (one test case per case) and returns the exit code: 0 when no
+// figure is worse than its tolerance, 1 when some is. Malformed input (no such directory, a case
+// of the baseline missing from the results, an unreadable summary.json or baseline) throws
+// GateError, with a message naming the file.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace sim {
+
+class GateError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct GateOptions {
+  std::string results_dir;
+  std::string baseline;
+  std::string junit;    // default: <results_dir>/junit.xml
+  bool update = false;  // rewrite the baseline from the results (tolerances kept where present)
+};
+
+int CheckRegression(const GateOptions& options, std::string* report);
+
+}  // namespace sim

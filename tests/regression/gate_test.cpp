@@ -1,0 +1,189 @@
+// The regression gate, sweeps and emitted jobs, through the testbed command as a user runs them.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sim/results.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSource = TESTBED_SOURCE_DIR;
+const std::string kTestbed = TESTBED_BINARY;
+
+struct Outcome {
+  int code = -1;
+  std::string output;
+};
+
+// runs a shell command, with its output
+Outcome Shell(const std::string& command) {
+  Outcome o;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  char buf[4096];
+  while (pipe && std::fgets(buf, sizeof(buf), pipe)) o.output += buf;
+  const int status = pipe ? ::pclose(pipe) : -1;
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return o;
+}
+
+std::string Slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path Fresh(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("testbed_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+std::string Batch(const std::string& scenarios, int reps, const fs::path& out,
+                  const std::string& extra = "") {
+  return kTestbed + " batch " + scenarios + " --reps " + std::to_string(reps) + " --jobs 2 --out " +
+         out.string() + " " + extra;
+}
+
+const std::string kAllCases = kSource + "/scenarios/case_*.yaml";
+const std::string kBaseline = kSource + "/tests/regression/baseline.yaml";
+
+// a baseline with only the named case of the committed one
+fs::path BaselineOf(const std::string& name, const fs::path& dir) {
+  YAML::Node all = YAML::LoadFile(kBaseline);
+  YAML::Node one;
+  one["cases"][name] = all["cases"][name];
+  YAML::Emitter e;
+  e << one;
+  fs::create_directories(dir);
+  const fs::path path = dir / "baseline.yaml";
+  std::ofstream(path) << e.c_str();
+  return path;
+}
+
+TEST(Gate, PassesOnTheCurrentCodeAndWritesJUnit) {
+  const fs::path out = Fresh("gate_ok");
+  ASSERT_EQ(Shell(Batch(kAllCases, 2, out)).code, 0);
+  const Outcome check = Shell(kTestbed + " check " + out.string() + " --baseline " + kBaseline);
+  EXPECT_EQ(check.code, 0) << check.output;
+  EXPECT_NE(check.output.find("all 6 cases within the baseline"), std::string::npos) << check.output;
+  const std::string junit = Slurp(out / "junit.xml");
+  EXPECT_NE(junit.find("tests=\"6\" failures=\"0\""), std::string::npos) << junit;
+  EXPECT_NE(junit.find("name=\"case_VI\""), std::string::npos);
+}
+
+TEST(Gate, FailsOnADegradedControllerNamingTheCaseAndTheFigure) {
+  const fs::path out = Fresh("gate_degraded");
+  const fs::path baseline = BaselineOf("I", Fresh("gate_degraded_baseline"));
+  // CLIK feedback off
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_1.yaml", 2, out, "--set tasks.0.gain_per_s=0")).code, 0);
+  Outcome check = Shell(kTestbed + " check " + out.string() + " --baseline " + baseline.string());
+  EXPECT_EQ(check.code, 1) << check.output;
+  EXPECT_NE(check.output.find("case I is worse: circle_error_rms_m"), std::string::npos) << check.output;
+  EXPECT_NE(Slurp(out / "junit.xml").find("<failure message=\"circle_error_rms_m"), std::string::npos);
+
+  // a much larger damping of the inverse
+  const fs::path damped = Fresh("gate_damped");
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_1.yaml", 1, damped,
+                      "--set controller.dls.epsilon=10 --set controller.dls.lambda_max=1")).code, 0);
+  check = Shell(kTestbed + " check " + damped.string() + " --baseline " + baseline.string());
+  EXPECT_EQ(check.code, 1) << check.output;
+  EXPECT_NE(check.output.find("case I is worse"), std::string::npos) << check.output;
+}
+
+TEST(Gate, RefusesAMissingCaseOrAMalformedResultsDirectory) {
+  const fs::path out = Fresh("gate_missing");
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_1.yaml", 1, out)).code, 0);
+  Outcome check = Shell(kTestbed + " check " + out.string() + " --baseline " + kBaseline);
+  EXPECT_EQ(check.code, 2) << check.output;
+  EXPECT_NE(check.output.find("case II of the baseline"), std::string::npos) << check.output;
+
+  std::ofstream(out / "case_I" / "rep_00" / "summary.json") << "{ not json";
+  check = Shell(kTestbed + " check " + out.string() + " --baseline " + kBaseline);
+  EXPECT_EQ(check.code, 2) << check.output;
+  EXPECT_NE(check.output.find("rep_00/summary.json: not valid JSON"), std::string::npos) << check.output;
+
+  check = Shell(kTestbed + " check " + (out / "nowhere").string() + " --baseline " + kBaseline);
+  EXPECT_EQ(check.code, 2);
+  EXPECT_NE(check.output.find("no such results directory"), std::string::npos) << check.output;
+}
+
+TEST(Gate, UpdateRewritesTheBaselineFromTheResultsKeepingTolerances) {
+  const fs::path out = Fresh("gate_update");
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_1.yaml", 1, out)).code, 0);
+  const fs::path baseline = BaselineOf("I", Fresh("gate_update_baseline"));
+  YAML::Node before = YAML::LoadFile(baseline.string());
+  ASSERT_EQ(Shell(kTestbed + " check " + out.string() + " --baseline " + baseline.string() + " --update").code, 0);
+  YAML::Node after = YAML::LoadFile(baseline.string());
+  EXPECT_EQ(after["cases"]["I"]["circle_error_rms_m"]["tolerance"].as<double>(),
+            before["cases"]["I"]["circle_error_rms_m"]["tolerance"].as<double>());
+  EXPECT_EQ(Shell(kTestbed + " check " + out.string() + " --baseline " + baseline.string()).code, 0);
+}
+
+TEST(Sweep, TwoParametersGiveATidyTableOneRowPerPointAndRepetition) {
+  const fs::path out = Fresh("sweep");
+  const Outcome run = Shell(Batch(kSource + "/scenarios/case_4.yaml", 1, out,
+                                "--sweep tasks.1.Cd=30,60 --sweep 'pushes.0.force_n=[0, -50, 0],[0, -100, 0]'"));
+  ASSERT_EQ(run.code, 0) << run.output;
+  const std::string tidy = Slurp(out / "sweep.csv");
+  std::istringstream lines(tidy);
+  std::string header, line;
+  std::getline(lines, header);
+  EXPECT_EQ(header.rfind("point,tasks.1.Cd,pushes.0.force_n,case,rep,seed,status,", 0), 0u) << header;
+  EXPECT_NE(header.find("circle_error_rms_m"), std::string::npos);
+  int rows = 0;
+  while (std::getline(lines, line)) ++rows;
+  EXPECT_EQ(rows, 4);
+  EXPECT_NE(tidy.find("point_003,60,\"[0, -100, 0]\",IV,0,"), std::string::npos) << tidy;
+  EXPECT_TRUE(fs::exists(out / "point_000" / "case_IV" / "rep_00" / "summary.json"));
+  // the point's run recorded the values it ran with
+  const YAML::Node resolved = YAML::LoadFile((out / "point_000/case_IV/rep_00/scenario.yaml").string());
+  EXPECT_EQ(resolved["tasks"][1]["Cd"].as<double>(), 30.0);
+}
+
+TEST(EmittedJobs, RunUnderGnuParallelWithTheBuiltInRunnersResults) {
+  const fs::path builtin = Fresh("jobs_builtin"), external = Fresh("jobs_parallel");
+  const fs::path jobs = fs::temp_directory_path() / "testbed_jobs.txt";
+  const std::string scenarios = kSource + "/scenarios/case_1.yaml " + kSource + "/scenarios/case_3.yaml";
+  ASSERT_EQ(Shell(Batch(scenarios, 2, builtin)).code, 0);
+  ASSERT_EQ(Shell(Batch(scenarios, 2, external, "--emit-jobs " + jobs.string())).code, 0);
+  EXPECT_FALSE(fs::exists(external / "case_I"));  // nothing ran
+  const Outcome parallel = Shell("parallel --will-cite -j2 < " + jobs.string());
+  ASSERT_EQ(parallel.code, 0) << parallel.output;
+  ASSERT_EQ(Shell(kTestbed + " summary " + external.string()).code, 0);
+  for (const char* run : {"case_I/rep_00", "case_I/rep_01", "case_III/rep_00", "case_III/rep_01"}) {
+    EXPECT_EQ(Slurp(builtin / run / "timeseries.csv"), Slurp(external / run / "timeseries.csv")) << run;
+    nlohmann::json a = sim::ReadJson((builtin / run / "summary.json").string());
+    nlohmann::json b = sim::ReadJson((external / run / "summary.json").string());
+    for (const char* timing : {"wall_time_s", "realtime_factor"}) a.erase(timing), b.erase(timing);
+    EXPECT_EQ(a, b) << run;
+  }
+  // the gate and the tables work on the merged results whichever engine made them
+  const fs::path baseline = BaselineOf("I", Fresh("jobs_baseline"));
+  EXPECT_EQ(Shell(kTestbed + " check " + external.string() + " --baseline " + baseline.string()).code, 0);
+  EXPECT_TRUE(fs::exists(external / "summary.csv"));
+}
+
+TEST(Reproduction, ARunsRecordedScenarioRerunsItExactly) {
+  const fs::path first = Fresh("rerun_a"), second = Fresh("rerun_b");
+  ASSERT_EQ(Shell(kTestbed + " run " + kSource + "/scenarios/case_4.yaml --rep 3 --out " + first.string() +
+                " --set tasks.1.Cd=45 --quiet").code, 0);
+  const fs::path recorded = first / "case_IV" / "rep_03" / "scenario.yaml";
+  // the recorded scenario holds the seed of repetition 3 and the swept value: rerun it as rep 0
+  const YAML::Node s = YAML::LoadFile(recorded.string());
+  EXPECT_EQ(s["simulation"]["seed"].as<int>(), 1);
+  ASSERT_EQ(Shell(kTestbed + " run " + recorded.string() + " --rep 3 --out " + second.string() + " --quiet").code, 0);
+  EXPECT_EQ(Slurp(first / "case_IV/rep_03/timeseries.csv"), Slurp(second / "case_IV/rep_03/timeseries.csv"));
+  const nlohmann::json summary = sim::ReadJson((first / "case_IV/rep_03/summary.json").string());
+  EXPECT_EQ(summary["seed"].get<int>(), 4);
+  EXPECT_FALSE(summary["testbed_version"].get<std::string>().empty());
+}
+
+}  // namespace

@@ -148,6 +148,24 @@ TEST(Sweep, TwoParametersGiveATidyTableOneRowPerPointAndRepetition) {
   EXPECT_EQ(resolved["tasks"][1]["Cd"].as<double>(), 30.0);
 }
 
+TEST(Sweep, ASweepFileGivesTheSameGridAsTheCommandLine) {
+  const fs::path out = Fresh("sweep_file");
+  fs::create_directories(out.parent_path());
+  const fs::path file = fs::temp_directory_path() / "testbed_sweep.yaml";
+  std::ofstream(file) << "tasks.0.gain_per_s: [20, 50]\nsimulation.seed: [3]\n";
+  const Outcome run = Shell(Batch(kSource + "/scenarios/case_1.yaml", 1, out, "--sweep-file " + file.string()));
+  ASSERT_EQ(run.code, 0) << run.output;
+  const std::string tidy = Slurp(out / "sweep.csv");
+  EXPECT_EQ(tidy.rfind("point,tasks.0.gain_per_s,simulation.seed,case,rep,seed,", 0), 0u) << tidy;
+  EXPECT_NE(tidy.find("point_001,50,3,I,0,3,ok,"), std::string::npos) << tidy;
+  // and a malformed one is refused before anything runs
+  std::ofstream(file) << "tasks.0.gain_per_s: 20\n";
+  const Outcome bad = Shell(Batch(kSource + "/scenarios/case_1.yaml", 1, Fresh("sweep_bad"), "--sweep-file " + file.string()));
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("expected a list of values"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "testbed_sweep_bad" / "point_000"));
+}
+
 TEST(EmittedJobs, RunUnderGnuParallelWithTheBuiltInRunnersResults) {
   const fs::path builtin = Fresh("jobs_builtin"), external = Fresh("jobs_parallel");
   const fs::path jobs = fs::temp_directory_path() / "testbed_jobs.txt";

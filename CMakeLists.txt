@@ -14,6 +14,9 @@ option(TESTBED_STRICT_WARNINGS "Treat warnings as errors" OFF)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
 find_package(mujoco 2.2 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -44,6 +47,8 @@ target_compile_options(controller PRIVATE ${TESTBED_WARNINGS})
 add_library(sim
   sim/batch.cpp
   sim/regression.cpp
+  sim/image.cpp
+  sim/renderer.cpp
   sim/results.cpp
   sim/robot_interface.cpp
   sim/run.cpp
@@ -52,7 +57,8 @@ add_library(sim
   sim/statistics.cpp)
 add_library(testbed::sim ALIAS sim)
 target_include_directories(sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sim PUBLIC controller mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(sim PUBLIC controller mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::OSMESA PNG::PNG Threads::Threads)
 target_compile_definitions(sim PUBLIC TESTBED_VERSION="${PROJECT_VERSION}")
 target_compile_options(sim PRIVATE ${TESTBED_WARNINGS})
 

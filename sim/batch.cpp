@@ -207,6 +207,10 @@ int RunBatch(const BatchOptions& o) {
           job.args.push_back("--set");
           job.args.push_back(set);
         }
+        if (!o.render_args.empty() && (r == 0 || o.render_all)) {
+          job.args.push_back("--render");
+          job.args.insert(job.args.end(), o.render_args.begin(), o.render_args.end());
+        }
         char rep[16];
         std::snprintf(rep, sizeof(rep), "rep_%02d", r);
         job.label = (is_sweep ? PointName(p) + "/" : "") + s.directory_name() + "/" + rep;

@@ -31,6 +31,8 @@ struct BatchOptions {
   std::vector<std::string> overrides;  // --set, passed to every run
   std::vector<SweepParameter> sweep;   // the grid is their product
   std::string emit_jobs;               // if set: write the command lines here, run nothing
+  std::vector<std::string> render_args;  // if set: `testbed run` rendering options, for rep 0
+  bool render_all = false;               // ... or for every repetition
   std::string executable;              // path of the testbed binary
 };
 

@@ -12,6 +12,7 @@
 // written; 3 a run failed (unstable, limit violated): its summary says why.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <sstream>
 #include <filesystem>
 #include <iostream>
 #include <unistd.h>
@@ -41,6 +42,17 @@ int main(int argc, char** argv) {
   std::string scenario_path, out_dir = "results", scene_out, emit_jobs, sweep_file, baseline, junit;
   std::vector<std::string> overrides, scenarios, sweeps;
   bool update = false;
+  // rendering
+  bool render = false, render_all = false, mp4 = false;
+  std::string cameras = "overview", size = "1280x720", render_dir = "renders";
+  double fps = 30.0;
+  auto add_render_options = [&](CLI::App* cmd) {
+    cmd->add_option("--cameras", cameras, "cameras, comma-separated (default overview; also side, top)");
+    cmd->add_option("--fps", fps, "frames per second (default 30)")->check(CLI::Range(0.1, 1000.0));
+    cmd->add_option("--size", size, "frame size WIDTHxHEIGHT (default 1280x720)");
+    cmd->add_option("--render-dir", render_dir, "where frames go (default renders)");
+    cmd->add_flag("--mp4", mp4, "also assemble an MP4 per camera (needs ffmpeg)");
+  };
   uint64_t seed = 0;
   int rep = 0, reps = 10, jobs = 1;
   bool quiet = false;
@@ -52,6 +64,8 @@ int main(int argc, char** argv) {
   run->add_option("--rep", rep, "repetition number (seed offset, jittered pushes)")->check(CLI::Range(0, 9999));
   run->add_option("--set", overrides, "override a scenario value: key.path=value");
   run->add_flag("--quiet", quiet, "print nothing on success");
+  run->add_flag("--render", render, "write a PNG sequence of the run (OSMesa, headless)");
+  add_render_options(run);
 
   CLI::App* batch = app.add_subcommand("batch", "run scenarios x repetitions in parallel");
   batch->add_option("scenarios", scenarios, "scenario YAML files")->required()->check(CLI::ExistingFile);
@@ -62,6 +76,9 @@ int main(int argc, char** argv) {
   batch->add_option("--sweep", sweeps, "sweep a value over a grid: key.path=v1,v2,... (repeatable)");
   batch->add_option("--sweep-file", sweep_file, "sweep file: YAML key.path: [values]")->check(CLI::ExistingFile);
   batch->add_option("--emit-jobs", emit_jobs, "write the run commands to FILE, one per line, and run nothing");
+  batch->add_flag("--render", render, "render the first repetition of each case");
+  batch->add_flag("--render-all", render_all, "render every repetition");
+  add_render_options(batch);
 
   CLI::App* summary = app.add_subcommand("summary", "write summary.csv (and sweep.csv) for the runs under DIR");
   summary->add_option("dir", out_dir, "results directory")->required();
@@ -83,6 +100,32 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
 
+  // --size WIDTHxHEIGHT, --cameras a,b
+  sim::RenderOptions render_options;
+  {
+    int w = 0, h = 0;
+    char x = 0;
+    std::istringstream in(size);
+    if (!(in >> w >> x >> h) || x != 'x' || w < 16 || h < 16 || w > 7680 || h > 4320) {
+      std::fprintf(stderr, "error: --size '%s': expected WIDTHxHEIGHT, e.g. 1280x720\n", size.c_str());
+      return 2;
+    }
+    render_options.width = w;
+    render_options.height = h;
+    render_options.cameras.clear();
+    std::istringstream list(cameras);
+    for (std::string c; std::getline(list, c, ',');) {
+      if (!c.empty()) render_options.cameras.push_back(c);
+    }
+    render_options.fps = fps;
+    render_options.dir = render_dir;
+    render_options.mp4 = mp4;
+  }
+  std::vector<std::string> render_args = {"--cameras", cameras, "--fps", std::to_string(fps),
+                                          "--size", size, "--render-dir",
+                                          std::filesystem::absolute(render_dir).string()};
+  if (mp4) render_args.push_back("--mp4");
+
   try {
     if (*run) {
       if (*seed_opt) overrides.push_back("simulation.seed=" + std::to_string(seed));
@@ -90,6 +133,8 @@ int main(int argc, char** argv) {
       sim::RunOptions options;
       options.out_dir = out_dir;
       options.rep = rep;
+      options.render = render_options;
+      options.render.enabled = render;
       const sim::RunResult r = sim::RunScenario(s, options);
       if (!quiet || !r.ok()) {
         std::printf("%s rep_%02d: %s  circle error rms %.3g m, max %.3g m  -> %s\n",
@@ -111,6 +156,10 @@ int main(int argc, char** argv) {
         for (auto& p : sim::ReadSweepFile(sweep_file)) options.sweep.push_back(p);
       }
       options.emit_jobs = emit_jobs;
+      if (render || render_all) {
+        options.render_args = render_args;
+        options.render_all = render_all;
+      }
       options.executable = SelfPath(argv[0]);
       return sim::RunBatch(options);
     }

@@ -83,6 +83,18 @@ Eigen::Vector3d SimulatedRobot::tip_position() const {
   return Eigen::Map<const Eigen::Vector3d>(data_->xpos + 3 * tip_body_);
 }
 
+std::vector<SimulatedRobot::ActivePush> SimulatedRobot::ActivePushes() const {
+  std::vector<ActivePush> active;
+  for (const Push& p : pushes_) {
+    const double a = p.Profile(data_->time);
+    if (a == 0.0) continue;
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(data_->xmat + 9 * p.body_id);
+    const Eigen::Vector3d x(data_->xpos + 3 * p.body_id);
+    active.push_back({x + R * p.spec.point_m, a * p.spec.force_n});
+  }
+  return active;
+}
+
 void SimulatedRobot::ApplyPushes() {
   // forces on bodies, and their true joint-space image J^T F
   mju_zero(data_->xfrc_applied, 6 * model_->nbody);

@@ -69,6 +69,11 @@ class SimulatedRobot {
   const Eigen::VectorXd& tau_joint() const { return tau_joint_; }    // mean over the last period
   const Eigen::VectorXd& tau_motor() const { return tau_motor_; }
   const Eigen::Vector3d& push_force() const { return push_force_; }  // total applied, W
+  // the pushes acting now: world point of application and force
+  struct ActivePush {
+    Eigen::Vector3d point, force;
+  };
+  std::vector<ActivePush> ActivePushes() const;
   const LimitMonitor& monitor() const { return monitor_; }
   const std::string& instability() const { return instability_; }
 

@@ -22,7 +22,8 @@ struct Simulation {
 };
 
 Simulation Simulate(const Scenario& s, const controller::RobotModel& robot, const mjModel* m,
-                    const std::vector<PushSpec>& push_specs, uint64_t seed) {
+                    const std::vector<PushSpec>& push_specs, uint64_t seed,
+                    FrameRenderer* renderer = nullptr, double board_z = 0.0, double fps = 30.0) {
   const double T = s.control_period_s();
   const int steps = static_cast<int>(std::lround(s.duration_s / T));
   Simulation out{Trace(steps, robot.n, static_cast<int>(s.controller.tasks.size())), {}, "ok", {}};
@@ -38,6 +39,8 @@ Simulation Simulate(const Scenario& s, const controller::RobotModel& robot, cons
   Trace& tr = out.trace;
   Eigen::VectorXd law_prev = Eigen::VectorXd::Zero(robot.n);
   size_t next_push_end = 0;
+  InkTrail ink(board_z);
+  int next_frame = 0;
   for (int k = 0; k < steps; ++k) {
     // sense, control
     plant.Measure(&meas);
@@ -77,6 +80,17 @@ Simulation Simulate(const Scenario& s, const controller::RobotModel& robot, cons
            meas.t >= pushes[next_push_end].spec.start_s + pushes[next_push_end].spec.duration_s) {
       out.push_projectors.push_back(ctrl.compliance_projector());
       ++next_push_end;
+    }
+
+    // frames at the state just measured (on a copy: the simulation is not touched)
+    if (renderer != nullptr) {
+      ink.Add(plant.tip_position());
+      if (meas.t + 1e-9 >= next_frame / fps) {
+        std::vector<PushArrow> arrows;
+        for (const auto& a : plant.ActivePushes()) arrows.push_back({a.point, a.force});
+        renderer->Render(plant.data(), tr.error(k), arrows, ink);
+        ++next_frame;
+      }
     }
 
     // act
@@ -119,6 +133,16 @@ std::string RepDirectory(const Scenario& s, const RunOptions& options) {
   return (std::filesystem::path(options.out_dir) / s.directory_name() / rep).string();
 }
 
+std::string RenderDirectory(const Scenario& s, const RunOptions& options) {
+  std::filesystem::path dir = std::filesystem::path(options.render.dir) / s.directory_name();
+  if (options.rep > 0) {
+    char rep[16];
+    std::snprintf(rep, sizeof(rep), "rep_%02d", options.rep);
+    dir /= rep;
+  }
+  return dir.string();
+}
+
 RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
 
@@ -136,13 +160,22 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   const controller::CircleTrajectory circle(s.controller.circle, p0);
   SceneParams scene;
   scene.timestep_s = s.physics_timestep_s;
+  scene.offscreen_width = std::max(scene.offscreen_width, options.render.width);
+  scene.offscreen_height = std::max(scene.offscreen_height, options.render.height);
   scene.board_center = Eigen::Vector3d(circle.center().x(), circle.center().y(), p0.z());
   const ModelPtr model = CompileXml(ComposeSceneXml(s.urdf, robot, scene), s.urdf);
 
   // the run, and for pushes the same run without them (same seed, same noise)
   const uint64_t seed = s.seed + static_cast<uint64_t>(options.rep);
   const std::vector<PushSpec> pushes = JitteredPushes(s, seed);
-  const Simulation run = Simulate(s, robot, model.get(), pushes, seed);
+  std::unique_ptr<FrameRenderer> renderer;
+  if (options.render.enabled) {
+    renderer = std::make_unique<FrameRenderer>(model.get(), options.render, s.case_name,
+                                               RenderDirectory(s, options));
+  }
+  const Simulation run =
+      Simulate(s, robot, model.get(), pushes, seed, renderer.get(), p0.z(), options.render.fps);
+  if (renderer) renderer->Finish();
   std::unique_ptr<Simulation> reference;
   if (!pushes.empty()) {
     reference = std::make_unique<Simulation>(Simulate(s, robot, model.get(), {}, seed));

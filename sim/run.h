@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "sim/renderer.h"
 #include "sim/scenario.h"
 #include "sim/statistics.h"
 
@@ -13,6 +14,7 @@ struct RunOptions {
   std::string out_dir = "results";  // results go to <out_dir>/case_<case>/rep_<rep>/
   int rep = 0;                      // repetition: seed = scenario seed + rep, pushes jittered
   bool write = true;                // write the run's files
+  RenderOptions render;             // frames of the run (off by default)
 };
 
 struct RunResult {
@@ -30,5 +32,7 @@ std::vector<PushSpec> JitteredPushes(const Scenario& s, uint64_t seed);
 RunResult RunScenario(const Scenario& s, const RunOptions& options);
 
 std::string RepDirectory(const Scenario& s, const RunOptions& options);
+// renders/<case>/ for repetition 0, renders/<case>/rep_<k>/ for the others
+std::string RenderDirectory(const Scenario& s, const RunOptions& options);
 
 }  // namespace sim

@@ -203,11 +203,13 @@ std::string ComposeSceneXml(const std::string& urdf_path, const controller::Robo
       << " " << Num(params.board_size.y() / 2) << " " << Num(thickness / 2) << "\" pos=\""
       << Vec(board_pos) << "\" material=\"board\" contype=\"0\" conaffinity=\"0\"/>\n";
 
-  // named cameras: overview, side, top-down on the board
+  // named cameras: overview, side, top-down on the board (from high up, the arm in between),
+  // and an oblique view of the board from the front that the arm does not hide
   const Eigen::Vector3d c = params.board_center;
-  out << Camera("overview", Eigen::Vector3d(1.9, -1.5, 1.25), Eigen::Vector3d(0.35, 0.0, 0.45), 45)
-      << Camera("side", Eigen::Vector3d(0.5, -2.3, 0.55), Eigen::Vector3d(0.45, 0.0, 0.5), 45)
-      << Camera("top", Eigen::Vector3d(c.x(), c.y(), c.z() + 1.2), c, 22);
+  out << Camera("overview", Eigen::Vector3d(1.45, -1.1, 1.0), Eigen::Vector3d(0.35, 0.02, 0.35), 45)
+      << Camera("side", Eigen::Vector3d(0.45, -2.0, 0.5), Eigen::Vector3d(0.45, 0.0, 0.45), 45)
+      << Camera("top", Eigen::Vector3d(c.x(), c.y(), c.z() + 2.5), c, 14)
+      << Camera("board", c + Eigen::Vector3d(0.75, -0.05, 0.55), c, 40);
 
   // the robot, imported from the URDF
   for (int b = 1; b < m->nbody; ++b) {

@@ -49,17 +49,20 @@ add_library(sim
   sim/regression.cpp
   sim/image.cpp
   sim/renderer.cpp
+  sim/report.cpp
   sim/results.cpp
   sim/robot_interface.cpp
   sim/run.cpp
   sim/scenario.cpp
   sim/scene.cpp
-  sim/statistics.cpp)
+  sim/statistics.cpp
+  sim/whiteboard.cpp)
 add_library(testbed::sim ALIAS sim)
 target_include_directories(sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC controller mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::OSMESA PNG::PNG Threads::Threads)
-target_compile_definitions(sim PUBLIC TESTBED_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(sim PUBLIC TESTBED_VERSION="${PROJECT_VERSION}"
+  PRIVATE TESTBED_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 target_compile_options(sim PRIVATE ${TESTBED_WARNINGS})
 
 add_executable(testbed sim/main.cpp)

@@ -4,6 +4,7 @@
 //   testbed batch SCENARIO... [--reps 10] [--jobs N] [--out DIR] [--set ...]
 //                 [--sweep key.path=v1,v2 ...] [--sweep-file FILE] [--emit-jobs FILE]
 //   testbed summary DIR                          the tables of the runs under DIR
+//   testbed report DIR                           report.md with the figures
 //   testbed check DIR --baseline FILE [--junit FILE] [--update]   the regression gate
 //   testbed scene SCENARIO [-o scene.xml]      the generated MuJoCo scene, for viewing
 //
@@ -20,6 +21,7 @@
 #include "controller/robot_model.h"
 #include "sim/batch.h"
 #include "sim/regression.h"
+#include "sim/report.h"
 #include "sim/results.h"
 #include "sim/run.h"
 #include "sim/scenario.h"
@@ -82,6 +84,10 @@ int main(int argc, char** argv) {
 
   CLI::App* summary = app.add_subcommand("summary", "write summary.csv (and sweep.csv) for the runs under DIR");
   summary->add_option("dir", out_dir, "results directory")->required();
+
+  CLI::App* report = app.add_subcommand("report", "write DIR/report.md with figures and tables");
+  report->add_option("dir", out_dir, "results directory")->required();
+  report->add_option("--render-dir", render_dir, "where the frames are (default renders)");
 
   CLI::App* check = app.add_subcommand("check", "compare a batch's figures with a baseline");
   check->add_option("dir", out_dir, "results directory")->required();
@@ -165,6 +171,10 @@ int main(int argc, char** argv) {
     }
     if (*summary) {
       std::printf("%s\n", sim::WriteBatchSummary(out_dir).c_str());
+      return 0;
+    }
+    if (*report) {
+      std::printf("%s\n", sim::WriteReport(out_dir, render_dir).c_str());
       return 0;
     }
     if (*check) {

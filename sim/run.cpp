@@ -9,6 +9,7 @@
 #include "controller/controller.h"
 #include "sim/results.h"
 #include "sim/scene.h"
+#include "sim/whiteboard.h"
 
 namespace sim {
 namespace {
@@ -212,6 +213,9 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
     const double err2 = (tr.tau_ext_hat.topRows(tr.size) - tr.tau_ext_true.topRows(tr.size)).squaredNorm();
     j["observer_rms_error_run_nm"] = tr.size ? std::sqrt(err2 / tr.size) : 0.0;
   }
+  j["board_z_m"] = p0.z();
+  j["circle_center_m"] = {circle.center().x(), circle.center().y(), circle.center().z()};
+  j["circle_radius_m"] = circle.radius();
   j["wall_time_s"] = wall;
   j["realtime_factor"] = wall > 0.0 ? j["duration_s"].get<double>() / wall : 0.0;
   if (run.status == "ok" && run.monitor.max_torque_ratio > 1.0) {
@@ -227,7 +231,14 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   if (options.write) {
     const std::string staging = BeginAtomicDirectory(result.directory);
     try {
-      WriteFileAtomic(staging + "/timeseries.csv", run.trace.Csv());
+      WriteFileAtomic(staging + "/timeseries.csv", run.trace.Csv(reference ? &reference->trace : nullptr));
+      // the whiteboard as the pen left it
+      InkTrail ink(p0.z());
+      for (int k = 0; k < run.trace.size; ++k) ink.Add(run.trace.p_true.row(k).transpose());
+      BoardView view;
+      view.center = circle.center().head<2>();
+      WritePng(staging + "/whiteboard.png",
+               DrawWhiteboard(view, circle.center(), circle.radius(), {{&ink, InkColour(s.case_name)}}));
       YAML::Emitter yaml;
       yaml << s.resolved;
       WriteFileAtomic(staging + "/scenario.yaml", std::string(yaml.c_str()) + "\n");

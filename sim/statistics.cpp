@@ -27,7 +27,8 @@ Trace::Trace(int samples, int n, int levels)
       error(samples),
       law_motion(samples, n) {}
 
-std::string Trace::Csv() const {
+std::string Trace::Csv(const Trace* reference) const {
+  const bool with_reference = reference != nullptr && reference->size == size;
   const int n = static_cast<int>(q.cols());
   const int levels = static_cast<int>(scale.cols());
   std::string out;
@@ -50,6 +51,7 @@ std::string Trace::Csv() const {
   out += ",push_force_x,push_force_y,push_force_z,error";
   names("scale", levels);
   names("sigma_min", levels);
+  if (with_reference) names("q_ref", n);
   out += "\n";
 
   // rows
@@ -69,6 +71,7 @@ std::string Trace::Csv() const {
     AppendNumber(out, error(k));
     row(scale, k);
     row(sigma_min, k);
+    if (with_reference) row(reference->q_true, k);
     out += '\n';
   }
   return out;

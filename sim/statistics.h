@@ -24,7 +24,9 @@ struct Trace {
   // the compliance law's motion as commanded: sum over steps of P_k (dq_law_k - dq_law_k-1)
   Eigen::MatrixXd law_motion;  // size x n
 
-  std::string Csv() const;  // the time series, header first
+  // the time series, header first; with a reference (the same run without pushes) also its
+  // joint positions q_ref1..n, for the displacement q_true - q_ref
+  std::string Csv(const Trace* reference = nullptr) const;
 };
 
 struct CircleGeometry {

@@ -29,7 +29,8 @@ testbed_add_test(sim_tests unit
 
 testbed_add_test(case_tests integration
   integration/case_test.cpp
-  LIBS sim)
+  integration/render_test.cpp
+  LIBS sim PNG::PNG)
 add_dependencies(case_tests testbed)
 
 testbed_add_test(regression_tests regression

@@ -73,7 +73,7 @@ RunResult RunQuietly(const std::string& path) {
 }
 
 std::string Isolated(const std::string& law) {
-  return std::string(TESTBED_SOURCE_DIR) + "/tests/integration/scenarios/isolated_" + law + ".yaml";
+  return std::string(TESTBED_SOURCE_DIR) + "/scenarios/isolated/" + law + ".yaml";
 }
 
 TEST(IsolatedPush, VoigtSpringsBackAndMaxwellKeepsThePredictedOffsetInThePushDirection) {

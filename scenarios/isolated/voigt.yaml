@@ -3,7 +3,7 @@ case: isolated_voigt
 description: "One push on the elbow, then 6 s of settling (voigt)"
 
 robot:
-  urdf: ../../../models/iiwa14_pen.urdf
+  urdf: ../../models/iiwa14_pen.urdf
   tool_link: pen_tip
   # elbow-up posture in the x-z plane, pen vertical: the tip at (0.610, 0.000, 0.008) m
   start_q_deg: [0.0, 58.8988137565, 0.0, -82.3506486010, 0.0, 38.7505376424, 0.0]

@@ -1,0 +1,159 @@
+// Off-screen rendering and the whiteboard drawing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <png.h>
+
+#include "controller/robot_model.h"
+#include "sim/renderer.h"
+#include "sim/scene.h"
+#include "sim/whiteboard.h"
+
+namespace sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSource = TESTBED_SOURCE_DIR;
+
+std::string Slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Image ReadPng(const fs::path& path) {
+  FILE* f = std::fopen(path.c_str(), "rb");
+  EXPECT_NE(f, nullptr) << path;
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  png_init_io(png, f);
+  png_read_info(png, info);
+  Image image(png_get_image_width(png, info), png_get_image_height(png, info));
+  for (int y = 0; y < image.height; ++y) {
+    png_read_row(png, image.pixels.data() + static_cast<size_t>(y) * image.width * 3, nullptr);
+  }
+  png_destroy_read_struct(&png, &info, nullptr);
+  std::fclose(f);
+  return image;
+}
+
+struct Fixture {
+  controller::RobotModel robot = controller::LoadUrdf(kSource + "/models/iiwa14_pen.urdf", "pen_tip");
+  ModelPtr model = CompileXml(ComposeSceneXml(kSource + "/models/iiwa14_pen.urdf", robot, SceneParams{}), "scene");
+  DataPtr data{mj_makeData(model.get())};
+  Fixture() {
+    const double q[7] = {0.0, 58.9, 0.0, -82.35, 0.0, 38.75, 0.0};
+    for (int i = 0; i < 7; ++i) data->qpos[i] = q[i] * M_PI / 180.0;
+    mj_forward(model.get(), data.get());
+  }
+};
+
+TEST(Render, ThePenTipAppearsWhereTheCameraProjectsItAndTheFrameIsNotBlank) {
+  Fixture f;
+  RenderOptions options;
+  options.width = 640;
+  options.height = 480;
+  options.cameras = {"side", "overview"};
+  FrameRenderer renderer(f.model.get(), options, "I", (fs::temp_directory_path() / "testbed_render_unit").string());
+  const int tip = mj_name2id(f.model.get(), mjOBJ_BODY, "pen_tip");
+  const int marker = f.model->body_geomadr[mj_name2id(f.model.get(), mjOBJ_BODY, "marker")];
+  const Eigen::Vector3d p_tip(f.data->xpos + 3 * tip);
+  for (const std::string camera : {"side", "overview"}) {
+    // the marker's pixels from a segmentation image: its lowest row is the pen tip
+    const Image seg = renderer.Capture(f.data.get(), camera, {}, InkTrail(0.0), true);
+    int lowest = -1;
+    double column = 0.0;
+    int count = 0;
+    for (int y = 0; y < seg.height; ++y) {
+      for (int x = 0; x < seg.width; ++x) {
+        const Rgb c = seg.at(x, y);
+        if (c.r + 256 * c.g != marker + 1) continue;
+        if (y > lowest) lowest = y, column = 0.0, count = 0;
+        if (y == lowest) column += x + 0.5, ++count;
+      }
+    }
+    ASSERT_GT(count, 0) << camera << ": the marker is not in the picture";
+    const Eigen::Vector2d expected = renderer.Project(f.data.get(), camera, p_tip);
+    EXPECT_NEAR(column / count, expected.x(), 3.0) << camera;
+    EXPECT_NEAR(lowest + 0.5, expected.y(), 3.0) << camera;
+
+    // the ordinary frame shows a scene, not a blank
+    const Image frame = renderer.Capture(f.data.get(), camera, {}, InkTrail(0.0), false);
+    std::set<int> colours;
+    for (int y = 0; y < frame.height; y += 4) {
+      for (int x = 0; x < frame.width; x += 4) {
+        const Rgb c = frame.at(x, y);
+        colours.insert(c.r << 16 | c.g << 8 | c.b);
+      }
+    }
+    EXPECT_GT(colours.size(), 200u) << camera;
+  }
+}
+
+std::string RunCommand(const std::string& args) {
+  return std::string(TESTBED_BINARY) + " run " + kSource + "/scenarios/case_1.yaml --quiet " + args;
+}
+
+TEST(Render, RenderingTwiceGivesTheSameBytesAndNeverChangesTheSimulation) {
+  const fs::path a = fs::temp_directory_path() / "testbed_render_a", b = fs::temp_directory_path() / "testbed_render_b",
+                 plain = fs::temp_directory_path() / "testbed_render_plain";
+  for (const fs::path& p : {a, b, plain}) fs::remove_all(p);
+  const std::string common = " --set simulation.duration_s=0.4 --set circle.duration_s=17.3";
+  const std::string render = " --render --fps 10 --size 320x240 --cameras overview,board";
+  ASSERT_EQ(std::system(RunCommand("--out " + (a / "results").string() + common + render + " --render-dir " + (a / "renders").string()).c_str()), 0);
+  ASSERT_EQ(std::system(RunCommand("--out " + (b / "results").string() + common + render + " --render-dir " + (b / "renders").string()).c_str()), 0);
+  ASSERT_EQ(std::system(RunCommand("--out " + (plain / "results").string() + common).c_str()), 0);
+  int frames = 0;
+  for (const auto& e : fs::recursive_directory_iterator(a / "renders")) {
+    if (e.path().extension() != ".png") continue;
+    ++frames;
+    const fs::path twin = b / "renders" / fs::relative(e.path(), a / "renders");
+    EXPECT_EQ(Slurp(e.path()), Slurp(twin)) << e.path();
+  }
+  EXPECT_EQ(frames, 2 * 4);  // 0.4 s at 10 fps, two cameras
+  EXPECT_TRUE(fs::exists(a / "renders" / "case_I" / "board" / "frame_00003.png"));
+  EXPECT_EQ(Slurp(a / "results/case_I/rep_00/timeseries.csv"), Slurp(plain / "results/case_I/rep_00/timeseries.csv"));
+}
+
+TEST(Whiteboard, CaseOneInkFormsTheCircle) {
+  const fs::path out = fs::temp_directory_path() / "testbed_whiteboard";
+  fs::remove_all(out);
+  ASSERT_EQ(std::system(RunCommand("--out " + out.string()).c_str()), 0);
+  const Image image = ReadPng(out / "case_I/rep_00/whiteboard.png");
+  // least-squares circle through the ink pixels (Kasa): x^2 + y^2 + D x + E y + F = 0
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  int ink = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const Rgb c = image.at(x, y);
+      if (c.r > 120 || c.g > 120 || c.b > 120) continue;  // black ink of case I, not the grey guide
+      const Eigen::Vector3d row(x + 0.5, y + 0.5, 1.0);
+      const double rhs = -(row.x() * row.x() + row.y() * row.y());
+      A += row * row.transpose();
+      b += row * rhs;
+      ++ink;
+    }
+  }
+  ASSERT_GT(ink, 1000);
+  const Eigen::Vector3d s = A.ldlt().solve(b);
+  const Eigen::Vector2d centre(-s(0) / 2, -s(1) / 2);
+  const double radius = std::sqrt(centre.squaredNorm() - s(2));
+  BoardView view;
+  view.center = Eigen::Vector2d(0.61, 0.10);
+  const Eigen::Vector2d expected = view.Pixel(Eigen::Vector3d(0.61, 0.10, 0.0));
+  EXPECT_NEAR(centre.x(), expected.x(), 2.0);
+  EXPECT_NEAR(centre.y(), expected.y(), 2.0);
+  EXPECT_NEAR(radius, 0.100 * view.pixels_per_m, 2.0);
+}
+
+}  // namespace
+}  // namespace sim

@@ -1,0 +1,212 @@
+#!/usr/bin/env python3
+"""The report's plots from a results directory (testbed report calls this).
+
+    figures.py RESULTS_DIR
+
+Reads the CSV and JSON files the testbed wrote and writes PNG and SVG figures to
+RESULTS_DIR/figures/:
+  case_<c>_joints     joint positions over time (the paper's Figs. 5a-10b)
+  case_<c>_torques    estimated against true external joint torques, pushes shaded (Figs. 7a-10a)
+  case_<c>_path       the tip path in the X-Y plane against the circle (Fig. 5b, 6b)
+  case_<c>_error      the circle error over time
+  fig12_circle_error  RMS circle error per case, min-max bars over the repetitions, with the
+                      paper's published values for cases III and V (Fig. 12)
+  voigt_vs_maxwell    a joint's displacement after the same push under each law, from the
+                      isolated-push runs in RESULTS_DIR/isolated/ (if present)
+"""
+import csv
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+matplotlib.rcParams["svg.hashsalt"] = "testbed"  # deterministic SVG ids
+matplotlib.rcParams["font.size"] = 9
+import matplotlib.pyplot as plt  # noqa: E402
+
+CASES = ["I", "II", "III", "IV", "V", "VI"]
+# the paper's Fig. 12 (a real robot): mean, min, max of the RMS circle error, m
+PAPER = {"III": (2.81e-5, 2.734e-5, 2.93e-5), "V": (4.61e-5, 4.484e-5, 4.673e-5)}
+INK = {"I": "#141414", "II": "#1e46c8", "III": "#1e46c8", "IV": "#1e46c8", "V": "#c81e1e", "VI": "#c81e1e"}
+
+
+def read_columns(path):
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader)
+        columns = {name: [] for name in header}
+        for row in reader:
+            for name, value in zip(header, row):
+                columns[name].append(float(value))
+    return columns
+
+
+def save(fig, out, name):
+    fig.tight_layout()
+    for ext in ("png", "svg"):
+        fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=130, metadata={"Date": None} if ext == "svg" else None)
+    plt.close(fig)
+
+
+def joints_of(columns, prefix):
+    return [k for k in range(1, 20) if f"{prefix}{k}" in columns]
+
+
+def push_windows(columns):
+    """[(start, end)] where a push acts."""
+    t = columns["t"]
+    force = [math.sqrt(x * x + y * y + z * z) for x, y, z in
+             zip(columns["push_force_x"], columns["push_force_y"], columns["push_force_z"])]
+    windows, start = [], None
+    for ti, fi in zip(t, force):
+        if fi > 0 and start is None:
+            start = ti
+        if fi == 0 and start is not None:
+            windows.append((start, ti))
+            start = None
+    if start is not None:
+        windows.append((start, t[-1]))
+    return windows
+
+
+def case_figures(results, out, case):
+    run = os.path.join(results, f"case_{case}", "rep_00")
+    path = os.path.join(run, "timeseries.csv")
+    if not os.path.exists(path):
+        return False
+    c = read_columns(path)
+    summary = json.load(open(os.path.join(run, "summary.json")))
+    t = c["t"]
+    joints = joints_of(c, "q_true")
+
+    # joint positions
+    fig, ax = plt.subplots(figsize=(6.4, 3.4))
+    for k in joints:
+        ax.plot(t, [math.degrees(v) for v in c[f"q_true{k}"]], lw=1, label=f"q{k}")
+    for a, b in push_windows(c):
+        ax.axvspan(a, b, color="0.85", lw=0)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("joint position (deg)")
+    ax.set_title(f"Case {case}: joint positions")
+    ax.legend(ncol=7, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.22))
+    save(fig, out, f"case_{case}_joints")
+
+    # external torques, estimated against true, pushes shaded
+    windows = push_windows(c)
+    if windows:
+        shown = [k for k in joints if max(abs(v) for v in c[f"tau_ext_true{k}"]) > 1.0] or joints[:2]
+        fig, axes = plt.subplots(len(shown), 1, figsize=(6.4, 1.5 + 1.3 * len(shown)), sharex=True)
+        axes = axes if len(shown) > 1 else [axes]
+        for ax, k in zip(axes, shown):
+            for a, b in windows:
+                ax.axvspan(a, b, color="0.88", lw=0)
+            ax.plot(t, c[f"tau_ext_true{k}"], color="k", lw=1.2, label="true")
+            ax.plot(t, c[f"tau_ext_hat{k}"], color="tab:orange", lw=0.9, ls="--", label="observer")
+            ax.set_ylabel(f"joint {k} (N m)")
+        axes[0].set_title(f"Case {case}: external joint torques, observer against truth (pushes shaded)")
+        axes[0].legend(fontsize=7, loc="upper right")
+        axes[-1].set_xlabel("time (s)")
+        save(fig, out, f"case_{case}_torques")
+
+    # the tip path in the X-Y plane against the circle
+    cx, cy, _ = summary["circle_center_m"]
+    r = summary["circle_radius_m"]
+    fig, ax = plt.subplots(figsize=(4.2, 4.2))
+    a = [2 * math.pi * i / 720 for i in range(721)]
+    ax.plot([1e3 * (cx + r * math.cos(v)) for v in a], [1e3 * (cy + r * math.sin(v)) for v in a],
+            color="0.6", lw=0.8, label="desired circle")
+    ax.plot([1e3 * v for v in c["p_true_x"]], [1e3 * v for v in c["p_true_y"]], color=INK.get(case, "k"),
+            lw=1.0, label="pen tip")
+    ax.set_aspect("equal")
+    ax.set_xlabel("X (mm)")
+    ax.set_ylabel("Y (mm)")
+    ax.set_title(f"Case {case}: tip path")
+    ax.legend(fontsize=7, loc="center")
+    save(fig, out, f"case_{case}_path")
+
+    # the circle error over time
+    fig, ax = plt.subplots(figsize=(6.4, 2.6))
+    for a, b in windows:
+        ax.axvspan(a, b, color="0.88", lw=0)
+    ax.plot(t, [1e6 * v for v in c["error"]], color=INK.get(case, "k"), lw=0.8)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("circle error (um)")
+    ax.set_title(f"Case {case}: circle error |p(q) - p_d|, RMS {summary['circle_error_rms_m'] * 1e6:.1f} um")
+    save(fig, out, f"case_{case}_error")
+    return True
+
+
+def fig12(results, out):
+    path = os.path.join(results, "summary.csv")
+    rows = {r["case"]: r for r in csv.DictReader(open(path))}
+    cases = [k for k in CASES if k in rows] + sorted(k for k in rows if k not in CASES)
+    if not cases:
+        return
+    fig, ax = plt.subplots(figsize=(6.4, 3.4))
+    for i, k in enumerate(cases):
+        mean, lo, hi = (float(rows[k][f"circle_error_rms_m_{s}"]) for s in ("mean", "min", "max"))
+        ax.errorbar(i - 0.12, mean * 1e6, yerr=[[(mean - lo) * 1e6], [(hi - mean) * 1e6]], fmt="o",
+                    color=INK.get(k, "k"), capsize=4, label="simulation (this testbed)" if i == 0 else None)
+        if k in PAPER:
+            m, pl, ph = PAPER[k]
+            ax.errorbar(i + 0.12, m * 1e6, yerr=[[(m - pl) * 1e6], [(ph - m) * 1e6]], fmt="s", mfc="none",
+                        color="0.3", capsize=4, label="paper, real robot (Fig. 12)" if k == "III" else None)
+    ax.set_xticks(range(len(cases)))
+    ax.set_xticklabels([f"case {k}" for k in cases])
+    ax.set_ylabel("RMS circle error (um)")
+    ax.set_yscale("log")
+    ticks = [v for v in (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000)]
+    ax.set_yticks(ticks)
+    ax.set_yticklabels([str(v) for v in ticks])
+    ax.minorticks_off()
+    lo, hi = ax.get_ylim()
+    ax.set_ylim(lo, hi)
+    ax.set_title("Fig. 12: RMS circle error over the repetitions (min-max bars)")
+    ax.legend(fontsize=7)
+    save(fig, out, "fig12_circle_error")
+
+
+def voigt_vs_maxwell(results, out):
+    runs = {}
+    for law in ("voigt", "maxwell"):
+        path = os.path.join(results, "isolated", f"case_isolated_{law}", "rep_00", "timeseries.csv")
+        if os.path.exists(path):
+            runs[law] = read_columns(path)
+    if len(runs) < 2 or "q_ref1" not in runs["voigt"]:
+        return False
+    c = runs["voigt"]
+    # the joint the push moves most
+    k = max(joints_of(c, "q_true"), key=lambda j: max(abs(a - b) for a, b in zip(c[f"q_true{j}"], c[f"q_ref{j}"])))
+    fig, ax = plt.subplots(figsize=(6.4, 3.0))
+    for a, b in push_windows(c):
+        ax.axvspan(a, b, color="0.88", lw=0)
+    for law, colour in (("voigt", "tab:green"), ("maxwell", "tab:purple")):
+        r = runs[law]
+        ax.plot(r["t"], [math.degrees(a - b) for a, b in zip(r[f"q_true{k}"], r[f"q_ref{k}"])], color=colour,
+                lw=1.2, label=f"{law.capitalize()} ({'elastic' if law == 'voigt' else 'plastic'})")
+    ax.axhline(0, color="0.5", lw=0.6)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel(f"joint {k} displacement (deg)")
+    ax.set_title("The same push under each law: elastic return against plastic offset")
+    ax.legend(fontsize=8)
+    save(fig, out, "voigt_vs_maxwell")
+    return True
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    results = sys.argv[1]
+    out = os.path.join(results, "figures")
+    os.makedirs(out, exist_ok=True)
+    made = [k for k in CASES if case_figures(results, out, k)]
+    fig12(results, out)
+    voigt_vs_maxwell(results, out)
+    print(f"figures for cases {', '.join(made) or 'none'} in {out}")
+
+
+if __name__ == "__main__":
+    main()

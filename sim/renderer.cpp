@@ -114,10 +114,10 @@ void FrameRenderer::Draw(const mjData* d, int camera, const std::vector<PushArro
   for (const auto& stroke : ink.strokes()) {
     for (size_t i = 1; i < stroke.size() && scn.ngeom < scn.maxgeom - 16; ++i) {
       mjvGeom* g = scn.geoms + scn.ngeom++;
-      mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, ink_rgba);
+      mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, ink_rgba);
       const Eigen::Vector3d& a = stroke[i - 1];
       const Eigen::Vector3d& b = stroke[i];
-      mjv_makeConnector(g, mjGEOM_CAPSULE, 0.0012, a.x(), a.y(), a.z() + 0.0002, b.x(), b.y(),
+      mjv_makeConnector(g, mjGEOM_LINE, 3.0, a.x(), a.y(), a.z() + 0.0002, b.x(), b.y(),
                         b.z() + 0.0002);
       g->category = mjCAT_DECOR;
       g->emission = 0.4f;

@@ -172,7 +172,7 @@ std::string ComposeSceneXml(const std::string& urdf_path, const controller::Robo
       << "  <visual>\n"
       << "    <global offwidth=\"" << params.offscreen_width << "\" offheight=\""
       << params.offscreen_height << "\"/>\n"
-      << "    <quality shadowsize=\"4096\" offsamples=\"4\"/>\n"
+      << "    <quality shadowsize=\"2048\" offsamples=\"4\"/>\n"
       << "    <headlight ambient=\"0.3 0.3 0.3\" diffuse=\"0.4 0.4 0.4\"/>\n"
       << "  </visual>\n"
       << "  <asset>\n"

@@ -56,7 +56,7 @@ void SimulatedRobot::Reset(const Eigen::VectorXd& q0) {
   for (int i = 0; i < n_; ++i) tau_joint_(i) = data_->qfrc_bias[i];
   tau_ext_.setZero();
   monitor_ = LimitMonitor{};
-  instability_.clear();
+  failure_.clear();
 }
 
 double SimulatedRobot::Gaussian() {
@@ -88,7 +88,8 @@ std::vector<SimulatedRobot::ActivePush> SimulatedRobot::ActivePushes() const {
   for (const Push& p : pushes_) {
     const double a = p.Profile(data_->time);
     if (a == 0.0) continue;
-    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(data_->xmat + 9 * p.body_id);
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(data_->xmat +
+                                                                           9 * p.body_id);
     const Eigen::Vector3d x(data_->xpos + 3 * p.body_id);
     active.push_back({x + R * p.spec.point_m, a * p.spec.force_n});
   }
@@ -105,7 +106,7 @@ void SimulatedRobot::ApplyPushes() {
     if (a == 0.0) continue;
     const Eigen::Vector3d F = a * p.spec.force_n;
     const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(data_->xmat +
-                                                                            9 * p.body_id);
+                                                                           9 * p.body_id);
     const Eigen::Vector3d x(data_->xpos + 3 * p.body_id);
     const Eigen::Vector3d point = x + R * p.spec.point_m;
     // a pure force at `point` is the force plus the torque (point - com) x F at the body's com
@@ -122,8 +123,40 @@ void SimulatedRobot::ApplyPushes() {
 }
 
 bool SimulatedRobot::Advance(const controller::Command& command) {
+  auto fail = [this](const char* kind, const std::string& what) {
+    std::ostringstream msg;
+    msg << kind << ": t = " << data_->time << " s: " << what;
+    failure_ = msg.str();
+    return false;
+  };
+
+  // the command against the limits, before it is applied
+  for (int i = 0; i < n_; ++i) {
+    const double ratio = std::abs(command.qd(i)) / vlim_(i);
+    monitor_.max_velocity_ratio = std::max(monitor_.max_velocity_ratio, ratio);
+    const double margin = std::min(command.q(i) - lower_(i), upper_(i) - command.q(i));
+    monitor_.min_command_range_margin_rad = std::min(monitor_.min_command_range_margin_rad, margin);
+    if (!std::isfinite(command.qd(i)) || !std::isfinite(command.q(i))) {
+      return fail("unstable", "joint " + std::to_string(i + 1) + " command is not finite");
+    }
+    if (ratio > 1.0) {
+      return fail("limit_violation", "joint " + std::to_string(i + 1) + " commanded " +
+                                         std::to_string(command.qd(i)) + " rad/s, limit " +
+                                         std::to_string(vlim_(i)) + " rad/s");
+    }
+    if (margin < 0.0) {
+      return fail("limit_violation", "joint " + std::to_string(i + 1) + " commanded to " +
+                                         std::to_string(command.q(i)) + " rad, outside its range");
+    }
+  }
+
   const double t_end = data_->time + period_;
   for (int s = 0; s < substeps_; ++s) {
+    for (int i = 0; i < n_; ++i) {
+      if (!std::isfinite(data_->qpos[i]) || !std::isfinite(data_->qvel[i])) {
+        return fail("unstable", "joint " + std::to_string(i + 1) + " state is not finite");
+      }
+    }
     // positions and velocities, bias forces
     mj_step1(model_, data_.get());
     ApplyPushes();
@@ -135,16 +168,28 @@ bool SimulatedRobot::Advance(const controller::Command& command) {
       const double q_ref = command.q(i) - command.qd(i) * remaining;
       const double demand =
           kp_(i) * (q_ref - q) + kd_(i) * (command.qd(i) - qd) + data_->qfrc_bias[i];
-      monitor_.max_torque_ratio = std::max(monitor_.max_torque_ratio, std::abs(demand) / effort_(i));
-      if (std::abs(demand) > effort_(i)) ++monitor_.saturated_steps;
+      monitor_.max_torque_ratio =
+          std::max(monitor_.max_torque_ratio, std::abs(demand) / effort_(i));
+      if (std::abs(demand) > effort_(i)) {
+        ++monitor_.saturated_steps;
+        return fail("limit_violation", "joint " + std::to_string(i + 1) + " servo needs " +
+                                           std::to_string(demand) + " N m, limit " +
+                                           std::to_string(effort_(i)) + " N m");
+      }
       tau_motor_(i) = std::clamp(demand, -effort_(i), effort_(i));
       tau_friction_(i) = -robot_.damping(i) * qd - robot_.friction(i) * std::tanh(qd / 0.01);
       data_->ctrl[i] = tau_motor_(i);
       data_->qfrc_applied[i] = tau_friction_(i);
     }
 
-    // forces, acceleration, integration
+    // forces, acceleration, integration; MuJoCo's own warnings (it resets a diverged state)
     mj_step2(model_, data_.get());
+    for (int w = 0; w < mjNWARNING; ++w) {
+      if (data_->warning[w].number > 0) {
+        return fail("unstable", "MuJoCo warning " + std::to_string(w) + " (info " +
+                                    std::to_string(data_->warning[w].lastinfo) + ")");
+      }
+    }
 
     // the link-side torque sensors; the true state against the limits
     for (int i = 0; i < n_; ++i) {
@@ -157,30 +202,13 @@ bool SimulatedRobot::Advance(const controller::Command& command) {
       monitor_.min_range_margin_rad =
           std::min(monitor_.min_range_margin_rad, std::min(q - lower_(i), upper_(i) - q));
       if (!std::isfinite(q) || !std::isfinite(data_->qvel[i])) {
-        std::ostringstream msg;
-        msg << "t = " << data_->time << " s: joint " << i + 1 << " state is not finite";
-        instability_ = msg.str();
-        return false;
+        return fail("unstable", "joint " + std::to_string(i + 1) + " state is not finite");
+      }
+      if (std::abs(data_->qvel[i]) > 10.0 * vlim_(i)) {
+        return fail("unstable", "joint " + std::to_string(i + 1) + " speed " +
+                                    std::to_string(data_->qvel[i]) + " rad/s, ten times its limit");
       }
     }
-    for (int w = 0; w < mjNWARNING; ++w) {
-      if (data_->warning[w].number > 0) {
-        std::ostringstream msg;
-        msg << "t = " << data_->time << " s: MuJoCo warning " << w << " (info "
-            << data_->warning[w].lastinfo << ")";
-        instability_ = msg.str();
-        return false;
-      }
-    }
-  }
-
-  // the command against the limits
-  for (int i = 0; i < n_; ++i) {
-    monitor_.max_velocity_ratio =
-        std::max(monitor_.max_velocity_ratio, std::abs(command.qd(i)) / vlim_(i));
-    monitor_.min_command_range_margin_rad =
-        std::min(monitor_.min_command_range_margin_rad,
-                 std::min(command.q(i) - lower_(i), upper_(i) - command.q(i)));
   }
   return true;
 }

@@ -56,7 +56,9 @@ class SimulatedRobot {
   // the sensors at the current time
   void Measure(controller::Measurement* out);
 
-  // applies the command over one control period; false if the simulation became unstable
+  // applies the command over one control period; false, with failure() saying why, if the
+  // command breaks a limit (velocity, range), the servo would need more than its torque limit, or
+  // the simulation becomes unstable: the run stops there, within the period
   bool Advance(const controller::Command& command);
 
   double time() const { return data_->time; }
@@ -75,7 +77,8 @@ class SimulatedRobot {
   };
   std::vector<ActivePush> ActivePushes() const;
   const LimitMonitor& monitor() const { return monitor_; }
-  const std::string& instability() const { return instability_; }
+  // why the run had to stop ("unstable: ..." or "limit_violation: ..."), empty while it is fine
+  const std::string& failure() const { return failure_; }
 
  private:
   void ApplyPushes();
@@ -96,7 +99,7 @@ class SimulatedRobot {
   Eigen::Vector3d push_force_ = Eigen::Vector3d::Zero();
   Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacp_;  // mj_jac's layout
   LimitMonitor monitor_;
-  std::string instability_;
+  std::string failure_;
 };
 
 }  // namespace sim

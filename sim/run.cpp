@@ -96,7 +96,7 @@ Simulation Simulate(const Scenario& s, const controller::RobotModel& robot, cons
 
     // act
     if (!plant.Advance(cmd)) {
-      out.status = "unstable: " + plant.instability();
+      out.status = plant.failure();
       break;
     }
   }
@@ -218,12 +218,6 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   j["circle_radius_m"] = circle.radius();
   j["wall_time_s"] = wall;
   j["realtime_factor"] = wall > 0.0 ? j["duration_s"].get<double>() / wall : 0.0;
-  if (run.status == "ok" && run.monitor.max_torque_ratio > 1.0) {
-    result.status = "limit_violation: servo torque saturated";
-  }
-  if (run.status == "ok" && run.monitor.max_velocity_ratio > 1.0) {
-    result.status = "limit_violation: commanded velocity";
-  }
   j["status"] = result.status;
 
   // files, all or nothing

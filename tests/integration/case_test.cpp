@@ -7,7 +7,9 @@
 #include <sstream>
 
 #include "sim/results.h"
+#include "sim/robot_interface.h"
 #include "sim/run.h"
+#include "sim/scene.h"
 
 namespace sim {
 namespace {
@@ -129,6 +131,68 @@ TEST(Determinism, SameScenarioAndSeedGiveTheSameFiguresWithPushes) {
   const RunResult b = RunQuietly(Scenario("case_4.yaml"));
   EXPECT_EQ(a.summary["circle_error_rms_m"].get<double>(), b.summary["circle_error_rms_m"].get<double>());
   EXPECT_EQ(a.summary["pushes"].dump(), b.summary["pushes"].dump());
+}
+
+}  // namespace
+}  // namespace sim
+
+namespace sim {
+namespace {
+
+std::string Case(const std::string& name) {
+  return std::string(TESTBED_SOURCE_DIR) + "/scenarios/" + name;
+}
+
+RunResult RunWith(const std::string& file, const std::vector<std::string>& overrides) {
+  RunOptions options;
+  options.write = false;
+  return RunScenario(LoadScenario(Case(file), overrides), options);
+}
+
+TEST(FailedRuns, AnUnstableServoStopsTheRunWithADiagnostic) {
+  // an absurdly stiff servo: it asks for far more than its torque limit within the first period
+  const RunResult r = RunWith("case_1.yaml", {"robot.servo.kp=1e9", "robot.servo.kd=1"});
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.status.rfind("limit_violation: t = ", 0), 0u) << r.status;
+  EXPECT_NE(r.status.find("joint"), std::string::npos) << r.status;
+  EXPECT_LT(r.summary["duration_s"].get<double>(), 1.0);  // stopped, not run to the end
+}
+
+TEST(FailedRuns, ANonFiniteStateIsCaughtInThePeriodItAppears) {
+  const sim::Scenario s = LoadScenario(Case("case_1.yaml"));
+  const controller::RobotModel robot = controller::LoadUrdf(s.urdf, s.tool_link);
+  const ModelPtr model = CompileXml(ComposeSceneXml(s.urdf, robot, SceneParams{}), s.urdf);
+  SimulatedRobot plant(model.get(), robot, s, {}, 1);
+  plant.Reset(s.q0);
+  controller::Command hold{s.q0, Eigen::VectorXd::Zero(7)};
+  ASSERT_TRUE(plant.Advance(hold));
+  const_cast<mjData*>(plant.data())->qvel[2] = std::nan("");  // something went wrong
+  EXPECT_FALSE(plant.Advance(hold));
+  EXPECT_EQ(plant.failure().rfind("unstable: t = ", 0), 0u) << plant.failure();
+  EXPECT_LT(plant.time(), 0.0041);
+}
+
+TEST(FailedRuns, ASaturatedServoIsAFailedRunNotASilentClamp) {
+  // 1500 N on the wrist: joints 6 and 7 have 40 N m
+  const RunResult r = RunWith("case_4.yaml", {"pushes.0.body=iiwa_link_6", "pushes.0.force_n=[0, 1500, 0]"});
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.status.rfind("limit_violation: t = ", 0), 0u) << r.status;
+  EXPECT_NE(r.status.find("servo needs"), std::string::npos) << r.status;
+  const double stop = r.summary["duration_s"].get<double>();
+  EXPECT_GT(stop, 1.8);  // during the first push (about 2.01 s, jittered), within a period
+  EXPECT_LT(stop, 2.6);
+  EXPECT_EQ(r.summary["status"].get<std::string>(), r.status);
+}
+
+TEST(FailedRuns, TheCommandLineExitsWithThreeAndKeepsTheFailedSummary) {
+  const std::string out = std::filesystem::temp_directory_path() / "testbed_failed";
+  std::filesystem::remove_all(out);
+  const std::string cmd = std::string(TESTBED_BINARY) + " run " + Case("case_1.yaml") + " --out " + out +
+                          " --quiet --set robot.servo.kp=1e9 --set robot.servo.kd=1 > /dev/null";
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 3);
+  const nlohmann::json j = ReadJson(out + "/case_I/rep_00/summary.json");
+  EXPECT_EQ(j["status"].get<std::string>().rfind("limit_violation", 0), 0u);
 }
 
 }  // namespace

@@ -6,7 +6,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cerrno>
 #include <chrono>
+#include <csignal>
+#include <fstream>
+#include <sstream>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -28,7 +32,46 @@ namespace {
 struct Job {
   std::vector<std::string> args;  // the whole command line
   std::string label;
+  fs::path dir;                   // the run's directory
+  std::string scenario;           // its resolved scenario, as the run records it
 };
+
+volatile std::sig_atomic_t g_interrupted = 0;
+void OnInterrupt(int) { g_interrupted = 1; }
+
+// a finished run: its summary is there and it ran the same resolved scenario
+bool Finished(const Job& job) {
+  if (!fs::exists(job.dir / "summary.json") || !fs::exists(job.dir / "scenario.yaml")) return false;
+  std::ifstream in(job.dir / "scenario.yaml");
+  std::stringstream recorded;
+  recorded << in.rdbuf();
+  return recorded.str() == job.scenario;
+}
+
+// staging directories of runs that were killed
+void RemoveStaging(const fs::path& dir) {
+  if (!fs::is_directory(dir)) return;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (e.is_directory() && name.rfind(".rep_", 0) == 0 &&
+        (name.find(".tmp-") != std::string::npos || name.find(".old-") != std::string::npos)) {
+      std::error_code ec;
+      fs::remove_all(e.path(), ec);
+      return RemoveStaging(dir);  // the iterator is invalid now
+    }
+  }
+}
+
+// the summary of a run that died without writing one, so the tables count it as failed
+void RecordCrash(const Job& job, int status) {
+  if (fs::exists(job.dir / "summary.json")) return;
+  nlohmann::json j;
+  j["status"] = WIFSIGNALED(status) ? "crashed: signal " + std::to_string(WTERMSIG(status))
+                                    : "error: exit code " + std::to_string(WEXITSTATUS(status));
+  j["rep"] = std::stoi(job.dir.filename().string().substr(4));
+  fs::create_directories(job.dir);
+  WriteFileAtomic((job.dir / "summary.json").string(), j.dump(2) + "\n");
+}
 
 std::string ShellQuote(const std::string& s) {
   if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
@@ -214,6 +257,10 @@ int RunBatch(const BatchOptions& o) {
         char rep[16];
         std::snprintf(rep, sizeof(rep), "rep_%02d", r);
         job.label = (is_sweep ? PointName(p) + "/" : "") + s.directory_name() + "/" + rep;
+        job.dir = dir / s.directory_name() / rep;
+        YAML::Emitter yaml;
+        yaml << s.resolved;
+        job.scenario = std::string(yaml.c_str()) + "\n";
         jobs.push_back(job);
       }
     }
@@ -238,32 +285,70 @@ int RunBatch(const BatchOptions& o) {
     return 0;
   }
 
-  // run them, --jobs at a time
+  // with --resume, what already finished stays
+  RemoveStaging(out);
+  std::vector<const Job*> todo;
+  for (const Job& job : jobs) {
+    if (!(o.resume && Finished(job))) todo.push_back(&job);
+  }
+  if (o.resume) {
+    std::fprintf(stderr, "resuming: %zu of %zu runs finished, %zu to run\n", jobs.size() - todo.size(),
+                 jobs.size(), todo.size());
+  }
+
+  // run them, --jobs at a time; SIGINT stops the batch cleanly
+  g_interrupted = 0;
+  struct sigaction action {}, previous {};
+  action.sa_handler = OnInterrupt;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, &previous);
   const auto start = std::chrono::steady_clock::now();
   std::map<pid_t, const Job*> running;
   size_t next = 0, done = 0, failed = 0;
-  while (done < jobs.size()) {
-    while (running.size() < static_cast<size_t>(std::max(1, o.jobs)) && next < jobs.size()) {
-      running[Spawn(jobs[next])] = &jobs[next];
+  while (done < todo.size()) {
+    while (!g_interrupted && running.size() < static_cast<size_t>(std::max(1, o.jobs)) &&
+           next < todo.size()) {
+      running[Spawn(*todo[next])] = todo[next];
       ++next;
     }
+    if (g_interrupted && running.empty()) break;
     int status = 0;
     const pid_t pid = ::wait(&status);
-    if (pid < 0) break;
+    if (pid < 0) {
+      if (errno == EINTR && g_interrupted) {
+        for (const auto& [child, job] : running) ::kill(child, SIGTERM);
+        continue;
+      }
+      break;
+    }
     auto it = running.find(pid);
     if (it == running.end()) continue;
+    if (g_interrupted && !(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
+      running.erase(it);  // stopped by the interruption: not a result
+      continue;
+    }
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     ++done;
-    if (!ok) ++failed;
+    if (!ok) {
+      ++failed;
+      RecordCrash(*it->second, status);
+    }
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(stderr, "[%zu/%zu] %s %s  (%.1f s elapsed)\n", done, jobs.size(),
+    std::fprintf(stderr, "[%zu/%zu] %s %s  (%.1f s elapsed)\n", done, todo.size(),
                  it->second->label.c_str(), ok ? "ok" : (WIFEXITED(status) ? "FAILED" : "CRASHED"),
                  elapsed);
     running.erase(it);
   }
+  sigaction(SIGINT, &previous, nullptr);
+  RemoveStaging(out);
   const std::string summary = WriteBatchSummary(out.string());
-  std::fprintf(stderr, "%zu runs, %zu failed; summary: %s\n", jobs.size(), failed, summary.c_str());
+  if (g_interrupted) {
+    std::fprintf(stderr, "interrupted: %zu runs finished, %zu not; summary of what finished: %s; "
+                 "run the same command with --resume to finish\n", done, todo.size() - done, summary.c_str());
+    return 130;
+  }
+  std::fprintf(stderr, "%zu runs, %zu failed; summary: %s\n", todo.size(), failed, summary.c_str());
   return failed == 0 ? 0 : 3;
 }
 

@@ -33,6 +33,7 @@ struct BatchOptions {
   std::string emit_jobs;               // if set: write the command lines here, run nothing
   std::vector<std::string> render_args;  // if set: `testbed run` rendering options, for rep 0
   bool render_all = false;               // ... or for every repetition
+  bool resume = false;  // skip the runs already finished with the same resolved scenario
   std::string executable;              // path of the testbed binary
 };
 
@@ -41,7 +42,8 @@ SweepParameter ParseSweep(const std::string& text);
 // A sweep file: YAML mapping key.path -> list of values.
 std::vector<SweepParameter> ReadSweepFile(const std::string& path);
 
-// Returns the process exit code: 0 if every run is ok, 3 if some failed.
+// Returns the process exit code: 0 if every run is ok, 3 if some failed, 130 if SIGINT stopped
+// it (the runs under way are stopped, the tables of what finished are written).
 int RunBatch(const BatchOptions& options);
 
 // The tables from the runs found under out_dir (summary.csv, and sweep.csv for a sweep).

@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
 
   std::string scenario_path, out_dir = "results", scene_out, emit_jobs, sweep_file, baseline, junit;
   std::vector<std::string> overrides, scenarios, sweeps;
-  bool update = false;
+  bool update = false, resume = false;
   // rendering
   bool render = false, render_all = false, mp4 = false;
   std::string cameras = "overview", size = "1280x720", render_dir = "renders";
@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
   batch->add_option("--sweep", sweeps, "sweep a value over a grid: key.path=v1,v2,... (repeatable)");
   batch->add_option("--sweep-file", sweep_file, "sweep file: YAML key.path: [values]")->check(CLI::ExistingFile);
   batch->add_option("--emit-jobs", emit_jobs, "write the run commands to FILE, one per line, and run nothing");
+  batch->add_flag("--resume", resume, "keep the runs that already finished, run the others");
   batch->add_flag("--render", render, "render the first repetition of each case");
   batch->add_flag("--render-all", render_all, "render every repetition");
   add_render_options(batch);
@@ -162,6 +163,7 @@ int main(int argc, char** argv) {
         for (auto& p : sim::ReadSweepFile(sweep_file)) options.sweep.push_back(p);
       }
       options.emit_jobs = emit_jobs;
+      options.resume = resume;
       if (render || render_all) {
         options.render_args = render_args;
         options.render_all = render_all;

@@ -1,0 +1,127 @@
+// A batch killed midway and resumed ends with the results of an uninterrupted batch; SIGINT stops
+// a batch cleanly with the summary of what finished.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <fcntl.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "sim/results.h"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScenario = std::string(TESTBED_SOURCE_DIR) + "/scenarios/case_3.yaml";
+
+// starts `testbed batch` in a process group of its own
+pid_t StartBatch(const fs::path& out, const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> args = {TESTBED_BINARY, "batch", kScenario, "--reps", "6", "--jobs", "1",
+                                   "--out", out.string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  EXPECT_EQ(posix_spawn(&pid, argv[0], &files, &attr, argv.data(), environ), 0);
+  return pid;
+}
+
+int Finished(const fs::path& out) {
+  int n = 0;
+  if (!fs::exists(out / "case_III")) return 0;
+  for (const auto& e : fs::directory_iterator(out / "case_III")) n += fs::exists(e.path() / "summary.json");
+  return n;
+}
+
+void WaitFor(const fs::path& out, int runs) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (Finished(out) < runs && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+int Wait(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return status;
+}
+
+std::string Slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool NoStaging(const fs::path& dir) {
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.path().filename().string().rfind(".rep_", 0) == 0) return false;
+  }
+  return true;
+}
+
+TEST(Resume, AKilledBatchResumedEndsWithTheUninterruptedResults) {
+  const fs::path whole = fs::temp_directory_path() / "testbed_resume_whole";
+  const fs::path killed = fs::temp_directory_path() / "testbed_resume_killed";
+  fs::remove_all(whole);
+  fs::remove_all(killed);
+  ASSERT_EQ(WEXITSTATUS(Wait(StartBatch(whole))), 0);
+
+  // SIGKILL to the batch and its runs, midway
+  const pid_t pid = StartBatch(killed);
+  WaitFor(killed, 2);
+  ::kill(-pid, SIGKILL);
+  Wait(pid);
+  const int before = Finished(killed);
+  ASSERT_GE(before, 2);
+  ASSERT_LT(before, 6);
+
+  // --resume keeps them and redoes only the rest
+  ASSERT_EQ(WEXITSTATUS(Wait(StartBatch(killed, {"--resume"}))), 0);
+  EXPECT_TRUE(NoStaging(killed));
+  for (int r = 0; r < 6; ++r) {
+    const fs::path rep = fs::path("case_III") / ("rep_0" + std::to_string(r));
+    EXPECT_EQ(Slurp(whole / rep / "timeseries.csv"), Slurp(killed / rep / "timeseries.csv")) << rep;
+    nlohmann::json a = sim::ReadJson((whole / rep / "summary.json").string());
+    nlohmann::json b = sim::ReadJson((killed / rep / "summary.json").string());
+    for (const char* timing : {"wall_time_s", "realtime_factor"}) a.erase(timing), b.erase(timing);
+    EXPECT_EQ(a, b) << rep;
+  }
+  EXPECT_TRUE(fs::exists(killed / "summary.csv"));
+}
+
+TEST(Resume, SigintStopsABatchCleanlyWithTheSummaryOfWhatFinished) {
+  const fs::path out = fs::temp_directory_path() / "testbed_sigint";
+  fs::remove_all(out);
+  const pid_t pid = StartBatch(out);
+  WaitFor(out, 1);
+  ::kill(pid, SIGINT);
+  const int status = Wait(pid);
+  EXPECT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const int finished = Finished(out);
+  EXPECT_GE(finished, 1);
+  EXPECT_LT(finished, 6);
+  EXPECT_TRUE(NoStaging(out));
+  const std::string summary = Slurp(out / "summary.csv");
+  EXPECT_NE(summary.find("\nIII," + std::to_string(finished) + ",0,"), std::string::npos) << summary;
+}
+
+}  // namespace

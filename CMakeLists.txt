@@ -10,6 +10,11 @@ endif()
 
 option(TESTBED_BUILD_TESTS "Build the tests" ON)
 option(TESTBED_STRICT_WARNINGS "Treat warnings as errors" OFF)
+option(TESTBED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(TESTBED_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)

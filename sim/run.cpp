@@ -1,6 +1,9 @@
 #include "sim/run.h"
 
+#include <unistd.h>
+
 #include <chrono>
+#include <sstream>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -107,6 +110,28 @@ Simulation Simulate(const Scenario& s, const controller::RobotModel& robot, cons
   return out;
 }
 
+// A necessary condition of a reachable circle, for any serial arm: no point of it farther from
+// the second joint's origin than the sum of the link lengths beyond it and the tool.
+void CheckReach(const Scenario& s, const controller::RobotModel& robot,
+                const controller::RobotData& data, const controller::CircleTrajectory& circle) {
+  if (robot.n < 2) return;
+  const Eigen::Vector3d anchor = data.X_WB[2].translation();
+  double reach = robot.tool.X_body_frame.translation().norm();
+  for (int i = 2; i < robot.n; ++i) reach += robot.X_parent_joint[i].translation().norm();
+  const double T = s.controller.circle.duration_s;
+  for (int k = 0; k <= 360; ++k) {
+    Eigen::Vector3d p, v;
+    circle.Evaluate(T * k / 360.0, &p, &v);
+    const double d = (p - anchor).norm();
+    if (d > reach) {
+      std::ostringstream msg;
+      msg << s.file << ": 'circle.radius_m': the circle leaves the robot's reach: a point of it is "
+          << d << " m from joint 2, the arm reaches " << reach << " m at most";
+      throw ScenarioError(msg.str());
+    }
+  }
+}
+
 double Uniform(std::mt19937_64& rng) {
   return (static_cast<double>(rng() >> 11) + 0.5) / 9007199254740992.0;
 }
@@ -159,6 +184,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   controller::ForwardKinematics(robot, data, s.q0);
   const Eigen::Vector3d p0 = controller::FramePose(data, robot.tool).translation();
   const controller::CircleTrajectory circle(s.controller.circle, p0);
+  CheckReach(s, robot, data, circle);
   SceneParams scene;
   scene.timestep_s = s.physics_timestep_s;
   scene.offscreen_width = std::max(scene.offscreen_width, options.render.width);
@@ -173,6 +199,15 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   if (options.render.enabled) {
     renderer = std::make_unique<FrameRenderer>(model.get(), options.render, s.case_name,
                                                RenderDirectory(s, options));
+  }
+  // the results can be written, before anything runs
+  if (options.write) {
+    std::error_code ec;
+    std::filesystem::create_directories(options.out_dir, ec);
+    if (ec || ::access(options.out_dir.c_str(), W_OK) != 0) {
+      throw std::runtime_error(options.out_dir + ": cannot create the output directory" +
+                               (ec ? ": " + ec.message() : std::string(": not writable")));
+    }
   }
   const Simulation run =
       Simulate(s, robot, model.get(), pushes, seed, renderer.get(), p0.z(), options.render.fps);

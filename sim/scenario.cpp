@@ -412,8 +412,8 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   ctrl.Finish();
 
   // tasks, highest priority first
+  if (!top.Has("tasks")) top.Fail(root, "tasks", "required key is missing");
   const YAML::Node tasks = top.Raw("tasks");
-  if (!tasks) top.Fail(root, "tasks", "required key is missing");
   if (!tasks.IsSequence() || tasks.size() == 0) {
     top.Fail(tasks, "tasks", "expected a list of task levels, highest priority first");
   }

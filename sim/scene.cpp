@@ -51,11 +51,14 @@ ModelPtr CompileVirtual(const std::string& text, const std::string& name,
   mjModel* m = mj_loadXML(name.c_str(), vfs.get(), error, sizeof(error));
   g_warnings = nullptr;
   mj_deleteVFS(vfs.get());
-  if (m == nullptr) throw std::runtime_error(source + ": MuJoCo rejected the model: " + error);
+  std::string words(error);
+  for (char& c : words) c = c == '\n' ? ';' : c;
+  while (!words.empty() && (words.back() == ';' || words.back() == ' ')) words.pop_back();
+  if (m == nullptr) throw std::runtime_error(source + ": MuJoCo rejected the model: " + words);
   ModelPtr model(m);
   if (error[0] != '\0' || !warnings.empty()) {
-    throw std::runtime_error(source + ": MuJoCo warned while compiling the model: " +
-                             std::string(error) + (warnings.empty() ? "" : " " + warnings));
+    throw std::runtime_error(source + ": MuJoCo warned while compiling the model: " + words +
+                             (warnings.empty() ? "" : " " + warnings));
   }
   return model;
 }

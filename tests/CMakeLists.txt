@@ -30,6 +30,7 @@ testbed_add_test(sim_tests unit
 testbed_add_test(case_tests integration
   integration/case_test.cpp
   integration/render_test.cpp
+  integration/bad_input_test.cpp
   LIBS sim PNG::PNG)
 add_dependencies(case_tests testbed)
 

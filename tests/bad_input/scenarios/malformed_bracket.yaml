@@ -1,0 +1,3 @@
+# expect: malformed YAML
+case: [T
+robot: {urdf: x

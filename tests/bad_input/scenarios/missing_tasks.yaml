@@ -1,0 +1,5 @@
+# expect: 'tasks': required key is missing
+case: T
+robot:
+  urdf: ../../../models/iiwa14_pen.urdf
+  start_q_deg: [0, 58.9, 0, -82.35, 0, 38.75, 0]

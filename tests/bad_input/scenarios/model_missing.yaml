@@ -1,0 +1,7 @@
+# expect: 'robot.urdf': model file
+case: T
+robot:
+  urdf: ../urdf/nowhere.urdf
+  start_q_deg: [0, 58.9, 0, -82.35, 0, 38.75, 0]
+tasks:
+  - type: tip_position

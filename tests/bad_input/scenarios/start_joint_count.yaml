@@ -1,0 +1,7 @@
+# expect: 'robot.start_q_deg': expected 7 angles
+case: T
+robot:
+  urdf: ../../../models/iiwa14_pen.urdf
+  start_q_deg: [0, 58.9, 0, -82.35, 0, 38.75]
+tasks:
+  - type: tip_position

@@ -1,0 +1,2 @@
+# expect: expected a mapping at the top level
+- case: T

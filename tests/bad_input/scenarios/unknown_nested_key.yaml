@@ -1,0 +1,9 @@
+# expect: 'simulation.durations_s': unknown key (did you mean 'simulation.duration_s'?)
+case: T
+robot:
+  urdf: ../../../models/iiwa14_pen.urdf
+  start_q_deg: [0, 58.9, 0, -82.35, 0, 38.75, 0]
+tasks:
+  - type: tip_position
+simulation:
+  durations_s: 3

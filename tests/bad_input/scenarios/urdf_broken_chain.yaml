@@ -1,0 +1,7 @@
+# expect: urdfdom could not parse the URDF
+case: T
+robot:
+  urdf: ../urdf/broken_chain.urdf
+  start_q_deg: [0, 58.9, 0, -82.35, 0, 38.75, 0]
+tasks:
+  - type: tip_position

@@ -1,0 +1,84 @@
+// The bad-input corpus (tests/bad_input/): every input gets one clear message naming the file,
+// exit code 2, and nothing written.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kCorpus = fs::path(TESTBED_SOURCE_DIR) / "tests" / "bad_input";
+
+struct Outcome {
+  int code = -1;
+  std::string output;
+};
+
+Outcome Shell(const std::string& command) {
+  Outcome o;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  char buf[4096];
+  while (pipe && std::fgets(buf, sizeof(buf), pipe)) o.output += buf;
+  const int status = pipe ? ::pclose(pipe) : -1;
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return o;
+}
+
+std::string Expectation(const fs::path& scenario) {
+  std::ifstream in(scenario);
+  std::string line;
+  std::getline(in, line);
+  const std::string tag = "# expect: ";
+  return line.rfind(tag, 0) == 0 ? line.substr(tag.size()) : "";
+}
+
+TEST(BadInput, EveryScenarioOfTheCorpusGetsItsMessageAndExitCodeTwo) {
+  int cases = 0;
+  for (const auto& e : fs::directory_iterator(kCorpus / "scenarios")) {
+    const fs::path file = e.path();
+    const std::string expected = Expectation(file);
+    ASSERT_FALSE(expected.empty()) << file << " has no '# expect:' line";
+    const fs::path out = fs::temp_directory_path() / ("testbed_bad_" + file.stem().string());
+    fs::remove_all(out);
+    const Outcome o = Shell(std::string(TESTBED_BINARY) + " run " + file.string() + " --out " + out.string());
+    EXPECT_EQ(o.code, 2) << file << "\n" << o.output;
+    EXPECT_NE(o.output.find(expected), std::string::npos) << file << "\n  got: " << o.output << "  expected: " << expected;
+    // the message names the file at fault: the scenario, or the model it points to
+    const std::string stem = file.stem().string();
+    const std::string named = stem.rfind("urdf_", 0) == 0 ? stem.substr(5) + ".urdf" : file.filename().string();
+    EXPECT_NE(o.output.find(named), std::string::npos) << file << "\n" << o.output;
+    EXPECT_EQ(std::count(o.output.begin(), o.output.end(), '\n'), 1) << "one message: " << o.output;
+    EXPECT_FALSE(fs::exists(out)) << file << ": something was written";
+    ++cases;
+  }
+  EXPECT_GE(cases, 40);
+}
+
+TEST(BadInput, EveryCommandLineOfTheCorpusGetsItsMessageAndExitCodeTwo) {
+  std::ifstream in(kCorpus / "command_line.txt");
+  const std::string scenario = std::string(TESTBED_SOURCE_DIR) + "/scenarios/case_1.yaml";
+  int cases = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const size_t bar = line.find(" | ");
+    ASSERT_NE(bar, std::string::npos) << line;
+    const std::string args = line.substr(0, bar), expected = line.substr(bar + 3);
+    const fs::path out = fs::temp_directory_path() / "testbed_bad_cli";
+    fs::remove_all(out);
+    const bool own_out = args.find("--out") != std::string::npos;
+    const Outcome o = Shell(std::string(TESTBED_BINARY) + " run " + scenario + " " + args +
+                            (own_out ? "" : " --out " + out.string()) + " --render-dir " + (out / "renders").string());
+    EXPECT_EQ(o.code, 2) << args << "\n" << o.output;
+    EXPECT_NE(o.output.find(expected), std::string::npos) << args << "\n  got: " << o.output;
+    EXPECT_FALSE(fs::exists(out / "case_I")) << args;
+    ++cases;
+  }
+  EXPECT_GE(cases, 7);
+}
+
+}  // namespace

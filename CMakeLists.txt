@@ -11,6 +11,11 @@ endif()
 option(TESTBED_BUILD_TESTS "Build the tests" ON)
 option(TESTBED_STRICT_WARNINGS "Treat warnings as errors" OFF)
 option(TESTBED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TESTBED_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(TESTBED_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(TESTBED_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -41,6 +46,7 @@ add_library(controller
   controller/momentum_observer.cpp
   controller/rigid_body.cpp
   controller/robot_model.cpp
+  controller/saturation.cpp
   controller/task_priority.cpp
   controller/viscoelastic_laws.cpp)
 add_library(testbed::controller ALIAS controller)
@@ -73,6 +79,13 @@ target_compile_options(sim PRIVATE ${TESTBED_WARNINGS})
 add_executable(testbed sim/main.cpp)
 target_link_libraries(testbed PRIVATE sim CLI11::CLI11)
 target_compile_options(testbed PRIVATE ${TESTBED_WARNINGS})
+
+if(TESTBED_FUZZ)
+  add_executable(scenario_fuzzer tests/fuzz/scenario_fuzzer.cpp)
+  target_link_libraries(scenario_fuzzer PRIVATE sim)
+  target_link_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(scenario_fuzzer PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
 
 if(TESTBED_BUILD_TESTS)
   enable_testing()

@@ -2,57 +2,19 @@
 
 #include <algorithm>
 
-#include "controller/task_priority.h"
 
 namespace controller {
 
 MainTaskBoxProjection::MainTaskBoxProjection(int task_dim, int n, const DlsParams& dls)
     : dls_(dls),
       inverse_(task_dim),
+      saturation_(task_dim, n, dls),
       J1_star_(n, task_dim),
-      JF_(task_dim, n),
       residual_(task_dim),
       target_(task_dim),
       start_(n),
       direction_(n),
-      difference_(n),
-      fixed_(n) {}
-
-bool MainTaskBoxProjection::HoldInBox(const Eigen::MatrixXd& J1, const Eigen::VectorXd& lower,
-                                      const Eigen::VectorXd& upper, Eigen::VectorXd& v) {
-  const int n = static_cast<int>(v.size());
-  fixed_.setConstant(false);
-  for (int iteration = 0; iteration <= n; ++iteration) {
-    // hold the joints outside the box at its bounds
-    bool clamped = false;
-    for (int j = 0; j < n; ++j) {
-      if (v(j) < lower(j) || v(j) > upper(j)) {
-        v(j) = std::clamp(v(j), lower(j), upper(j));
-        fixed_(j) = true;
-        clamped = true;
-      }
-    }
-    if (!clamped) break;
-    // the free joints give the main task its velocity back
-    for (int j = 0; j < n; ++j) {
-      if (fixed_(j)) {
-        JF_.col(j).setZero();
-      } else {
-        JF_.col(j) = J1.col(j);
-      }
-    }
-    residual_ = target_;
-    residual_.noalias() -= J1 * v;
-    inverse_.Compute(JF_, dls_, J1_star_);
-    v.noalias() += J1_star_ * residual_;
-  }
-  residual_ = target_;
-  residual_.noalias() -= J1 * v;
-  constexpr double kTolerance = 1e-9;
-  return ((v.array() >= lower.array() - kTolerance) && (v.array() <= upper.array() + kTolerance))
-             .all() &&
-         residual_.norm() <= kTolerance * (1.0 + target_.norm());
-}
+      difference_(n) {}
 
 bool MainTaskBoxProjection::Project(const Eigen::MatrixXd& J1, const Eigen::MatrixXd& P1,
                                     const Eigen::VectorXd& qd_prev, const Eigen::VectorXd& lower,
@@ -71,7 +33,7 @@ bool MainTaskBoxProjection::Project(const Eigen::MatrixXd& J1, const Eigen::Matr
   inverse_.Compute(J1, dls_, J1_star_);
   start_ = qd_prev;
   start_.noalias() += J1_star_ * residual_;
-  if (!inside(start_) && !HoldInBox(J1, lower, upper, start_)) return false;
+  if (!inside(start_) && !saturation_.Saturate(J1, target_, lower, upper, start_)) return false;
   start_ = start_.cwiseMax(lower).cwiseMin(upper);
 
   // then towards qd* in the main task's null space, as far as the box allows

@@ -20,6 +20,7 @@
 #include <Eigen/Dense>
 
 #include "controller/damped_least_squares.h"
+#include "controller/saturation.h"
 
 namespace controller {
 
@@ -35,13 +36,9 @@ class MainTaskBoxProjection {
  private:
   DlsParams dls_;
   DampedPseudoInverse inverse_;
-  // holds the joints of v outside the box at its bounds, the free joints restoring J1 v = target
-  bool HoldInBox(const Eigen::MatrixXd& J1, const Eigen::VectorXd& lower,
-                 const Eigen::VectorXd& upper, Eigen::VectorXd& v);
-
-  Eigen::MatrixXd J1_star_, JF_;
+  NullSpaceSaturation saturation_;
+  Eigen::MatrixXd J1_star_;
   Eigen::VectorXd residual_, target_, start_, direction_, difference_;
-  Eigen::Array<bool, Eigen::Dynamic, 1> fixed_;
 };
 
 }  // namespace controller

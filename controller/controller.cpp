@@ -272,11 +272,22 @@ const Command& Controller::Step(const Measurement& m) {
     tasks_[i]->Update(t, dt, m.q, data_, observer_.residual(), inputs_[i]);
   }
 
-  // the box: speed limits, and the commanded position kept inside the range over one period
+  // the box: speed limits, and the commanded position kept inside the range over one period;
+  // with acceleration limits also a speed from which the joint can still stop before its range
+  // ends, sqrt(2 a d) at the distance d
+  const bool braking = params_.acceleration_limits.size() == model_.n;
   for (int j = 0; j < model_.n; ++j) {
     const JointLimits& lim = model_.limits[j];
-    upper_(j) = std::max(0.0, std::min(vmax_(j), (lim.upper - command_.q(j)) / dt));
-    lower_(j) = std::min(0.0, std::max(-vmax_(j), (lim.lower - command_.q(j)) / dt));
+    const double q_max = lim.upper - params_.range_margin_rad, q_min = lim.lower + params_.range_margin_rad;
+    double up = std::min(vmax_(j), (q_max - command_.q(j)) / dt);
+    double down = std::max(-vmax_(j), (q_min - command_.q(j)) / dt);
+    if (braking) {
+      const double a = params_.acceleration_limits(j);
+      up = std::min(up, std::sqrt(2.0 * a * std::max(0.0, q_max - command_.q(j))));
+      down = std::max(down, -std::sqrt(2.0 * a * std::max(0.0, command_.q(j) - q_min)));
+    }
+    upper_(j) = std::max(0.0, up);
+    lower_(j) = std::min(0.0, down);
   }
 
   // task priority

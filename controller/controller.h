@@ -63,6 +63,7 @@ struct ControllerParams {
   DlsParams dls;
   double observer_gain_per_s = 100.0;    // K_obs of (13), 1/s
   double velocity_limit_fraction = 0.95; // commands stay within this fraction of Table 1 speeds
+  double range_margin_rad = 0.5 * M_PI / 180.0;  // commanded positions stay this far inside the ranges
   // joint acceleration limits of the command, rad/s^2 (empty: none); see box_projection.h
   Eigen::VectorXd acceleration_limits;
 

@@ -5,19 +5,6 @@
 
 namespace controller {
 
-double FeasibleScale(const Eigen::VectorXd& qd, const Eigen::VectorXd& delta,
-                     const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
-  double s = 1.0;
-  for (int j = 0; j < qd.size(); ++j) {
-    if (delta(j) > 0.0) {
-      s = std::min(s, (upper(j) - qd(j)) / delta(j));
-    } else if (delta(j) < 0.0) {
-      s = std::min(s, (lower(j) - qd(j)) / delta(j));
-    }
-  }
-  return std::clamp(s, 0.0, 1.0);
-}
-
 TaskPrioritySolver::TaskPrioritySolver(int n, const std::vector<int>& dims, const DlsParams& dls)
     : n_(n),
       dims_(dims),
@@ -27,7 +14,10 @@ TaskPrioritySolver::TaskPrioritySolver(int n, const std::vector<int>& dims, cons
       P_last_(n, n),
       partial_(n, dims.size()),
       delta_(n),
-      reports_(dims.size()) {
+      reports_(dims.size()),
+      saturation_(std::max(dims.empty() ? 1 : dims[0], 1), n, dls),
+      target_(std::max(dims.empty() ? 1 : dims[0], 1)),
+      unsaturated_(n) {
   if (dims.empty()) throw std::invalid_argument("the task stack has no level");
   for (size_t i = 0; i < dims.size(); ++i) {
     const int m = dims[i];
@@ -78,6 +68,18 @@ void TaskPrioritySolver::Solve(const std::vector<LevelInput>& levels, const Eige
       P_.noalias() -= Jstar_[i] * Jbar_[i];
     }
     report.scale = FeasibleScale(qd, delta_, lower, upper);
+    report.saturated = false;
+    if (i == 0 && report.scale < 1.0 && dims_[0] > 0) {
+      // the main task: saturate in its null space first, scale only if that fails
+      target_.noalias() = level.J * delta_;
+      unsaturated_ = delta_;
+      if (saturation_.Saturate(level.J, target_, lower, upper, delta_)) {
+        report.scale = 1.0;
+        report.saturated = true;
+      } else {
+        delta_ = unsaturated_;
+      }
+    }
     qd += report.scale * delta_;
     partial_.col(i) = qd;
     if (i == 0) P_first_ = P_;

@@ -11,7 +11,8 @@
 // Limits (SPEC section 5): qd must stay in the box [lower, upper] (velocity limits, and the
 // distance to the position limits over one period). Level i's contribution is scaled by the
 // largest s_i in [0, 1] that keeps qd_i in the box, so a lower level is cut back before a higher
-// one and the main task is scaled only when it alone would break a limit.
+// one. The main task is first saturated in its null space (joints at a bound held there, the
+// others doing the task: saturation.h) and scaled only when that fails.
 //
 // Solve() does not allocate.
 #pragma once
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "controller/damped_least_squares.h"
+#include "controller/saturation.h"
 
 namespace controller {
 
@@ -30,8 +32,9 @@ struct LevelInput {
 };
 
 struct LevelReport {
-  double scale = 1.0;   // s_i
-  DlsInfo dls;          // damping of Jbar_i (zero for joint-space levels)
+  double scale = 1.0;      // s_i
+  DlsInfo dls;             // damping of Jbar_i (zero for joint-space levels)
+  bool saturated = false;  // main task: joints held at their bounds, the others doing the task
 };
 
 class TaskPrioritySolver {
@@ -63,10 +66,8 @@ class TaskPrioritySolver {
   Eigen::MatrixXd P_, P_first_, P_last_, partial_;
   Eigen::VectorXd delta_;
   std::vector<LevelReport> reports_;
+  NullSpaceSaturation saturation_;
+  Eigen::VectorXd target_, unsaturated_;
 };
-
-// Largest s in [0, 1] with lower <= qd + s delta <= upper, given qd inside the box.
-double FeasibleScale(const Eigen::VectorXd& qd, const Eigen::VectorXd& delta,
-                     const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);
 
 }  // namespace controller

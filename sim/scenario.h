@@ -74,6 +74,9 @@ struct Scenario {
 
 // Reads and validates a scenario. `overrides` are "key.path=value" strings (value in YAML).
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+// The same from text; `path` names it in messages and anchors relative model paths.
+Scenario ParseScenario(const std::string& text, const std::string& path,
+                       const std::vector<std::string>& overrides = {});
 
 // Checks what needs the robot model: joint count, start configuration within the ranges.
 void ValidateAgainstRobot(const Scenario& s, const controller::RobotModel& robot);

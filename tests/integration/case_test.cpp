@@ -197,3 +197,34 @@ TEST(FailedRuns, TheCommandLineExitsWithThreeAndKeepsTheFailedSummary) {
 
 }  // namespace
 }  // namespace sim
+
+namespace sim {
+namespace {
+
+// The stress set (tests/stress/): pushes three times the paper's, pushes on the wrist, a start
+// near a singularity and one 10 deg from a joint limit. The main task may degrade; no run may
+// crash, and a run either keeps every limit or stops with a diagnostic of the one it broke.
+TEST(Stress, NoRunCrashesAndNoLimitIsBrokenSilently) {
+  namespace fs = std::filesystem;
+  int ok = 0, runs = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(TESTBED_SOURCE_DIR) / "tests" / "stress")) {
+    RunOptions options;
+    options.write = false;
+    const RunResult r = RunScenario(LoadScenario(e.path().string()), options);
+    ++runs;
+    if (r.ok()) {
+      ++ok;
+      EXPECT_LE(r.summary["max_velocity_ratio"].get<double>(), 1.0) << e.path();
+      EXPECT_LE(r.summary["max_torque_ratio"].get<double>(), 1.0) << e.path();
+      EXPECT_GT(r.summary["min_range_margin_rad"].get<double>(), 0.0) << e.path();
+    } else {
+      EXPECT_TRUE(r.status.rfind("limit_violation: t = ", 0) == 0 || r.status.rfind("unstable: t = ", 0) == 0)
+          << e.path() << ": " << r.status;
+    }
+  }
+  EXPECT_EQ(runs, 6);
+  EXPECT_GE(ok, 5);  // the start next to joint 1's limit still saturates joint 2 (README, "Not yet")
+}
+
+}  // namespace
+}  // namespace sim

@@ -1,0 +1,59 @@
+# Stress: case IV from a posture with the wrist almost straight (joint 6 at 3 deg).
+case: stress_singular
+description: "case IV from a posture with the wrist almost straight (joint 6 at 3 deg)"
+
+robot:
+  urdf: ../../models/iiwa14_pen.urdf
+  tool_link: pen_tip
+  # elbow-up posture in the x-z plane, pen vertical: the tip at (0.610, 0.000, 0.008) m
+  start_q_deg: [0.0, 70.0, 0.0, -107.0, 0.0, 3.0, 0.0]
+  servo:
+    # stiff joint servo, about 20 Hz, critically damped with the joints' rotor inertia
+    kp: [79000, 79000, 63000, 63000, 22000, 19000, 19000]   # N m/rad
+    kd: [1260, 1260, 1000, 1000, 350, 300, 300]             # N m s/rad
+
+simulation:
+  duration_s: 17.3
+  control_period_s: 0.002
+  physics_timestep_s: 0.0005
+  seed: 1
+  noise:
+    q_std_rad: 2.0e-6
+    q_quantum_rad: 1.0e-6
+    qd_std_rad_s: 1.0e-4
+    tau_std_nm: 0.05
+    tau_quantum_nm: 0.01
+
+circle:
+  radius_m: 0.100
+  heading: [1, 0, 0]
+  counter_clockwise: true
+  duration_s: 17.3
+
+controller:
+  observer_gain_per_s: 100
+  velocity_limit_fraction: 0.95
+  # joint accelerations of the command (Drake's iiwa14 figures, from Larsen 2019)
+  acceleration_limits_rad_s2: [8.57, 8.57, 8.74, 11.36, 12.23, 15.72, 15.72]
+  dls: {epsilon: 0.04, lambda_max: 0.04}
+
+tasks:   # highest priority first
+  - type: tip_position
+    gain_per_s: 50
+  - type: maxwell
+    Md: 2       # N m s^2/rad, each joint (paper: 2)
+    Cd: 60      # N m s/rad (paper: 60)
+    Kd: 100     # N m/rad (paper: 100)
+    joint_limit_spring: true
+    spring_sigma_deg: 10
+
+pushes:   # scripted hand pushes: horizontal, on the elbow (link 4) and the upper arm (link 3)
+  - {start_s: 2.01, duration_s: 0.41, body: iiwa_link_4, point_m: [0, 0, 0], force_n: [0, -100, 0], profile: half_sine}
+  - {start_s: 4.18, duration_s: 0.41, body: iiwa_link_3, point_m: [0, 0, 0.15], force_n: [0, 119, 0], profile: half_sine}
+  - {start_s: 6.38, duration_s: 0.41, body: iiwa_link_4, point_m: [0, 0, 0], force_n: [-150, 0, 0], profile: half_sine}
+  - {start_s: 9.79, duration_s: 0.41, body: iiwa_link_4, point_m: [0, 0, 0], force_n: [0, 100, 0], profile: half_sine}
+  - {start_s: 12.9, duration_s: 0.41, body: iiwa_link_3, point_m: [0, 0, 0.15], force_n: [0, -119, 0], profile: half_sine}
+  - {start_s: 15.08, duration_s: 0.41, body: iiwa_link_4, point_m: [0, 0, 0], force_n: [150, 0, 0], profile: half_sine}
+
+repetitions:
+  jitter: {time_s: 0.10, amplitude_fraction: 0.10, direction_deg: 10}

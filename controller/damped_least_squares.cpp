@@ -13,7 +13,10 @@ void DlsParams::Validate() const {
 }
 
 DampedPseudoInverse::DampedPseudoInverse(int rows)
-    : JJt_(rows, rows), UD_(rows, rows), W_(rows, rows), inverse_(rows), eigen_(rows) {}
+    : JJt_(rows, rows), UD_(rows, rows), W_(rows, rows), inverse_(rows), eigen_(rows) {
+  // a first decomposition sets the solver's state, so copies of this object are well defined
+  eigen_.compute(Eigen::MatrixXd::Identity(rows, rows));
+}
 
 DlsInfo DampedPseudoInverse::Compute(const Eigen::Ref<const Eigen::MatrixXd>& J,
                                      const DlsParams& params, Eigen::Ref<Eigen::MatrixXd> J_star) {

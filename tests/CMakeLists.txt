@@ -8,7 +8,14 @@ function(testbed_add_test name label)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              TESTBED_BINARY="$<TARGET_FILE:testbed>")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  set(environment "")
+  if(TESTBED_SANITIZE)
+    # Mesa's OSMesa keeps a few allocations for the process's life; everything else must be clean
+    set(environment "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp"
+                    "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT "${environment}"
+                       DISCOVERY_TIMEOUT 60)
 endfunction()
 
 testbed_add_test(controller_tests unit

@@ -40,6 +40,8 @@ pid_t StartBatch(const fs::path& out, const std::vector<std::string>& extra = {}
   posix_spawn_file_actions_addopen(&files, 2, "/dev/null", O_WRONLY, 0);
   pid_t pid = 0;
   EXPECT_EQ(posix_spawn(&pid, argv[0], &files, &attr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&files);
+  posix_spawnattr_destroy(&attr);
   return pid;
 }
 

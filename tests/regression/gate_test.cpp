@@ -187,6 +187,10 @@ TEST(EmittedJobs, RunUnderGnuParallelWithTheBuiltInRunnersResults) {
   const fs::path baseline = BaselineOf("I", Fresh("jobs_baseline"));
   EXPECT_EQ(Shell(kTestbed + " check " + external.string() + " --baseline " + baseline.string()).code, 0);
   EXPECT_TRUE(fs::exists(external / "summary.csv"));
+  const Outcome report = Shell(kTestbed + " report " + external.string());
+  EXPECT_EQ(report.code, 0) << report.output;
+  EXPECT_NE(Slurp(external / "report.md").find("| III | circle, Voigt |"), std::string::npos);
+  EXPECT_TRUE(fs::exists(external / "figures" / "case_III_torques.png"));
 }
 
 TEST(Reproduction, ARunsRecordedScenarioRerunsItExactly) {

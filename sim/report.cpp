@@ -111,7 +111,9 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
         "shown for comparison only.\n\n"
      << "| case | tasks | RMS circle error | paper (Fig. 12) | max error | observer error, worst push | "
         "largest servo torque / limit | runs ok |\n|---|---|---|---|---|---|---|---|\n";
-  for (const auto& [name, r] : rows) {
+  for (const auto& entry : rows) {
+    const std::string& name = entry.first;
+    const auto& r = entry.second;
     auto get = [&](const std::string& key) { return r.count(key) ? Sci(r.at(key)) : std::string("—"); };
     const std::string obs = r.count("max_observer_rms_error_fraction_max") &&
                                     std::strtod(r.at("max_observer_rms_error_fraction_max").c_str(), nullptr) > 0

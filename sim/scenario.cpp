@@ -105,6 +105,13 @@ class MapReader {
   void Finish() const {
     if (!node_ || !node_.IsMap()) return;
     for (const auto& kv : node_) {
+      if (!kv.first.IsScalar()) {
+        std::ostringstream msg;
+        msg << file_ << ":" << kv.first.Mark().line + 1 << ": "
+            << (path_.empty() ? std::string("a key") : "'" + path_ + "': a key")
+            << " must be a plain name, not a list or a mapping";
+        throw ScenarioError(msg.str());
+      }
       const std::string key = kv.first.as<std::string>();
       if (used_.count(key)) continue;
       std::string best;
@@ -312,6 +319,9 @@ void ApplyOverride(YAML::Node root, const std::string& file, const std::string& 
 
 }  // namespace
 
+Scenario ParseScenarioTree(const std::string& text, const std::string& path,
+                           const std::vector<std::string>& overrides);
+
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(path + ": cannot open the scenario file");
@@ -322,6 +332,16 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
 
 Scenario ParseScenario(const std::string& text, const std::string& path,
                        const std::vector<std::string>& overrides) {
+  try {
+    return ParseScenarioTree(text, path, overrides);
+  } catch (const YAML::Exception& e) {
+    // anything the reader did not name itself: still the file, the line and yaml-cpp's words
+    throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+}
+
+Scenario ParseScenarioTree(const std::string& text, const std::string& path,
+                           const std::vector<std::string>& overrides) {
   Scenario s;
   s.file = path;
   YAML::Node root;

@@ -369,10 +369,13 @@ Scenario ParseScenarioTree(const std::string& text, const std::string& path,
   const std::string urdf = robot.Require<std::string>("urdf");
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   s.urdf = std::filesystem::path(urdf).is_absolute() ? urdf : (base / urdf).lexically_normal().string();
-  if (!std::filesystem::exists(s.urdf)) {
-    robot.Fail(robot.At("urdf"), "urdf", "model file '" + s.urdf + "' does not exist");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(s.urdf, ec)) {
+    robot.Fail(robot.At("urdf"), "urdf",
+               "model file '" + s.urdf + "' does not exist" + (ec ? " (" + ec.message() + ")" : ""));
   }
-  robot.Record("urdf", std::filesystem::absolute(s.urdf).lexically_normal().string());
+  const std::filesystem::path absolute = std::filesystem::absolute(s.urdf, ec);
+  robot.Record("urdf", (ec ? std::filesystem::path(s.urdf) : absolute).lexically_normal().string());
   s.tool_link = robot.Get<std::string>("tool_link", "pen_tip");
   const std::vector<double> q0 = robot.Require<std::vector<double>>("start_q_deg");
   s.q0 = Eigen::Map<const Eigen::VectorXd>(q0.data(), q0.size()) * kDeg;

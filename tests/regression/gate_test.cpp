@@ -193,6 +193,16 @@ TEST(EmittedJobs, RunUnderGnuParallelWithTheBuiltInRunnersResults) {
   EXPECT_TRUE(fs::exists(external / "figures" / "case_III_torques.png"));
 }
 
+TEST(Reproduction, OneJobOrTwoGiveTheSameResults) {
+  const fs::path one = Fresh("jobs_one"), two = Fresh("jobs_two");
+  const std::string scenario = kSource + "/scenarios/case_4.yaml";
+  ASSERT_EQ(Shell(kTestbed + " batch " + scenario + " --reps 3 --jobs 1 --out " + one.string()).code, 0);
+  ASSERT_EQ(Shell(kTestbed + " batch " + scenario + " --reps 3 --jobs 2 --out " + two.string()).code, 0);
+  for (const char* run : {"case_IV/rep_00", "case_IV/rep_01", "case_IV/rep_02"}) {
+    EXPECT_EQ(Slurp(one / run / "timeseries.csv"), Slurp(two / run / "timeseries.csv")) << run;
+  }
+}
+
 TEST(Reproduction, ARunsRecordedScenarioRerunsItExactly) {
   const fs::path first = Fresh("rerun_a"), second = Fresh("rerun_b");
   ASSERT_EQ(Shell(kTestbed + " run " + kSource + "/scenarios/case_4.yaml --rep 3 --out " + first.string() +

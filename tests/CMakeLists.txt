@@ -6,6 +6,7 @@ function(testbed_add_test name label)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              TESTBED_BINARY="$<TARGET_FILE:testbed>")
   set(environment "")

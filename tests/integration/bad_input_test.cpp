@@ -1,6 +1,8 @@
 // The bad-input corpus (tests/bad_input/): every input gets one clear message naming the file,
 // exit code 2, and nothing written.
 #include <gtest/gtest.h>
+
+#include "support/process.h"
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -14,20 +16,8 @@ namespace fs = std::filesystem;
 
 const fs::path kCorpus = fs::path(TESTBED_SOURCE_DIR) / "tests" / "bad_input";
 
-struct Outcome {
-  int code = -1;
-  std::string output;
-};
-
-Outcome Shell(const std::string& command) {
-  Outcome o;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  char buf[4096];
-  while (pipe && std::fgets(buf, sizeof(buf), pipe)) o.output += buf;
-  const int status = pipe ? ::pclose(pipe) : -1;
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
-}
+using testing_support::Outcome;
+using testing_support::Shell;
 
 std::string Expectation(const fs::path& scenario) {
   std::ifstream in(scenario);

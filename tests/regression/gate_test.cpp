@@ -1,5 +1,7 @@
 // The regression gate, sweeps and emitted jobs, through the testbed command as a user runs them.
 #include <gtest/gtest.h>
+
+#include "support/process.h"
 #include <sys/wait.h>
 #include <yaml-cpp/yaml.h>
 
@@ -17,28 +19,10 @@ namespace fs = std::filesystem;
 const std::string kSource = TESTBED_SOURCE_DIR;
 const std::string kTestbed = TESTBED_BINARY;
 
-struct Outcome {
-  int code = -1;
-  std::string output;
-};
+using testing_support::Outcome;
+using testing_support::Shell;
 
-// runs a shell command, with its output
-Outcome Shell(const std::string& command) {
-  Outcome o;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  char buf[4096];
-  while (pipe && std::fgets(buf, sizeof(buf), pipe)) o.output += buf;
-  const int status = pipe ? ::pclose(pipe) : -1;
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
-}
-
-std::string Slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing_support::Slurp;
 
 fs::path Fresh(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("testbed_" + name);

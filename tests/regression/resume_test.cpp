@@ -1,6 +1,8 @@
 // A batch killed midway and resumed ends with the results of an uninterrupted batch; SIGINT stops
 // a batch cleanly with the summary of what finished.
 #include <gtest/gtest.h>
+
+#include "support/process.h"
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -65,12 +67,7 @@ int Wait(pid_t pid) {
   return status;
 }
 
-std::string Slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing_support::Slurp;
 
 bool NoStaging(const fs::path& dir) {
   for (const auto& e : fs::recursive_directory_iterator(dir)) {

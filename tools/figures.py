@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """The report's plots from a results directory (testbed report calls this).
 
-    figures.py RESULTS_DIR
+    figures.py RESULTS_DIR            the report's figures, into RESULTS_DIR/figures/
+    figures.py --run RUN_DIR...       the per-run figures of any runs, into RUN_DIR/figures/
 
-Reads the CSV and JSON files the testbed wrote and writes PNG and SVG figures to
-RESULTS_DIR/figures/:
+Reads the CSV and JSON files the testbed wrote and writes PNG and SVG figures:
   case_<c>_joints     joint positions over time (the paper's Figs. 5a-10b)
   case_<c>_torques    estimated against true external joint torques, pushes shaded (Figs. 7a-10a)
   case_<c>_path       the tip path in the X-Y plane against the circle (Fig. 5b, 6b)
@@ -72,8 +72,8 @@ def push_windows(columns):
     return windows
 
 
-def case_figures(results, out, case):
-    run = os.path.join(results, f"case_{case}", "rep_00")
+def case_figures(results, out, case, run=None):
+    run = run or os.path.join(results, f"case_{case}", "rep_00")
     path = os.path.join(run, "timeseries.csv")
     if not os.path.exists(path):
         return False
@@ -197,6 +197,14 @@ def voigt_vs_maxwell(results, out):
 
 
 def main():
+    if len(sys.argv) >= 3 and sys.argv[1] == "--run":
+        for run in sys.argv[2:]:
+            summary = json.load(open(os.path.join(run, "summary.json")))
+            out = os.path.join(run, "figures")
+            os.makedirs(out, exist_ok=True)
+            case_figures(None, out, summary["case"], run)
+            print(f"figures of {run} in {out}")
+        return
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     results = sys.argv[1]

@@ -175,6 +175,11 @@ TEST(EmittedJobs, RunUnderGnuParallelWithTheBuiltInRunnersResults) {
   EXPECT_EQ(report.code, 0) << report.output;
   EXPECT_NE(Slurp(external / "report.md").find("| III | circle, Voigt |"), std::string::npos);
   EXPECT_TRUE(fs::exists(external / "figures" / "case_III_torques.png"));
+  // and any single run's figures
+  const Outcome run_figures = Shell("/usr/bin/python3 " + kSource + "/tools/figures.py --run " +
+                                    (external / "case_III" / "rep_01").string());
+  EXPECT_EQ(run_figures.code, 0) << run_figures.output;
+  EXPECT_TRUE(fs::exists(external / "case_III" / "rep_01" / "figures" / "case_III_path.svg"));
 }
 
 TEST(Reproduction, OneJobOrTwoGiveTheSameResults) {

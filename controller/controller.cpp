@@ -1,6 +1,7 @@
 #include "controller/controller.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -274,8 +275,12 @@ const Command& Controller::Step(const Measurement& m) {
 
   // the box: speed limits, and the commanded position kept inside the range over one period;
   // with acceleration limits also a speed from which the joint can still stop before its range
-  // ends, sqrt(2 a d) at the distance d
+  // ends: braking by a dt each period from v = n a dt covers a dt^2 n (n + 1) / 2, so at the
+  // distance d the speed is a dt (sqrt(1/4 + 2 d / (a dt^2)) - 1/2) (sqrt(2 a d) for dt -> 0)
   const bool braking = params_.acceleration_limits.size() == model_.n;
+  auto braking_speed = [dt](double a, double d) {
+    return a * dt * (std::sqrt(0.25 + 2.0 * std::max(0.0, d) / (a * dt * dt)) - 0.5);
+  };
   for (int j = 0; j < model_.n; ++j) {
     const JointLimits& lim = model_.limits[j];
     const double q_max = lim.upper - params_.range_margin_rad, q_min = lim.lower + params_.range_margin_rad;
@@ -283,8 +288,8 @@ const Command& Controller::Step(const Measurement& m) {
     double down = std::max(-vmax_(j), (q_min - command_.q(j)) / dt);
     if (braking) {
       const double a = params_.acceleration_limits(j);
-      up = std::min(up, std::sqrt(2.0 * a * std::max(0.0, q_max - command_.q(j))));
-      down = std::max(down, -std::sqrt(2.0 * a * std::max(0.0, command_.q(j) - q_min)));
+      up = std::min(up, braking_speed(a, q_max - command_.q(j)));
+      down = std::max(down, -braking_speed(a, command_.q(j) - q_min));
     }
     upper_(j) = std::max(0.0, up);
     lower_(j) = std::min(0.0, down);

@@ -8,9 +8,9 @@ double FeasibleScale(const Eigen::VectorXd& qd, const Eigen::VectorXd& delta,
                      const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
   double s = 1.0;
   for (int j = 0; j < qd.size(); ++j) {
-    if (delta(j) > 0.0) {
+    if (delta(j) > kNegligibleVelocity) {
       s = std::min(s, (upper(j) - qd(j)) / delta(j));
-    } else if (delta(j) < 0.0) {
+    } else if (delta(j) < -kNegligibleVelocity) {
       s = std::min(s, (lower(j) - qd(j)) / delta(j));
     }
   }

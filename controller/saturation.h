@@ -1,7 +1,9 @@
 // Keeping a joint velocity inside a box [lower, upper] (limits of speed, range, acceleration).
 //
 // FeasibleScale: the largest s in [0, 1] with lower <= qd + s delta <= upper, for qd inside the
-// box: task scaling.
+// box: task scaling. Components of delta below kNegligibleVelocity are rounding, not motion (a
+// lower level projected exactly out of a joint that rides at its bound leaks about 1e-16 rad/s
+// into it), and do not scale the level.
 //
 // NullSpaceSaturation: saturation in the null space (Flacco, De Luca and Khatib, SNS): the joints
 // of v outside the box are held at its bounds, and the task velocity J v = target is given back
@@ -16,6 +18,8 @@
 #include "controller/damped_least_squares.h"
 
 namespace controller {
+
+constexpr double kNegligibleVelocity = 1e-9;  // rad/s
 
 double FeasibleScale(const Eigen::VectorXd& qd, const Eigen::VectorXd& delta,
                      const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);

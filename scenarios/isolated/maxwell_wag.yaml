@@ -48,7 +48,12 @@ tasks:   # highest priority first
   - type: maxwell
     Md: 2       # N m s^2/rad, each joint (paper: 2)
     Cd: 60      # N m s/rad (paper: 60)
-    Kd: 100     # N m/rad (paper: 100)
+    # N m/rad (paper: 100). Under the wag the null space left to the law turns with joint 1
+    # (period pi s); with the paper's 100 the law settles slower than that (Maxwell rings at
+    # zeta 0.12, Voigt returns over 0.6 s) and the turning projector leaves part of the motion
+    # where it went or takes part of it back. 800 settles within a quarter of the wag's period
+    # (README, "Voigt against Maxwell after one push": the sweep over Kd).
+    Kd: 800
     joint_limit_spring: true
     spring_sigma_deg: 10
 

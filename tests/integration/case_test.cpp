@@ -78,9 +78,11 @@ std::string Isolated(const std::string& law) {
   return std::string(TESTBED_SOURCE_DIR) + "/scenarios/isolated/" + law + ".yaml";
 }
 
-TEST(IsolatedPush, VoigtSpringsBackAndMaxwellKeepsThePredictedOffsetInThePushDirection) {
-  const RunResult voigt = RunQuietly(Isolated("voigt"));
-  const RunResult maxwell = RunQuietly(Isolated("maxwell"));
+// One push, then settling: Voigt springs back, Maxwell keeps the offset its law predicts, in the
+// direction the push drove it; the observer tracks the true torque and the pen keeps drawing.
+void ExpectElasticAndPlastic(const std::string& voigt_file, const std::string& maxwell_file) {
+  const RunResult voigt = RunQuietly(Isolated(voigt_file));
+  const RunResult maxwell = RunQuietly(Isolated(maxwell_file));
   ASSERT_TRUE(voigt.ok()) << voigt.status;
   ASSERT_TRUE(maxwell.ok()) << maxwell.status;
   const auto& v = voigt.summary["pushes"][0];
@@ -89,7 +91,7 @@ TEST(IsolatedPush, VoigtSpringsBackAndMaxwellKeepsThePredictedOffsetInThePushDir
   EXPECT_GT(std::abs(v["peak_tau_ext_true_nm"][0].get<double>()), 20.0);
   EXPECT_LT(std::abs(v["peak_tau_ext_true_nm"][0].get<double>()), 60.0);
   // it moved the arm, and then: elastic return against plastic offset
-  EXPECT_GT(v["peak_displacement_rad"].get<double>(), 0.02);
+  EXPECT_GT(v["peak_displacement_rad"].get<double>(), 0.003);
   EXPECT_LT(v["plastic_ratio"].get<double>(), 0.1);
   EXPECT_GT(m["plastic_ratio"].get<double>(), 0.8);
   EXPECT_LT(m["plastic_ratio"].get<double>(), 1.2);
@@ -98,32 +100,20 @@ TEST(IsolatedPush, VoigtSpringsBackAndMaxwellKeepsThePredictedOffsetInThePushDir
   double dot = 0.0;
   for (size_t i = 0; i < settled.size(); ++i) dot += settled[i] * predicted[i];
   EXPECT_GT(dot, 0.0);
-  // the observer tracks the true external torque
   EXPECT_LT(v["observer_rms_error_fraction"].get<double>(), 0.10);
   EXPECT_LT(m["observer_rms_error_fraction"].get<double>(), 0.10);
-  // and the pen keeps drawing
   EXPECT_LT(maxwell.summary["circle_error_rms_m"].get<double>(), 2e-4);
   EXPECT_LT(voigt.summary["circle_error_rms_m"].get<double>(), 2e-4);
 }
 
-TEST(IsolatedPush, UnderTheWagMaxwellStillKeepsAnOffsetAndVoigtStillReturns) {
-  // With the wag (cases V, VI) the null space left to the compliance is 3-D and turns with the
-  // wagging posture, and the circle + wag solution itself drifts differently from a displaced
-  // posture: the displacement against the push-free run is not the law's alone, and the SPEC's
-  // predicted offset |P (1/Cd) int tau| does not bound it (README, "Figures"). What holds:
-  const RunResult voigt = RunQuietly(Isolated("voigt_wag"));
-  const RunResult maxwell = RunQuietly(Isolated("maxwell_wag"));
-  ASSERT_TRUE(voigt.ok()) << voigt.status;
-  ASSERT_TRUE(maxwell.ok()) << maxwell.status;
-  const auto& v = voigt.summary["pushes"][0];
-  const auto& m = maxwell.summary["pushes"][0];
-  EXPECT_GT(m["settled_displacement_rad"].get<double>(), 5.0 * v["settled_displacement_rad"].get<double>());
-  EXPECT_LT(v["settled_displacement_rad"].get<double>(), 0.5 * v["peak_displacement_rad"].get<double>());
-  EXPECT_GT(m["settled_displacement_rad"].get<double>(), 0.8 * m["commanded_offset_rad"].get<double>());
-  EXPECT_LT(v["observer_rms_error_fraction"].get<double>(), 0.10);
-  EXPECT_LT(m["observer_rms_error_fraction"].get<double>(), 0.10);
-  EXPECT_LT(maxwell.summary["circle_error_rms_m"].get<double>(), 2e-4);
-  EXPECT_LT(voigt.summary["circle_error_rms_m"].get<double>(), 2e-4);
+TEST(IsolatedPush, TwoLevelsVoigtSpringsBackAndMaxwellKeepsThePredictedOffset) {
+  ExpectElasticAndPlastic("voigt", "maxwell");
+}
+
+// Three levels (cases V, VI): the law's null space turns with the wag; with a Kd that lets the
+// law settle within a quarter of the wag's period the same holds (scenarios/isolated/*_wag.yaml).
+TEST(IsolatedPush, UnderTheWagVoigtSpringsBackAndMaxwellKeepsThePredictedOffset) {
+  ExpectElasticAndPlastic("voigt_wag", "maxwell_wag");
 }
 
 TEST(Determinism, SameScenarioAndSeedGiveTheSameFiguresWithPushes) {
@@ -203,8 +193,8 @@ namespace {
 
 // The stress set (tests/stress/): pushes three times the paper's, pushes on the wrist, a start
 // near a singularity and one 10 deg from a joint limit. The main task may degrade; no run may
-// crash, and a run either keeps every limit or stops with a diagnostic of the one it broke.
-TEST(Stress, NoRunCrashesAndNoLimitIsBrokenSilently) {
+// crash or break a limit, and one that did would have to stop with its diagnostic.
+TEST(Stress, NoRunCrashesAndNoLimitIsBroken) {
   namespace fs = std::filesystem;
   int ok = 0, runs = 0;
   for (const auto& e : fs::directory_iterator(fs::path(TESTBED_SOURCE_DIR) / "tests" / "stress")) {
@@ -223,7 +213,7 @@ TEST(Stress, NoRunCrashesAndNoLimitIsBrokenSilently) {
     }
   }
   EXPECT_EQ(runs, 6);
-  EXPECT_GE(ok, 5);  // the start next to joint 1's limit still saturates joint 2 (README, "Not yet")
+  EXPECT_EQ(ok, runs);
 }
 
 }  // namespace

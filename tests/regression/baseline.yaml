@@ -31,18 +31,18 @@ cases:
     max_velocity_ratio: {statistic: max, value: 0.95, tolerance: 0.02, kind: lower_is_better}
     max_torque_ratio: {statistic: max, value: 0.302499, tolerance: 0.0756249, kind: lower_is_better}
   V:
-    circle_error_rms_m: {statistic: mean, value: 3.97334e-05, tolerance: 9.93336e-06, kind: lower_is_better}
-    circle_error_max_m: {statistic: max, value: 0.000155321, tolerance: 3.88303e-05, kind: lower_is_better}
-    radial_error_rms_m: {statistic: mean, value: 1.65855e-05, tolerance: 4.14637e-06, kind: lower_is_better}
-    max_observer_rms_error_fraction: {statistic: max, value: 0.0435848, tolerance: 0.0108962, kind: lower_is_better}
-    max_plastic_ratio: {statistic: mean, value: 1.0447, tolerance: 0.261174, kind: band}
+    circle_error_rms_m: {statistic: mean, value: 3.97511e-05, tolerance: 9.93336e-06, kind: lower_is_better}
+    circle_error_max_m: {statistic: max, value: 0.000155163, tolerance: 3.88303e-05, kind: lower_is_better}
+    radial_error_rms_m: {statistic: mean, value: 1.6594e-05, tolerance: 4.14637e-06, kind: lower_is_better}
+    max_observer_rms_error_fraction: {statistic: max, value: 0.0435969, tolerance: 0.0108962, kind: lower_is_better}
+    max_plastic_ratio: {statistic: mean, value: 1.0545, tolerance: 0.261174, kind: band}
     max_velocity_ratio: {statistic: max, value: 0.95, tolerance: 0.02, kind: lower_is_better}
-    max_torque_ratio: {statistic: max, value: 0.375474, tolerance: 0.0938686, kind: lower_is_better}
+    max_torque_ratio: {statistic: max, value: 0.375463, tolerance: 0.0938686, kind: lower_is_better}
   VI:
-    circle_error_rms_m: {statistic: mean, value: 4.01358e-05, tolerance: 1.00339e-05, kind: lower_is_better}
-    circle_error_max_m: {statistic: max, value: 0.000162641, tolerance: 4.06603e-05, kind: lower_is_better}
-    radial_error_rms_m: {statistic: mean, value: 1.62821e-05, tolerance: 4.07052e-06, kind: lower_is_better}
-    max_observer_rms_error_fraction: {statistic: max, value: 0.0546131, tolerance: 0.0136533, kind: lower_is_better}
-    max_plastic_ratio: {statistic: mean, value: 5.4978, tolerance: 1.37445, kind: band}
+    circle_error_rms_m: {statistic: mean, value: 3.99846e-05, tolerance: 1.00339e-05, kind: lower_is_better}
+    circle_error_max_m: {statistic: max, value: 0.000160765, tolerance: 4.06603e-05, kind: lower_is_better}
+    radial_error_rms_m: {statistic: mean, value: 1.62006e-05, tolerance: 4.07052e-06, kind: lower_is_better}
+    max_observer_rms_error_fraction: {statistic: max, value: 0.0547646, tolerance: 0.0136533, kind: lower_is_better}
+    max_plastic_ratio: {statistic: mean, value: 3.94214, tolerance: 1.37445, kind: band}
     max_velocity_ratio: {statistic: max, value: 0.95, tolerance: 0.02, kind: lower_is_better}
-    max_torque_ratio: {statistic: max, value: 0.597693, tolerance: 0.149423, kind: lower_is_better}
+    max_torque_ratio: {statistic: max, value: 0.37101, tolerance: 0.149423, kind: lower_is_better}

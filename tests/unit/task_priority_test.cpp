@@ -135,5 +135,24 @@ TEST(TaskPriority, ScalesTheLowerLevelFirstAndTheMainTaskOnlyWhenItAloneBreaksAL
   EXPECT_LE(qd.cwiseAbs().maxCoeff(), 1.0 + 1e-12);
 }
 
+// The wag of cases V and VI rides at joint 1's speed limit; the compliance level below it is
+// projected out of joint 1 and must not be cut back by the rounding it leaks into it.
+TEST(TaskPriority, ALevelProjectedOutOfAJointAtItsBoundKeepsItsScale) {
+  const RobotModel& m = Iiwa();
+  std::mt19937_64 rng(11);
+  TaskPrioritySolver solver(m.n, {3, 1, 0}, DlsParams{});
+  Eigen::VectorXd upper = Eigen::VectorXd::Constant(m.n, 1e9), lower = -upper;
+  upper(0) = 0.3;
+  lower(0) = -0.3;
+  for (int trial = 0; trial < 50; ++trial) {
+    Stack s = Solve(solver, m, rng, lower, upper);
+    s.in[1].xd << 5.0;  // far beyond joint 1's bound: the level is scaled onto it
+    solver.Solve(s.in, lower, upper, s.qd);
+    ASSERT_LT(solver.reports()[1].scale, 1.0);
+    ASSERT_NEAR(s.qd(0), 0.3, 1e-12);
+    EXPECT_DOUBLE_EQ(solver.reports()[2].scale, 1.0) << "trial " << trial;
+  }
+}
+
 }  // namespace
 }  // namespace controller

@@ -89,12 +89,7 @@ endif()
 
 option(TESTBED_BUILD_BENCHMARKS "Build the benchmarks (needs libbenchmark-dev, liborocos-kdl-dev)" OFF)
 if(TESTBED_BUILD_BENCHMARKS)
-  find_package(benchmark REQUIRED)
-  find_package(orocos_kdl REQUIRED)
-  add_executable(controller_bench tests/benchmarks/controller_bench.cpp)
-  target_link_libraries(controller_bench PRIVATE sim benchmark::benchmark ${orocos_kdl_LIBRARIES})
-  target_include_directories(controller_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-  target_compile_definitions(controller_bench PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_subdirectory(tests/benchmarks)
 endif()
 
 if(TESTBED_BUILD_TESTS)

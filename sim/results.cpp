@@ -51,12 +51,12 @@ void AbandonAtomicDirectory(const std::string& staging_dir) {
   fs::remove_all(staging_dir, ec);
 }
 
-void WriteFileAtomic(const std::string& path, const std::string& contents) {
+void WriteFileAtomic(const std::string& path, const std::function<void(std::ostream&)>& write) {
   const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(path + ": cannot write");
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
+    write(out);
     out.flush();
     if (!out) throw std::runtime_error(path + ": write failed");
   }
@@ -65,7 +65,16 @@ void WriteFileAtomic(const std::string& path, const std::string& contents) {
   if (ec) throw std::runtime_error(path + ": cannot move into place: " + ec.message());
 }
 
-void AppendNumber(std::string& out, double v) {
+void WriteFileAtomic(const std::string& path, const std::string& contents) {
+  WriteFileAtomic(path, [&](std::ostream& out) {
+    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
+  });
+}
+
+namespace {
+
+template <typename Real>
+void AppendShortest(std::string& out, Real v) {
   char buf[32];
   if (!std::isfinite(v)) {
     out += std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
@@ -74,6 +83,11 @@ void AppendNumber(std::string& out, double v) {
   const auto result = std::to_chars(buf, buf + sizeof(buf), v);
   out.append(buf, result.ptr);
 }
+
+}  // namespace
+
+void AppendNumber(std::string& out, double v) { AppendShortest(out, v); }
+void AppendNumber(std::string& out, float v) { AppendShortest(out, v); }
 
 nlohmann::json ReadJson(const std::string& path) {
   std::ifstream in(path);

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <functional>
+#include <ostream>
 #include <string>
 
 namespace sim {
@@ -16,9 +18,12 @@ void AbandonAtomicDirectory(const std::string& staging_dir);
 
 // Writes a file through a temporary name and a rename.
 void WriteFileAtomic(const std::string& path, const std::string& contents);
+// The same, the contents streamed by `write`.
+void WriteFileAtomic(const std::string& path, const std::function<void(std::ostream&)>& write);
 
-// Shortest text that reads back to the same double.
+// Shortest text that reads back to the same double (or float).
 void AppendNumber(std::string& out, double v);
+void AppendNumber(std::string& out, float v);
 
 nlohmann::json ReadJson(const std::string& path);
 

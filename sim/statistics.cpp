@@ -27,17 +27,29 @@ Trace::Trace(int samples, int n, int levels)
       error(samples),
       law_motion(samples, n) {}
 
-std::string Trace::Csv(const Trace* reference) const {
+void Trace::WriteCsv(std::ostream& stream, const Trace* reference) const {
   const bool with_reference = reference != nullptr && reference->size == size;
   const int n = static_cast<int>(q.cols());
   const int levels = static_cast<int>(scale.cols());
+  // rows are formatted into one reused buffer, flushed to the stream as it fills
+  constexpr size_t kChunk = size_t{1} << 20;
   std::string out;
-  out.reserve(static_cast<size_t>(size) * (12 * n + 20) * 12);
+  out.reserve(kChunk + 4096);
+  auto flush = [&](bool always) {
+    if (always || out.size() >= kChunk) {
+      stream.write(out.data(), static_cast<std::streamsize>(out.size()));
+      out.clear();
+    }
+  };
 
   // header
   out += "t";
   auto names = [&](const char* prefix, int count) {
-    for (int i = 1; i <= count; ++i) out += std::string(",") + prefix + std::to_string(i);
+    for (int i = 1; i <= count; ++i) {
+      out += ',';
+      out += prefix;
+      out += std::to_string(i);
+    }
   };
   names("q", n);
   names("qd", n);
@@ -54,27 +66,29 @@ std::string Trace::Csv(const Trace* reference) const {
   if (with_reference) names("q_ref", n);
   out += "\n";
 
-  // rows
+  // rows, each value to single precision
+  auto number = [&](double v) { AppendNumber(out, static_cast<float>(v)); };
   auto row = [&](const Eigen::MatrixXd& m, int k) {
     for (int j = 0; j < m.cols(); ++j) {
       out += ',';
-      AppendNumber(out, m(k, j));
+      number(m(k, j));
     }
   };
   for (int k = 0; k < size; ++k) {
-    AppendNumber(out, t(k));
+    number(t(k));
     for (const Eigen::MatrixXd* m : {&q, &qd, &q_cmd, &qd_cmd, &tau, &tau_ext_true, &tau_ext_hat,
                                      &q_true, &p_desired, &p_tip, &p_true, &push_force}) {
       row(*m, k);
     }
     out += ',';
-    AppendNumber(out, error(k));
+    number(error(k));
     row(scale, k);
     row(sigma_min, k);
     if (with_reference) row(reference->q_true, k);
     out += '\n';
+    flush(false);
   }
-  return out;
+  flush(true);
 }
 
 nlohmann::json CircleFigures(const Trace& trace, const CircleGeometry& circle) {

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <Eigen/Dense>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -24,9 +25,10 @@ struct Trace {
   // the compliance law's motion as commanded: sum over steps of P_k (dq_law_k - dq_law_k-1)
   Eigen::MatrixXd law_motion;  // size x n
 
-  // the time series, header first; with a reference (the same run without pushes) also its
-  // joint positions q_ref1..n, for the displacement q_true - q_ref
-  std::string Csv(const Trace* reference = nullptr) const;
+  // the time series, header first, every value to single precision (7 significant digits,
+  // the shortest text that reads back to the same float); with a reference (the same run
+  // without pushes) also its joint positions q_ref1..n, for the displacement q_true - q_ref
+  void WriteCsv(std::ostream& out, const Trace* reference = nullptr) const;
 };
 
 struct CircleGeometry {

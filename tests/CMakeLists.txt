@@ -33,6 +33,7 @@ testbed_add_test(controller_tests unit
 testbed_add_test(sim_tests unit
   unit/model_vs_mujoco_test.cpp
   unit/scenario_test.cpp
+  unit/statistics_test.cpp
   LIBS sim)
 
 testbed_add_test(case_tests integration

@@ -1,7 +1,14 @@
 // Benchmarks (Google Benchmark): the controller step and its parts, the same work in orocos KDL,
-// and a closed-loop run against bare mj_step calls on the same model. They report; they do not
-// fail. Run: see README, "Performance".
+// its growth with the number of levels and of joints (synthetic chains of 7 and 14 joints), and
+// closed-loop runs: against bare mj_step calls on the same model, with and without writing the
+// results, and over durations from 4.3 s to 34.6 s. They report; they do not fail. Run:
+// tools/bench.sh (README, "Performance").
 #include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <map>
+#include <fstream>
+#include <sstream>
 
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
@@ -173,6 +180,76 @@ void BM_ControllerStep_Levels(benchmark::State& state) {
 }
 BENCHMARK(BM_ControllerStep_Levels)->DenseRange(1, 5);
 
+// growth with the number of joints: a synthetic serial chain of n revolute joints (axes
+// alternating z and y, 0.12 m links of 1.5 kg) under case VI's stack (tip position, joint 1
+// wagging, Maxwell), against the same stack on the iiwa
+std::string SyntheticChainUrdf(int n) {
+  std::ostringstream u;
+  u << "<robot name='chain_" << n << "'>\n"
+    << "<link name='link_0'><inertial><mass value='4'/>"
+       "<inertia ixx='0.02' ixy='0' ixz='0' iyy='0.02' iyz='0' izz='0.02'/></inertial></link>\n";
+  for (int i = 1; i <= n; ++i) {
+    u << "<joint name='joint_" << i << "' type='revolute'><parent link='link_" << i - 1
+      << "'/><child link='link_" << i << "'/><origin xyz='0 0 " << (i == 1 ? 0.1 : 0.12)
+      << "'/><axis xyz='0 " << (i % 2 ? "0 1" : "1 0") << "'/>"
+      << "<limit lower='-2.9' upper='2.9' velocity='2.0' effort='200'/></joint>\n"
+      << "<link name='link_" << i << "'><inertial><origin xyz='0 0 0.06'/><mass value='1.5'/>"
+         "<inertia ixx='0.002' ixy='0' ixz='0' iyy='0.002' iyz='0' izz='0.001'/></inertial></link>\n";
+  }
+  u << "<joint name='tool_frame' type='fixed'><parent link='link_" << n
+    << "'/><child link='tool'/><origin xyz='0 0 0.05'/></joint><link name='tool'/>\n</robot>\n";
+  return u.str();
+}
+
+struct Chain {
+  controller::RobotModel model;
+  Eigen::VectorXd q0;
+};
+
+const Chain& SyntheticChain(int n) {
+  static std::map<int, Chain> chains;
+  auto it = chains.find(n);
+  if (it != chains.end()) return it->second;
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("testbed_bench_chain_" + std::to_string(n) + ".urdf");
+  std::ofstream(file) << SyntheticChainUrdf(n);
+  Chain c{controller::LoadUrdf(file.string(), "tool"), Eigen::VectorXd::Constant(n, 0.25)};
+  return chains.emplace(n, std::move(c)).first->second;
+}
+
+controller::ControllerParams CaseSixStackFor(int n) {
+  controller::ControllerParams p = CaseSix().controller;
+  p.acceleration_limits = Eigen::VectorXd::Constant(n, 10.0);
+  for (controller::TaskSpec& t : p.tasks) {
+    if (!t.is_compliance()) continue;
+    t.viscoelastic.Md = Eigen::VectorXd::Constant(n, 2.0);
+    t.viscoelastic.Cd = Eigen::VectorXd::Constant(n, 60.0);
+    t.viscoelastic.Kd = Eigen::VectorXd::Constant(n, 100.0);
+  }
+  return p;
+}
+
+void BM_ControllerStep_Joints(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Chain& chain = SyntheticChain(n);
+  controller::Controller c(chain.model, CaseSixStackFor(n));
+  controller::Measurement m{0.0, chain.q0, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)};
+  controller::RobotData d(chain.model);
+  controller::ForwardKinematics(chain.model, d, m.q);
+  controller::Gravity(chain.model, d, m.tau);
+  c.Reset(m);
+  int k = 0;
+  for (auto _ : state) {
+    m.t = (k++ % 8000) * 0.002;
+    if (k % 8000 == 0) c.Reset(m);
+    const controller::Command& cmd = c.Step(m);
+    m.q = cmd.q;
+    m.qd = cmd.qd;
+  }
+  state.counters["joints"] = n;
+}
+BENCHMARK(BM_ControllerStep_Joints)->Arg(7)->Arg(14);
+
 // a whole run of case II (17.3 s, no pushes, no rendering, nothing written) against the same
 // number of bare mj_step calls on the same model
 void BM_ClosedLoop_CaseII(benchmark::State& state) {
@@ -201,6 +278,40 @@ void BM_BareMjStep_CaseII(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_BareMjStep_CaseII)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// the same run writing its results (timeseries.csv, summary.json, whiteboard.png, scenario.yaml)
+void BM_ClosedLoop_CaseII_Written(benchmark::State& state) {
+  const sim::Scenario s = sim::LoadScenario(kSource + "/scenarios/case_2.yaml");
+  sim::RunOptions o;
+  o.out_dir = (std::filesystem::temp_directory_path() / "testbed_bench_written").string();
+  for (auto _ : state) {
+    const sim::RunResult r = sim::RunScenario(s, o);
+    benchmark::DoNotOptimize(r.summary.size());
+  }
+  std::filesystem::remove_all(o.out_dir);
+}
+BENCHMARK(BM_ClosedLoop_CaseII_Written)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// growth with the duration: case II's run (written) for 4.325, 8.65, 17.3 and 34.6 s; the time
+// per simulated second should not grow
+void BM_ClosedLoop_Duration(benchmark::State& state) {
+  const double duration = 17.3 * static_cast<double>(state.range(0)) / 4.0;
+  const std::string value = std::to_string(duration);
+  const sim::Scenario s = sim::LoadScenario(kSource + "/scenarios/case_2.yaml",
+                                            {"simulation.duration_s=" + value, "circle.duration_s=" + value});
+  sim::RunOptions o;
+  o.out_dir = (std::filesystem::temp_directory_path() / "testbed_bench_duration").string();
+  for (auto _ : state) {
+    const sim::RunResult r = sim::RunScenario(s, o);
+    benchmark::DoNotOptimize(r.summary.size());
+  }
+  std::filesystem::remove_all(o.out_dir);
+  state.counters["simulated_s"] = duration;
+  state.counters["ms_per_simulated_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * duration * 1e-3,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ClosedLoop_Duration)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 

@@ -1,9 +1,9 @@
 // Off-screen rendering of a run with OSMesa: no display and no GPU.
 //
 // Each frame shows the scene's camera view with, added to MuJoCo's scene, the ink the pen has
-// left on the whiteboard so far (a trail of flat capsules where the tip came within 1 mm of the
-// board), an arrow for each push while it acts (at its point of application, 4 mm per newton),
-// and a text overlay with the case, the time and the current circle error. Rendering works on a
+// left on the whiteboard so far (a trail of lines where the tip came within 1 mm of the board),
+// an arrow for each push while it acts (at its point of application, 4 mm per newton), and a
+// text overlay with the case, the time and the current circle error. Rendering works on a
 // copy of the simulation state: it never changes the simulation.
 //
 // PNG encoding runs on a writer thread, so a rendered run waits for it only when the queue of
@@ -34,7 +34,7 @@ struct RenderOptions {
   bool mp4 = false;                               // also assemble <camera>.mp4 with ffmpeg
 };
 
-// The ink on the board: where the pen tip touched or nearly touched it.
+// The ink on the board: where the pen tip touched or nearly touched it, a point every `spacing`.
 class InkTrail {
  public:
   explicit InkTrail(double board_z, double contact_distance = 0.001, double spacing = 0.0005)
@@ -49,6 +49,10 @@ class InkTrail {
   bool down_ = false;
   std::vector<std::vector<Eigen::Vector3d>> strokes_;
 };
+
+// The rendered frames' ink: a segment every 2 mm (on the 50 mm circle a chord's sagitta is
+// 0.01 mm, far below a pixel); each segment costs MuJoCo's renderer a geom in every pass.
+constexpr double kRenderedInkSpacing = 0.002;  // m
 
 struct PushArrow {
   Eigen::Vector3d point;  // W

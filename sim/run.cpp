@@ -43,7 +43,7 @@ Simulation Simulate(const Scenario& s, const controller::RobotModel& robot, cons
   Trace& tr = out.trace;
   Eigen::VectorXd law_prev = Eigen::VectorXd::Zero(robot.n);
   size_t next_push_end = 0;
-  InkTrail ink(board_z);
+  InkTrail ink(board_z, 0.001, kRenderedInkSpacing);
   int next_frame = 0;
   for (int k = 0; k < steps; ++k) {
     // sense, control

@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the testbed needs (only those missing) and builds what is stale.
-# Used by tools/paper.sh and tools/test.sh; safe to run again.
+# Used by tools/paper.sh, tools/test.sh and tools/bench.sh (which names its own packages as
+# arguments); safe to run again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make pkg-config
   libmujoco-dev libqhull-dev libeigen3-dev liburdfdom-dev libtinyxml-dev
   libosmesa6-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev libpng-dev
-  parallel python3-matplotlib)
+  parallel python3-matplotlib "$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

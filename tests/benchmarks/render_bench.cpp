@@ -52,7 +52,7 @@ struct Scene {
     for (int i = 0; i < robot.n; ++i) data->qpos[i] = scenario.q0(i);
     mj_forward(model.get(), data.get());
     // the whole circle drawn, as in a run's last frames
-    ink = sim::InkTrail(p0.z());
+    ink = sim::InkTrail(p0.z(), 0.001, sim::kRenderedInkSpacing);
     for (int k = 0; k <= 4000; ++k) {
       Eigen::Vector3d p, v;
       circle.Evaluate(scenario.controller.circle.duration_s * k / 4000.0, &p, &v);

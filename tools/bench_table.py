@@ -1,0 +1,108 @@
+#!/usr/bin/env python3
+"""Prints the performance budgets from the benchmarks' JSON files (tools/bench.sh).
+
+Usage: bench_table.py DIR   (DIR holds controller.json, render.json, batch.json)
+Every figure is the median over the benchmark's repetitions; ratios are of medians measured in
+the same run.
+"""
+import json
+import os
+import sys
+
+UNIT = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+
+
+def medians(path):
+    """run name -> {"s": real time per iteration in seconds, counters...}"""
+    out = {}
+    if not os.path.exists(path):
+        return out
+    with open(path) as f:
+        data = json.load(f)
+    for b in data["benchmarks"]:
+        if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
+            continue
+        name = b["run_name"].replace("/iterations:", "#").split("#")[0].replace("/real_time", "")
+        entry = {k: v for k, v in b.items() if isinstance(v, (int, float))}
+        entry["s"] = b["real_time"] * UNIT[b["time_unit"]]
+        out[name] = entry
+    return out
+
+
+def main(directory):
+    c = medians(os.path.join(directory, "controller.json"))
+    r = medians(os.path.join(directory, "render.json"))
+    b = medians(os.path.join(directory, "batch.json"))
+    rows = []
+
+    def row(what, figure, budget=""):
+        rows.append((what, figure, budget))
+
+    def have(d, *names):
+        return all(n in d for n in names)
+
+    if have(c, "BM_ControllerStep_CaseVI", "BM_KdlPeerStep"):
+        ours, kdl = c["BM_ControllerStep_CaseVI"]["s"], c["BM_KdlPeerStep"]["s"]
+        row("controller step, case VI's stack", "%.2f us" % (ours * 1e6), "<= 5 us")
+        row("the same work in orocos KDL", "%.2f us: ours %.1fx faster" % (kdl * 1e6, kdl / ours), ">= 2x")
+    parts = ["BM_Part_FkJacobian", "BM_Part_MassCoriolisGravity", "BM_Part_OneDlsLevel", "BM_Part_Observer"]
+    if have(c, *parts):
+        row("parts: FK + Jacobian / M, C^T qd, g / one DLS level / observer",
+            " / ".join("%.2f" % (c[p]["s"] * 1e6) for p in parts) + " us")
+    levels = ["BM_ControllerStep_Levels/%d" % i for i in range(1, 6)]
+    if have(c, *levels):
+        row("step with 1..5 priority levels", ", ".join("%.2f" % (c[l]["s"] * 1e6) for l in levels) + " us")
+    if have(c, "BM_ControllerStep_Joints/7", "BM_ControllerStep_Joints/14"):
+        j7, j14 = c["BM_ControllerStep_Joints/7"]["s"], c["BM_ControllerStep_Joints/14"]["s"]
+        row("step of case VI's stack on a synthetic chain of 7 / 14 joints",
+            "%.2f / %.2f us (%.2fx for twice the joints)" % (j7 * 1e6, j14 * 1e6, j14 / j7))
+    if have(c, "BM_ClosedLoop_CaseII", "BM_BareMjStep_CaseII"):
+        loop, bare = c["BM_ClosedLoop_CaseII"]["s"], c["BM_BareMjStep_CaseII"]["s"]
+        row("a 17.3 s run of case II, nothing written, against bare mj_step",
+            "%.0f ms vs %.0f ms: %.2fx, %.0fx real time" % (loop * 1e3, bare * 1e3, loop / bare, 17.3 / loop),
+            "<= 1.5x")
+    if have(c, "BM_ClosedLoop_CaseII", "BM_ClosedLoop_CaseII_Written"):
+        loop, written = c["BM_ClosedLoop_CaseII"]["s"], c["BM_ClosedLoop_CaseII_Written"]["s"]
+        row("the same run writing its results (time series, summary, whiteboard)",
+            "%.0f ms: writing is %.0f %% of the run" % (written * 1e3, 100 * (written - loop) / written),
+            "<= 10 %")
+    durations = sorted((k for k in c if k.startswith("BM_ClosedLoop_Duration/")), key=lambda k: int(k.split("/")[1]))
+    if durations:
+        row("cost per simulated second, runs of " +
+            ", ".join("%.1f" % c[d]["simulated_s"] for d in durations) + " s",
+            ", ".join("%.1f" % c[d]["ms_per_simulated_s"] for d in durations) + " ms", "flat")
+    for size in ("1280/720", "640/480"):
+        bare, capture = "BM_BareMujocoFrame/" + size, "BM_OurFrameCapture/" + size
+        written, png = "BM_OurFrameWritten/" + size, "BM_PngEncode/" + size
+        if have(r, bare, capture, written, png):
+            fb = r[bare]["s"]
+            row("frame at %s: bare mjr_render + readPixels / ours without PNG / ours with PNG (writer "
+                "thread) / PNG alone" % size.replace("/", "x"),
+                "%.1f / %.1f / %.1f / %.1f ms (ours %.2fx bare)" % (
+                    fb * 1e3, r[capture]["s"] * 1e3, r[written]["frame_ms"], r[png]["s"] * 1e3,
+                    r[written]["frame_ms"] * 1e-3 / fb))
+    if have(r, "BM_RenderedRun", "BM_BareMujocoFrame/1280/720", "BM_UnrenderedRun"):
+        run, frames = r["BM_RenderedRun"]["s"], r["BM_RenderedRun"]["frames"]
+        bare = frames * r["BM_BareMujocoFrame/1280/720"]["s"]
+        row("a rendered run (case VI, 3 s, %d frames at 1280x720) against the bare render of its frames"
+            % frames, "%.1f s vs %.1f s: %.2fx (the run alone: %.2f s)" % (
+                run, bare, run / bare, r["BM_UnrenderedRun"]["s"]), "<= 1.3x")
+    if have(b, "BM_BatchSixCasesTenReps/1", "BM_BatchSixCasesTenReps/2"):
+        one, two = b["BM_BatchSixCasesTenReps/1"], b["BM_BatchSixCasesTenReps/2"]
+        row("batch, six cases x ten repetitions: --jobs 1 / --jobs 2",
+            "%.1f s / %.1f s: speed-up %.2fx" % (one["s"], two["s"], one["s"] / two["s"]), ">= 1.8x")
+        if "BM_OneRunCaseVI" in b:
+            single = b["BM_OneRunCaseVI"]["peak_rss_MB"]
+            row("peak resident memory: one run of case VI / the batch with --jobs 2 (all its processes)",
+                "%.0f MB / %.0f MB: %.2fx" % (single, two["peak_rss_MB"], two["peak_rss_MB"] / single),
+                "<= 100 MB / <= 2x")
+
+    print("\n| what | measured (median) | budget |\n|---|---|---|")
+    for what, figure, budget in rows:
+        print("| %s | %s | %s |" % (what, figure, budget))
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    main(sys.argv[1])

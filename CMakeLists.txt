@@ -71,7 +71,9 @@ add_library(sim
 add_library(testbed::sim ALIAS sim)
 target_include_directories(sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC controller mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::OSMESA PNG::PNG Threads::Threads)
+  PRIVATE PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
+# OSMesa is loaded at run time, only by a run that renders (sim/renderer.cpp): its header here
+target_include_directories(sim PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_compile_definitions(sim PUBLIC TESTBED_VERSION="${PROJECT_VERSION}"
   PRIVATE TESTBED_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 target_compile_options(sim PRIVATE ${TESTBED_WARNINGS})

@@ -1,6 +1,7 @@
 #include "sim/renderer.h"
 
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 
 #include <cmath>
 #include <cstdio>
@@ -40,6 +41,38 @@ Rgb InkColour(const std::string& c) {
   return {80, 80, 80};
 }
 
+namespace {
+
+// OSMesa, loaded when the first renderer is made: it brings LLVM (about 50 MB resident and 80 ms
+// of relocations), which a run without frames should not pay. MuJoCo finds the GL functions in it
+// by itself (OSMesaGetProcAddress).
+struct OsMesa {
+  decltype(&OSMesaCreateContextExt) create_context = nullptr;
+  decltype(&OSMesaMakeCurrent) make_current = nullptr;
+  decltype(&OSMesaDestroyContext) destroy_context = nullptr;
+};
+
+const OsMesa& LoadOsMesa() {
+  static const OsMesa api = [] {
+    void* lib = nullptr;
+    for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"}) {
+      if ((lib = dlopen(name, RTLD_NOW | RTLD_GLOBAL)) != nullptr) break;
+    }
+    if (lib == nullptr) throw std::runtime_error(std::string("OSMesa: cannot load libOSMesa: ") + dlerror());
+    OsMesa a;
+    a.create_context = reinterpret_cast<decltype(a.create_context)>(dlsym(lib, "OSMesaCreateContextExt"));
+    a.make_current = reinterpret_cast<decltype(a.make_current)>(dlsym(lib, "OSMesaMakeCurrent"));
+    a.destroy_context = reinterpret_cast<decltype(a.destroy_context)>(dlsym(lib, "OSMesaDestroyContext"));
+    if (!a.create_context || !a.make_current || !a.destroy_context) {
+      throw std::runtime_error("OSMesa: libOSMesa lacks the context functions");
+    }
+    return a;
+  }();
+  return api;
+}
+
+}  // namespace
+
 struct FrameRenderer::Gl {
   OSMesaContext context = nullptr;
   std::vector<uint8_t> buffer;
@@ -60,12 +93,13 @@ FrameRenderer::FrameRenderer(const mjModel* m, const RenderOptions& options,
   }
 
   // the OSMesa context first, then MuJoCo's rendering context in it
-  gl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  const OsMesa& osmesa = LoadOsMesa();
+  gl_->context = osmesa.create_context(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (gl_->context == nullptr) throw std::runtime_error("OSMesa: cannot create a context");
   gl_->buffer.resize(static_cast<size_t>(options.width) * options.height * 4);
-  if (!OSMesaMakeCurrent(gl_->context, gl_->buffer.data(), GL_UNSIGNED_BYTE, options.width,
+  if (!osmesa.make_current(gl_->context, gl_->buffer.data(), GL_UNSIGNED_BYTE, options.width,
                          options.height)) {
-    OSMesaDestroyContext(gl_->context);
+    osmesa.destroy_context(gl_->context);
     throw std::runtime_error("OSMesa: cannot make the context current");
   }
   mjv_defaultScene(&gl_->scene);
@@ -92,7 +126,7 @@ FrameRenderer::~FrameRenderer() {
   mjr_freeContext(&gl_->render);
   mjv_freeScene(&gl_->scene);
   if (copy_ != nullptr) mj_deleteData(copy_);
-  OSMesaDestroyContext(gl_->context);
+  LoadOsMesa().destroy_context(gl_->context);
 }
 
 int FrameRenderer::CameraId(const std::string& name) const {

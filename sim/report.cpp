@@ -159,6 +159,16 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
           "back (elastic); the Maxwell law yields, rings (the paper's coefficients give a damping "
           "ratio of about 0.12) and keeps an offset of about (1/Cd)∫τ dt (plastic).\n\n";
   }
+  if (fs::exists(dir / "figures" / "kd_under_the_wag.png")) {
+    md << "![kd under the wag](figures/kd_under_the_wag.png)\n\n"
+       << "**One push under the wag** (three levels, as in cases V and VI; sweep over the laws' "
+          "Kd, ten repetitions each): the settled offset against the law's prediction "
+          "|P (1/Cd)∫τ dt|. The null space left to the law turns with the wagging joint 1; with "
+          "the paper's Kd = 100 the laws settle slower than it turns (Maxwell rings at a damping "
+          "ratio of 0.12, Voigt returns over Cd/Kd = 0.6 s), and the settled figure scatters. "
+          "From Kd = 800 on, Voigt returns (below 0.1, green band) and Maxwell keeps its "
+          "predicted offset (0.8 to 1.2, purple band).\n\n";
+  }
   if (!renders_dir.empty() && fs::is_directory(renders_dir)) {
     md << "## Frames\n\nRendered image sequences: `" << renders_dir
        << "/case_<c>/<camera>/frame_NNNNN.png`.\n";

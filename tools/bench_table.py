@@ -91,11 +91,10 @@ def main(directory):
         one, two = b["BM_BatchSixCasesTenReps/1"], b["BM_BatchSixCasesTenReps/2"]
         row("batch, six cases x ten repetitions: --jobs 1 / --jobs 2",
             "%.1f s / %.1f s: speed-up %.2fx" % (one["s"], two["s"], one["s"] / two["s"]), ">= 1.8x")
-        if "BM_OneRunCaseVI" in b:
-            single = b["BM_OneRunCaseVI"]["peak_rss_MB"]
-            row("peak resident memory: one run of case VI / the batch with --jobs 2 (all its processes)",
-                "%.0f MB / %.0f MB: %.2fx" % (single, two["peak_rss_MB"], two["peak_rss_MB"] / single),
-                "<= 100 MB / <= 2x")
+    if have(b, "BM_OneRunCaseVI", "BM_BatchPeakMemory"):
+        single, batch = b["BM_OneRunCaseVI"]["peak_pss_MB"], b["BM_BatchPeakMemory"]["peak_pss_MB"]
+        row("peak memory (proportional set size): one run of case VI / a batch with --jobs 2, all "
+            "its processes", "%.0f MB / %.0f MB: %.2fx" % (single, batch, batch / single), "<= 100 MB / <= 2x")
 
     print("\n| what | measured (median) | budget |\n|---|---|---|")
     for what, figure, budget in rows:

@@ -13,6 +13,8 @@ Reads the CSV and JSON files the testbed wrote and writes PNG and SVG figures:
                       paper's published values for cases III and V (Fig. 12)
   voigt_vs_maxwell    a joint's displacement after the same push under each law, from the
                       isolated-push runs in RESULTS_DIR/isolated/ (if present)
+  kd_under_the_wag    plastic_ratio of one push under the wag against the laws' Kd, from the
+                      sweep in RESULTS_DIR/isolated_kd/sweep.csv (if present)
 """
 import csv
 import json
@@ -196,6 +198,40 @@ def voigt_vs_maxwell(results, out):
     return True
 
 
+def kd_under_the_wag(results, out):
+    path = os.path.join(results, "isolated_kd", "sweep.csv")
+    if not os.path.exists(path):
+        return False
+    points = {}
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            if row["status"] != "ok":
+                continue
+            law = "voigt" if "voigt" in row["case"] else "maxwell"
+            points.setdefault(law, {}).setdefault(float(row["tasks.2.Kd"]), []).append(float(row["max_plastic_ratio"]))
+    fig, ax = plt.subplots(figsize=(6.4, 3.0))
+    ax.axhspan(0.8, 1.2, color="tab:purple", alpha=0.12, lw=0)
+    ax.axhspan(0.0, 0.1, color="tab:green", alpha=0.12, lw=0)
+    for law, colour in (("voigt", "tab:green"), ("maxwell", "tab:purple")):
+        if law not in points:
+            continue
+        kd = sorted(points[law])
+        mean = [sum(points[law][k]) / len(points[law][k]) for k in kd]
+        lo = [m - min(points[law][k]) for m, k in zip(mean, kd)]
+        hi = [max(points[law][k]) - m for m, k in zip(mean, kd)]
+        ax.errorbar(kd, mean, yerr=[lo, hi], color=colour, marker="o", ms=4, capsize=3, lw=1.2,
+                    label=f"{law.capitalize()} (mean, min-max over the repetitions)")
+    ax.axvline(100, color="0.4", lw=0.8, ls="--")
+    ax.text(105, ax.get_ylim()[1] * 0.92, "paper's Kd", fontsize=7, color="0.3")
+    ax.set_xscale("log")
+    ax.set_xlabel("Kd (N m/rad), Md = 2, Cd = 60")
+    ax.set_ylabel("plastic_ratio after one push")
+    ax.set_title("One push under the wag: settled offset / predicted, against Kd")
+    ax.legend(fontsize=7)
+    save(fig, out, "kd_under_the_wag")
+    return True
+
+
 def main():
     if len(sys.argv) >= 3 and sys.argv[1] == "--run":
         for run in sys.argv[2:]:
@@ -213,6 +249,7 @@ def main():
     made = [k for k in CASES if case_figures(results, out, k)]
     fig12(results, out)
     voigt_vs_maxwell(results, out)
+    kd_under_the_wag(results, out)
     print(f"figures for cases {', '.join(made) or 'none'} in {out}")
 
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job: the paper's six cases, ten repetitions each, with statistics, frames of the first
-# repetition of each case, the isolated-push pair (Voigt against Maxwell), figures and the report.
+# repetition of each case, the isolated pushes (Voigt against Maxwell, at two and three levels, and
+# under the wag a sweep over the laws' Kd), figures and the report.
 #   tools/paper.sh [RESULTS_DIR [RENDERS_DIR]]      (default: results/ and renders/)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,7 +11,10 @@ renders="${2:-renders}"
 status=0
 build/testbed batch scenarios/case_*.yaml --reps 10 --jobs "$(nproc)" --out "$out" \
   --render --render-dir "$renders" || status=$?
-build/testbed batch scenarios/isolated/voigt.yaml scenarios/isolated/maxwell.yaml --reps 1 \
-  --jobs "$(nproc)" --out "$out/isolated" || status=$?
+build/testbed batch scenarios/isolated/*.yaml --reps 1 --jobs "$(nproc)" --out "$out/isolated" \
+  || status=$?
+build/testbed batch scenarios/isolated/voigt_wag.yaml scenarios/isolated/maxwell_wag.yaml \
+  --reps 10 --jobs "$(nproc)" --out "$out/isolated_kd" \
+  --sweep tasks.2.Kd=100,200,400,800,1800,3600 || status=$?
 build/testbed report "$out" --render-dir "$renders"
 exit "$status"

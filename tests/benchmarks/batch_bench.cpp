@@ -1,8 +1,9 @@
 // Batch benchmarks (Google Benchmark): the testbed binary as a user runs it, timed by the wall
-// clock, with the peak resident memory of its whole process tree (the batch and the runs it
-// spawns, summed, sampled every 5 ms from /proc):
+// clock:
 //   - the six cases x ten repetitions without rendering, with --jobs 1 and --jobs 2;
-//   - one run of case VI without rendering.
+//   - the peak memory of a batch with --jobs 2 and of one run of case VI without rendering: the
+//     proportional set size of the whole process tree (the batch and the runs it spawns),
+//     sampled every 20 ms from /proc.
 // tools/bench.sh runs them and derives the speed-up and the memory ratio. They report; they do
 // not fail.
 #include <benchmark/benchmark.h>
@@ -16,7 +17,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <map>
+#include <limits>
 #include <string>
 #include <thread>
 #include <vector>
@@ -30,35 +31,35 @@ namespace fs = std::filesystem;
 const std::string kSource = TESTBED_SOURCE_DIR;
 const std::string kBinary = TESTBED_BINARY;
 
-// resident bytes of `root` and all its descendants, from /proc
-double TreeRssBytes(pid_t root) {
-  std::map<pid_t, pid_t> parent;
-  std::map<pid_t, double> rss;
-  const double page = static_cast<double>(sysconf(_SC_PAGESIZE));
-  for (const auto& e : fs::directory_iterator("/proc")) {
-    const std::string name = e.path().filename().string();
-    if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::ifstream stat(e.path() / "stat"), statm(e.path() / "statm");
-    std::string line;
-    if (!std::getline(stat, line)) continue;
-    const size_t close = line.rfind(')');  // the command may hold spaces
-    if (close == std::string::npos) continue;
-    char state = 0;
-    int ppid = 0;
-    if (std::sscanf(line.c_str() + close + 1, " %c %d", &state, &ppid) != 2) continue;
-    long size = 0, resident = 0;
-    if (!(statm >> size >> resident)) continue;
-    const pid_t pid = std::stoi(name);
-    parent[pid] = ppid;
-    rss[pid] = resident * page;
+// the processes below `pid`, from /proc/<pid>/task/<tid>/children
+void Descendants(pid_t pid, std::vector<pid_t>& out) {
+  std::error_code ec;
+  for (const auto& task : fs::directory_iterator(fs::path("/proc") / std::to_string(pid) / "task", ec)) {
+    std::ifstream children(task.path() / "children");
+    pid_t child = 0;
+    while (children >> child) {
+      out.push_back(child);
+      Descendants(child, out);
+    }
   }
+}
+
+// proportional set size of `root` and its descendants (shared pages split between the processes
+// that share them, so a tree's figure is what it costs the machine), from smaps_rollup
+double TreePssBytes(pid_t root) {
+  std::vector<pid_t> tree{root};
+  Descendants(root, tree);
   double total = 0.0;
-  for (const auto& [pid, bytes] : rss) {
-    for (pid_t p = pid; p > 1; p = parent.count(p) ? parent[p] : 0) {
-      if (p == root) {
-        total += bytes;
+  for (pid_t pid : tree) {
+    std::ifstream rollup(fs::path("/proc") / std::to_string(pid) / "smaps_rollup");
+    std::string key;
+    double kb = 0.0;
+    while (rollup >> key) {
+      if (key == "Pss:" && rollup >> kb) {
+        total += kb * 1024.0;
         break;
       }
+      rollup.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
     }
   }
   return total;
@@ -66,11 +67,12 @@ double TreeRssBytes(pid_t root) {
 
 struct Outcome {
   int exit_code = -1;
-  double peak_rss_bytes = 0.0;
+  double peak_pss_bytes = 0.0;
 };
 
-// runs the testbed with `args`, output to /dev/null, sampling the tree's memory until it ends
-Outcome Run(const std::vector<std::string>& args) {
+// runs the testbed with `args`, output to /dev/null; with `sample_memory`, samples the tree's
+// memory every 20 ms until it ends (the sampling costs CPU: timed benchmarks do not sample)
+Outcome Run(const std::vector<std::string>& args, bool sample_memory) {
   std::vector<char*> argv{const_cast<char*>(kBinary.c_str())};
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -80,12 +82,17 @@ Outcome Run(const std::vector<std::string>& args) {
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
   pid_t pid = 0;
   Outcome out;
-  if (posix_spawn(&pid, kBinary.c_str(), &actions, nullptr, argv.data(), environ) != 0) return out;
+  const int spawned = posix_spawn(&pid, kBinary.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) return out;
   int status = 0;
-  while (waitpid(pid, &status, WNOHANG) == 0) {
-    out.peak_rss_bytes = std::max(out.peak_rss_bytes, TreeRssBytes(pid));
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  if (sample_memory) {
+    while (waitpid(pid, &status, WNOHANG) == 0) {
+      out.peak_pss_bytes = std::max(out.peak_pss_bytes, TreePssBytes(pid));
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  } else {
+    waitpid(pid, &status, 0);
   }
   out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return out;
@@ -103,39 +110,51 @@ std::vector<std::string> SixCases() {
   return files;
 }
 
+std::vector<std::string> BatchArgs(int reps, int jobs, const fs::path& out) {
+  std::vector<std::string> args{"batch"};
+  for (const std::string& f : SixCases()) args.push_back(f);
+  for (const std::string& a : {std::string("--reps"), std::to_string(reps), std::string("--jobs"),
+                               std::to_string(jobs), std::string("--out"), out.string()}) {
+    args.push_back(a);
+  }
+  return args;
+}
+
+// wall time of the six cases x ten repetitions (60 runs), --jobs 1 or 2
 void BM_BatchSixCasesTenReps(benchmark::State& state) {
-  const std::string jobs = std::to_string(state.range(0));
-  Outcome o;
   for (auto _ : state) {
     state.PauseTiming();
     const fs::path out = Scratch("batch");
-    std::vector<std::string> args{"batch"};
-    for (const std::string& f : SixCases()) args.push_back(f);
-    for (const char* a : {"--reps", "10", "--jobs"}) args.push_back(a);
-    args.push_back(jobs);
-    args.push_back("--out");
-    args.push_back(out.string());
     state.ResumeTiming();
-    o = Run(args);
-    if (o.exit_code != 0) state.SkipWithError("the batch failed");
+    if (Run(BatchArgs(10, static_cast<int>(state.range(0)), out), false).exit_code != 0) {
+      state.SkipWithError("the batch failed");
+    }
   }
   state.counters["runs"] = 60;
-  state.counters["peak_rss_MB"] = o.peak_rss_bytes / 1e6;
 }
 BENCHMARK(BM_BatchSixCasesTenReps)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
-void BM_OneRunCaseVI(benchmark::State& state) {
-  Outcome o;
+// peak memory of a batch (six cases x two repetitions) with --jobs 2: the batch and its runs
+void BM_BatchPeakMemory(benchmark::State& state) {
   double peak = 0.0;
   for (auto _ : state) {
-    state.PauseTiming();
-    const fs::path out = Scratch("run");
-    state.ResumeTiming();
-    o = Run({"run", kSource + "/scenarios/case_6.yaml", "--out", out.string()});
-    if (o.exit_code != 0) state.SkipWithError("the run failed");
-    peak = std::max(peak, o.peak_rss_bytes);
+    const Outcome o = Run(BatchArgs(2, 2, Scratch("batch_memory")), true);
+    if (o.exit_code != 0) state.SkipWithError("the batch failed");
+    peak = std::max(peak, o.peak_pss_bytes);
   }
-  state.counters["peak_rss_MB"] = peak / 1e6;
+  state.counters["peak_pss_MB"] = peak / 1e6;
+}
+BENCHMARK(BM_BatchPeakMemory)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+// one run of case VI (with its push-free reference run), written: wall time and peak memory
+void BM_OneRunCaseVI(benchmark::State& state) {
+  double peak = 0.0;
+  for (auto _ : state) {
+    const Outcome o = Run({"run", kSource + "/scenarios/case_6.yaml", "--out", Scratch("run").string()}, true);
+    if (o.exit_code != 0) state.SkipWithError("the run failed");
+    peak = std::max(peak, o.peak_pss_bytes);
+  }
+  state.counters["peak_pss_MB"] = peak / 1e6;
 }
 BENCHMARK(BM_OneRunCaseVI)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 

@@ -23,6 +23,9 @@ struct Simulation {
   std::vector<Eigen::MatrixXd> push_projectors;
   std::string status = "ok";
   LimitMonitor monitor;
+  // periods whose command met the acceleration limits only by leaving the new solution, and
+  // those where even that failed and the main task was given priority over them
+  int acceleration_limited_periods = 0, acceleration_overridden_periods = 0;
 };
 
 Simulation Simulate(const Scenario& s, const controller::RobotModel& robot, const mjModel* m,
@@ -30,7 +33,7 @@ Simulation Simulate(const Scenario& s, const controller::RobotModel& robot, cons
                     FrameRenderer* renderer = nullptr, double board_z = 0.0, double fps = 30.0) {
   const double T = s.control_period_s();
   const int steps = static_cast<int>(std::lround(s.duration_s / T));
-  Simulation out{Trace(steps, robot.n, static_cast<int>(s.controller.tasks.size())), {}, "ok", {}};
+  Simulation out{Trace(steps, robot.n, static_cast<int>(s.controller.tasks.size())), {}, "ok", {}, 0, 0};
 
   std::vector<Push> pushes;
   for (const PushSpec& spec : push_specs) pushes.push_back(Push{spec});
@@ -80,6 +83,8 @@ Simulation Simulate(const Scenario& s, const controller::RobotModel& robot, cons
       law_prev = rep.compliance_displacement;
     }
     tr.size = k + 1;
+    out.acceleration_limited_periods += rep.acceleration_limited;
+    out.acceleration_overridden_periods += rep.acceleration_overridden;
     while (next_push_end < pushes.size() &&
            meas.t >= pushes[next_push_end].spec.start_s + pushes[next_push_end].spec.duration_s) {
       out.push_projectors.push_back(ctrl.compliance_projector());
@@ -235,6 +240,8 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   j["max_torque_ratio"] = run.monitor.max_torque_ratio;
   j["min_range_margin_rad"] = run.monitor.min_range_margin_rad;
   j["min_command_range_margin_rad"] = run.monitor.min_command_range_margin_rad;
+  j["acceleration_limited_periods"] = run.acceleration_limited_periods;
+  j["acceleration_overridden_periods"] = run.acceleration_overridden_periods;
   Eigen::VectorXd Cd;
   for (const auto& t : s.controller.tasks) {
     if (t.is_compliance()) Cd = t.viscoelastic.Cd;

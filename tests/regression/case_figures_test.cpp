@@ -49,6 +49,8 @@ TEST(PaperSchedules, CasesThreeToSixKeepDrawingWithinTheLimits) {
     EXPECT_LT(r.summary["circle_error_rms_m"].get<double>(), 2e-4) << file;
     EXPECT_LE(r.summary["max_velocity_ratio"].get<double>(), 1.0) << file;
     EXPECT_LE(r.summary["max_torque_ratio"].get<double>(), 1.0) << file;
+    // the acceleration limits were always met with the main task kept (never overridden)
+    EXPECT_EQ(r.summary["acceleration_overridden_periods"].get<int>(), 0) << file;
     EXPECT_GE(r.summary["pushes"].size(), 5u) << file;
     // the observer tracks the true external torque of every push
     EXPECT_LT(r.summary["max_observer_rms_error_fraction"].get<double>(), 0.10) << file;

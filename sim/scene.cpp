@@ -172,6 +172,10 @@ std::string ComposeSceneXml(const std::string& urdf_path, const controller::Robo
       << "  <option timestep=\"" << Num(params.timestep_s) << "\" integrator=\"Euler\">\n"
       << "    <flag contact=\"disable\"/>\n"
       << "  </option>\n"
+      // no contacts, at most the 7 joint limits as constraints: MuJoCo's default sizes would
+      // give every mjData a 10 MB stack to allocate and clear (exceeding these is a warning,
+      // and so a failed run)
+      << "  <size njmax=\"32\" nconmax=\"8\"/>\n"
       << "  <visual>\n"
       << "    <global offwidth=\"" << params.offscreen_width << "\" offheight=\""
       << params.offscreen_height << "\"/>\n"

@@ -34,6 +34,7 @@ struct Job {
   std::string label;
   fs::path dir;                   // the run's directory
   std::string scenario;           // its resolved scenario, as the run records it
+  bool timeseries = true;         // the run writes timeseries.csv
 };
 
 volatile std::sig_atomic_t g_interrupted = 0;
@@ -42,6 +43,7 @@ void OnInterrupt(int) { g_interrupted = 1; }
 // a finished run: its summary is there and it ran the same resolved scenario
 bool Finished(const Job& job) {
   if (!fs::exists(job.dir / "summary.json") || !fs::exists(job.dir / "scenario.yaml")) return false;
+  if (job.timeseries && !fs::exists(job.dir / "timeseries.csv")) return false;
   std::ifstream in(job.dir / "scenario.yaml");
   std::stringstream recorded;
   recorded << in.rdbuf();
@@ -250,6 +252,8 @@ int RunBatch(const BatchOptions& o) {
           job.args.push_back("--set");
           job.args.push_back(set);
         }
+        job.timeseries = o.timeseries;
+        if (!o.timeseries) job.args.push_back("--no-timeseries");
         if (!o.render_args.empty() && (r == 0 || o.render_all)) {
           job.args.push_back("--render");
           job.args.insert(job.args.end(), o.render_args.begin(), o.render_args.end());

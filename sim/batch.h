@@ -34,6 +34,7 @@ struct BatchOptions {
   std::vector<std::string> render_args;  // if set: `testbed run` rendering options, for rep 0
   bool render_all = false;               // ... or for every repetition
   bool resume = false;  // skip the runs already finished with the same resolved scenario
+  bool timeseries = true;  // false: the runs write no timeseries.csv (--no-timeseries)
   std::string executable;              // path of the testbed binary
 };
 

@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
   };
   uint64_t seed = 0;
   int rep = 0, reps = 10, jobs = 1;
-  bool quiet = false;
+  bool quiet = false, no_timeseries = false;
 
   CLI::App* run = app.add_subcommand("run", "run one scenario headless");
   run->add_option("scenario", scenario_path, "scenario YAML file")->required()->check(CLI::ExistingFile);
@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
   run->add_option("--rep", rep, "repetition number (seed offset, jittered pushes)")->check(CLI::Range(0, 9999));
   run->add_option("--set", overrides, "override a scenario value: key.path=value");
   run->add_flag("--quiet", quiet, "print nothing on success");
+  run->add_flag("--no-timeseries", no_timeseries, "write no timeseries.csv (the figures are the same)");
   run->add_flag("--render", render, "write a PNG sequence of the run (OSMesa, headless)");
   add_render_options(run);
 
@@ -79,6 +80,7 @@ int main(int argc, char** argv) {
   batch->add_option("--sweep-file", sweep_file, "sweep file: YAML key.path: [values]")->check(CLI::ExistingFile);
   batch->add_option("--emit-jobs", emit_jobs, "write the run commands to FILE, one per line, and run nothing");
   batch->add_flag("--resume", resume, "keep the runs that already finished, run the others");
+  batch->add_flag("--no-timeseries", no_timeseries, "the runs write no timeseries.csv (large sweeps)");
   batch->add_flag("--render", render, "render the first repetition of each case");
   batch->add_flag("--render-all", render_all, "render every repetition");
   add_render_options(batch);
@@ -142,6 +144,7 @@ int main(int argc, char** argv) {
       options.rep = rep;
       options.render = render_options;
       options.render.enabled = render;
+      options.write_timeseries = !no_timeseries;
       const sim::RunResult r = sim::RunScenario(s, options);
       if (!quiet || !r.ok()) {
         std::printf("%s rep_%02d: %s  circle error rms %.3g m, max %.3g m  -> %s\n",
@@ -164,6 +167,7 @@ int main(int argc, char** argv) {
       }
       options.emit_jobs = emit_jobs;
       options.resume = resume;
+      options.timeseries = !no_timeseries;
       if (render || render_all) {
         options.render_args = render_args;
         options.render_all = render_all;

@@ -1,5 +1,7 @@
 #include "sim/report.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -54,6 +56,35 @@ std::string Sci(const std::string& value) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.3g", std::strtod(value.c_str(), nullptr));
   return buf;
+}
+
+// The per-push figures of one run (SPEC section 7) as a Markdown table; empty without pushes.
+std::string PushTable(const fs::path& run) {
+  if (!fs::exists(run / "summary.json")) return "";
+  const nlohmann::json summary = ReadJson((run / "summary.json").string());
+  if (!summary.contains("pushes") || summary["pushes"].empty()) return "";
+  auto g = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof(buf), "%.3g", v);
+    return std::string(buf);
+  };
+  std::ostringstream md;
+  md << "| push | start | body | peak true τ_ext | observer error | peak displacement | before the "
+        "next push | predicted \\|P ∫τ/Cd\\| | plastic_ratio | ringing_ratio |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
+  int k = 0;
+  for (const auto& p : summary["pushes"]) {
+    double peak = 0.0;
+    for (const auto& v : p["peak_tau_ext_true_nm"]) peak = std::max(peak, std::abs(v.get<double>()));
+    md << "| " << ++k << " | " << g(p["start_s"].get<double>()) << " s | "
+       << p["body"].get<std::string>() << " | " << g(peak) << " N·m | "
+       << g(100.0 * p["observer_rms_error_fraction"].get<double>()) << " % | "
+       << g(p["peak_displacement_rad"].get<double>()) << " rad | "
+       << g(p["settled_displacement_rad"].get<double>()) << " rad | "
+       << g(p["predicted_plastic_offset_rad"].get<double>()) << " rad | "
+       << g(p["plastic_ratio"].get<double>()) << " | " << g(p["ringing_ratio"].get<double>()) << " |\n";
+  }
+  return md.str();
 }
 
 }  // namespace
@@ -147,6 +178,15 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
          << "**External joint torques** (Figs. 7a–10a): the momentum observer's estimate (dashed) "
             "against the true torque of the scripted pushes, J^T F (solid), for the joints a push "
             "reaches; pushes shaded.\n\n";
+    }
+    const std::string pushes = PushTable(dir / (std::string("case_") + c) / "rep_00");
+    if (!pushes.empty()) {
+      md << "**Per push** (first repetition): the peak true external joint torque, the observer's "
+            "RMS error during the push against its peak, the displacement against the same run "
+            "without pushes (peak, and just before the next push: the schedule leaves 1–4 s, too "
+            "little to settle), the offset the law predicts, their ratio and how much the law "
+            "rings (peak displacement / displacement before the next push).\n\n"
+         << pushes << "\n";
     }
     md << "![path](" << base << "_path.png) ![error](" << base << "_error.png)\n\n"
        << "**Tip path** in the X–Y plane against the desired circle (Figs. 5b, 6b), and the "

@@ -267,9 +267,11 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   if (options.write) {
     const std::string staging = BeginAtomicDirectory(result.directory);
     try {
-      WriteFileAtomic(staging + "/timeseries.csv", [&](std::ostream& out) {
-        run.trace.WriteCsv(out, reference ? &reference->trace : nullptr);
-      });
+      if (options.write_timeseries) {
+        WriteFileAtomic(staging + "/timeseries.csv", [&](std::ostream& out) {
+          run.trace.WriteCsv(out, reference ? &reference->trace : nullptr);
+        });
+      }
       // the whiteboard as the pen left it
       InkTrail ink(p0.z());
       for (int k = 0; k < run.trace.size; ++k) ink.Add(run.trace.p_true.row(k).transpose());

@@ -14,6 +14,7 @@ struct RunOptions {
   std::string out_dir = "results";  // results go to <out_dir>/case_<case>/rep_<rep>/
   int rep = 0;                      // repetition: seed = scenario seed + rep, pushes jittered
   bool write = true;                // write the run's files
+  bool write_timeseries = true;     // ... and among them timeseries.csv (sweeps may skip it)
   RenderOptions render;             // frames of the run (off by default)
 };
 

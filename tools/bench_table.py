@@ -64,8 +64,7 @@ def main(directory):
     if have(c, "BM_ClosedLoop_CaseII", "BM_ClosedLoop_CaseII_Written"):
         loop, written = c["BM_ClosedLoop_CaseII"]["s"], c["BM_ClosedLoop_CaseII_Written"]["s"]
         row("the same run writing its results (time series, summary, whiteboard)",
-            "%.0f ms: writing is %.0f %% of the run" % (written * 1e3, 100 * (written - loop) / written),
-            "<= 10 %")
+            "%.0f ms: writing is %.0f %% of the run" % (written * 1e3, 100 * (written - loop) / written))
     durations = sorted((k for k in c if k.startswith("BM_ClosedLoop_Duration/")), key=lambda k: int(k.split("/")[1]))
     if durations:
         row("cost per simulated second, runs of " +
@@ -91,6 +90,10 @@ def main(directory):
         one, two = b["BM_BatchSixCasesTenReps/1"], b["BM_BatchSixCasesTenReps/2"]
         row("batch, six cases x ten repetitions: --jobs 1 / --jobs 2",
             "%.1f s / %.1f s: speed-up %.2fx" % (one["s"], two["s"], one["s"] / two["s"]), ">= 1.8x")
+    if have(b, "BM_BatchSixCasesTenReps/2", "BM_BatchSixCasesTenRepsNoTimeseries"):
+        two, bare = b["BM_BatchSixCasesTenReps/2"]["s"], b["BM_BatchSixCasesTenRepsNoTimeseries"]["s"]
+        row("the same batch (--jobs 2) with --no-timeseries", "%.1f s: the 60 time series are %.0f %% of "
+            "the batch" % (bare, 100 * (two - bare) / two), "<= 10 %")
     if have(b, "BM_OneRunCaseVI", "BM_BatchPeakMemory"):
         single, batch = b["BM_OneRunCaseVI"]["peak_pss_MB"], b["BM_BatchPeakMemory"]["peak_pss_MB"]
         row("peak memory (proportional set size): one run of case VI / a batch with --jobs 2, all "

@@ -1,6 +1,7 @@
 // Batch benchmarks (Google Benchmark): the testbed binary as a user runs it, timed by the wall
 // clock:
-//   - the six cases x ten repetitions without rendering, with --jobs 1 and --jobs 2;
+//   - the six cases x ten repetitions without rendering, with --jobs 1 and --jobs 2, and with
+//     --jobs 2 and --no-timeseries (the share of the time series in the batch);
 //   - the peak memory of a batch with --jobs 2 and of one run of case VI without rendering: the
 //     proportional set size of the whole process tree (the batch and the runs it spawns),
 //     sampled every 20 ms from /proc.
@@ -110,13 +111,14 @@ std::vector<std::string> SixCases() {
   return files;
 }
 
-std::vector<std::string> BatchArgs(int reps, int jobs, const fs::path& out) {
+std::vector<std::string> BatchArgs(int reps, int jobs, const fs::path& out, bool timeseries = true) {
   std::vector<std::string> args{"batch"};
   for (const std::string& f : SixCases()) args.push_back(f);
   for (const std::string& a : {std::string("--reps"), std::to_string(reps), std::string("--jobs"),
                                std::to_string(jobs), std::string("--out"), out.string()}) {
     args.push_back(a);
   }
+  if (!timeseries) args.push_back("--no-timeseries");
   return args;
 }
 
@@ -133,6 +135,17 @@ void BM_BatchSixCasesTenReps(benchmark::State& state) {
   state.counters["runs"] = 60;
 }
 BENCHMARK(BM_BatchSixCasesTenReps)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+// the same with --jobs 2 and --no-timeseries: what writing the 60 time series costs the batch
+void BM_BatchSixCasesTenRepsNoTimeseries(benchmark::State& state) {
+  for (auto _ : state) {
+    state.PauseTiming();
+    const fs::path out = Scratch("batch_no_timeseries");
+    state.ResumeTiming();
+    if (Run(BatchArgs(10, 2, out, false), false).exit_code != 0) state.SkipWithError("the batch failed");
+  }
+}
+BENCHMARK(BM_BatchSixCasesTenRepsNoTimeseries)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 // peak memory of a batch (six cases x two repetitions) with --jobs 2: the batch and its runs
 void BM_BatchPeakMemory(benchmark::State& state) {

@@ -52,6 +52,30 @@ TEST(CaseI, CommandLineRunWritesTheResultsAndIsBitIdenticalWhenRepeated) {
   }
 }
 
+// --no-timeseries (large sweeps): every other file, and the same figures, without the CSV
+TEST(CommandLine, NoTimeseriesWritesTheSameFiguresWithoutTheCsv) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::temp_directory_path() / "testbed_no_timeseries";
+  fs::remove_all(out);
+  const std::string run = std::string(TESTBED_BINARY) + " run " + Scenario("case_4.yaml") + " --quiet --out ";
+  ASSERT_EQ(std::system((run + (out / "with").string()).c_str()), 0);
+  ASSERT_EQ(std::system((run + (out / "without").string() + " --no-timeseries").c_str()), 0);
+  const fs::path with = out / "with/case_IV/rep_00", without = out / "without/case_IV/rep_00";
+  EXPECT_TRUE(fs::exists(with / "timeseries.csv"));
+  EXPECT_FALSE(fs::exists(without / "timeseries.csv"));
+  for (const char* file : {"summary.json", "scenario.yaml", "whiteboard.png"}) {
+    EXPECT_TRUE(fs::exists(without / file)) << file;
+  }
+  nlohmann::json a = ReadJson((with / "summary.json").string());
+  nlohmann::json b = ReadJson((without / "summary.json").string());
+  for (nlohmann::json* j : {&a, &b}) {
+    j->erase("wall_time_s");
+    j->erase("realtime_factor");
+  }
+  EXPECT_EQ(a.dump(), b.dump());
+  fs::remove_all(out);
+}
+
 TEST(CommandLine, BadScenarioExitsWithTwoAndWritesNothing) {
   const std::string out = std::filesystem::temp_directory_path() / "testbed_bad";
   std::filesystem::remove_all(out);

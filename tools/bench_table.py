@@ -65,6 +65,11 @@ def main(directory):
         loop, written = c["BM_ClosedLoop_CaseII"]["s"], c["BM_ClosedLoop_CaseII_Written"]["s"]
         row("the same run writing its results (time series, summary, whiteboard)",
             "%.0f ms: writing is %.0f %% of the run" % (written * 1e3, 100 * (written - loop) / written))
+    if have(c, "BM_ClosedLoop_CaseII_Written", "BM_ClosedLoop_CaseII_WrittenNoTimeseries"):
+        written, rest = c["BM_ClosedLoop_CaseII_Written"]["s"], c["BM_ClosedLoop_CaseII_WrittenNoTimeseries"]["s"]
+        row("... and all but the time series (--no-timeseries)",
+            "%.0f ms: the time series is %.0f %% of the run" % (rest * 1e3, 100 * (written - rest) / written),
+            "<= 10 %")
     durations = sorted((k for k in c if k.startswith("BM_ClosedLoop_Duration/")), key=lambda k: int(k.split("/")[1]))
     if durations:
         row("cost per simulated second, runs of " +

@@ -292,6 +292,20 @@ void BM_ClosedLoop_CaseII_Written(benchmark::State& state) {
 }
 BENCHMARK(BM_ClosedLoop_CaseII_Written)->Unit(benchmark::kMillisecond)->Iterations(5);
 
+// ... and writing all but timeseries.csv (--no-timeseries): the difference is the time series
+void BM_ClosedLoop_CaseII_WrittenNoTimeseries(benchmark::State& state) {
+  const sim::Scenario s = sim::LoadScenario(kSource + "/scenarios/case_2.yaml");
+  sim::RunOptions o;
+  o.out_dir = (std::filesystem::temp_directory_path() / "testbed_bench_written_no_ts").string();
+  o.write_timeseries = false;
+  for (auto _ : state) {
+    const sim::RunResult r = sim::RunScenario(s, o);
+    benchmark::DoNotOptimize(r.summary.size());
+  }
+  std::filesystem::remove_all(o.out_dir);
+}
+BENCHMARK(BM_ClosedLoop_CaseII_WrittenNoTimeseries)->Unit(benchmark::kMillisecond)->Iterations(5);
+
 // growth with the duration: case II's run (written) for 4.325, 8.65, 17.3 and 34.6 s; the time
 // per simulated second should not grow
 void BM_ClosedLoop_Duration(benchmark::State& state) {

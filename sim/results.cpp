@@ -12,6 +12,18 @@
 namespace fs = std::filesystem;
 
 namespace sim {
+namespace {
+
+// .<name><tag><pid> beside `target`: a staging or retired directory of this process
+fs::path HiddenSibling(const fs::path& target, const char* tag) {
+  std::string name = ".";
+  name += target.filename().string();
+  name += tag;
+  name += std::to_string(::getpid());
+  return target.parent_path() / name;
+}
+
+}  // namespace
 
 std::string BeginAtomicDirectory(const std::string& final_dir) {
   const fs::path target(final_dir);
@@ -21,8 +33,7 @@ std::string BeginAtomicDirectory(const std::string& final_dir) {
     throw std::runtime_error(target.parent_path().string() + ": cannot create the output directory: " +
                              ec.message());
   }
-  const fs::path staging = target.parent_path() /
-                           ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  const fs::path staging = HiddenSibling(target, ".tmp-");
   fs::remove_all(staging, ec);
   fs::create_directory(staging, ec);
   if (ec) throw std::runtime_error(staging.string() + ": cannot create: " + ec.message());
@@ -33,8 +44,7 @@ void CommitAtomicDirectory(const std::string& staging_dir, const std::string& fi
   std::error_code ec;
   const fs::path target(final_dir);
   if (fs::exists(target)) {
-    const fs::path old = target.parent_path() /
-                         ("." + target.filename().string() + ".old-" + std::to_string(::getpid()));
+    const fs::path old = HiddenSibling(target, ".old-");
     fs::remove_all(old, ec);
     fs::rename(target, old, ec);
     if (ec) throw std::runtime_error(final_dir + ": cannot replace: " + ec.message());
@@ -71,10 +81,7 @@ void WriteFileAtomic(const std::string& path, const std::string& contents) {
   });
 }
 
-namespace {
-
-template <typename Real>
-void AppendShortest(std::string& out, Real v) {
+void AppendNumber(std::string& out, double v) {
   char buf[32];
   if (!std::isfinite(v)) {
     out += std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
@@ -83,11 +90,6 @@ void AppendShortest(std::string& out, Real v) {
   const auto result = std::to_chars(buf, buf + sizeof(buf), v);
   out.append(buf, result.ptr);
 }
-
-}  // namespace
-
-void AppendNumber(std::string& out, double v) { AppendShortest(out, v); }
-void AppendNumber(std::string& out, float v) { AppendShortest(out, v); }
 
 nlohmann::json ReadJson(const std::string& path) {
   std::ifstream in(path);

@@ -21,9 +21,8 @@ void WriteFileAtomic(const std::string& path, const std::string& contents);
 // The same, the contents streamed by `write`.
 void WriteFileAtomic(const std::string& path, const std::function<void(std::ostream&)>& write);
 
-// Shortest text that reads back to the same double (or float).
+// Shortest text that reads back to the same double.
 void AppendNumber(std::string& out, double v);
-void AppendNumber(std::string& out, float v);
 
 nlohmann::json ReadJson(const std::string& path);
 

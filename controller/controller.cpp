@@ -276,10 +276,12 @@ const Command& Controller::Step(const Measurement& m) {
   // the box: speed limits, and the commanded position kept inside the range over one period;
   // with acceleration limits also a speed from which the joint can still stop before its range
   // ends: braking by a dt each period from v = n a dt covers a dt^2 n (n + 1) / 2, so at the
-  // distance d the speed is a dt (sqrt(1/4 + 2 d / (a dt^2)) - 1/2) (sqrt(2 a d) for dt -> 0)
+  // distance d the speed is a dt (sqrt(1/4 + 2 d / (a dt^2)) - 1/2) (sqrt(2 a d) for dt -> 0),
+  // written as 2 d / (dt (1/2 + sqrt(1/4 + 2 d / (a dt^2)))), which holds for a -> infinity too
   const bool braking = params_.acceleration_limits.size() == model_.n;
   auto braking_speed = [dt](double a, double d) {
-    return a * dt * (std::sqrt(0.25 + 2.0 * std::max(0.0, d) / (a * dt * dt)) - 0.5);
+    d = std::max(0.0, d);
+    return 2.0 * d / (dt * (0.5 + std::sqrt(0.25 + 2.0 * d / (a * dt * dt))));
   };
   for (int j = 0; j < model_.n; ++j) {
     const JointLimits& lim = model_.limits[j];

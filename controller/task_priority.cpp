@@ -81,6 +81,8 @@ void TaskPrioritySolver::Solve(const std::vector<LevelInput>& levels, const Eige
       }
     }
     qd += report.scale * delta_;
+    // what FeasibleScale let pass as rounding (below kNegligibleVelocity) stays inside too
+    qd = qd.cwiseMax(lower).cwiseMin(upper);
     partial_.col(i) = qd;
     if (i == 0) P_first_ = P_;
   }

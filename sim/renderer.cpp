@@ -64,6 +64,7 @@ const OsMesa& LoadOsMesa() {
     a.make_current = reinterpret_cast<decltype(a.make_current)>(dlsym(lib, "OSMesaMakeCurrent"));
     a.destroy_context = reinterpret_cast<decltype(a.destroy_context)>(dlsym(lib, "OSMesaDestroyContext"));
     if (!a.create_context || !a.make_current || !a.destroy_context) {
+      dlclose(lib);
       throw std::runtime_error("OSMesa: libOSMesa lacks the context functions");
     }
     return a;

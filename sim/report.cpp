@@ -63,9 +63,11 @@ std::string PushTable(const fs::path& run) {
   if (!fs::exists(run / "summary.json")) return "";
   const nlohmann::json summary = ReadJson((run / "summary.json").string());
   if (!summary.contains("pushes") || summary["pushes"].empty()) return "";
-  auto g = [](double v) {
+  // a figure the run did not reach (it failed before the push settled) is a dash
+  auto g = [](const nlohmann::json& p, const char* key, double scale = 1.0) {
+    if (!p.contains(key) || !p[key].is_number()) return std::string("—");
     char buf[32];
-    std::snprintf(buf, sizeof(buf), "%.3g", v);
+    std::snprintf(buf, sizeof(buf), "%.3g", scale * p[key].get<double>());
     return std::string(buf);
   };
   std::ostringstream md;
@@ -74,15 +76,19 @@ std::string PushTable(const fs::path& run) {
         "|---|---|---|---|---|---|---|---|---|---|\n";
   int k = 0;
   for (const auto& p : summary["pushes"]) {
-    double peak = 0.0;
-    for (const auto& v : p["peak_tau_ext_true_nm"]) peak = std::max(peak, std::abs(v.get<double>()));
-    md << "| " << ++k << " | " << g(p["start_s"].get<double>()) << " s | "
-       << p["body"].get<std::string>() << " | " << g(peak) << " N·m | "
-       << g(100.0 * p["observer_rms_error_fraction"].get<double>()) << " % | "
-       << g(p["peak_displacement_rad"].get<double>()) << " rad | "
-       << g(p["settled_displacement_rad"].get<double>()) << " rad | "
-       << g(p["predicted_plastic_offset_rad"].get<double>()) << " rad | "
-       << g(p["plastic_ratio"].get<double>()) << " | " << g(p["ringing_ratio"].get<double>()) << " |\n";
+    nlohmann::json peak = nlohmann::json::object();
+    if (p.contains("peak_tau_ext_true_nm") && p["peak_tau_ext_true_nm"].is_array()) {
+      double largest = 0.0;
+      for (const auto& v : p["peak_tau_ext_true_nm"]) {
+        if (v.is_number()) largest = std::max(largest, std::abs(v.get<double>()));
+      }
+      peak["nm"] = largest;
+    }
+    md << "| " << ++k << " | " << g(p, "start_s") << " s | " << p.value("body", std::string("—"))
+       << " | " << g(peak, "nm") << " N·m | " << g(p, "observer_rms_error_fraction", 100.0) << " % | "
+       << g(p, "peak_displacement_rad") << " rad | " << g(p, "settled_displacement_rad") << " rad | "
+       << g(p, "predicted_plastic_offset_rad") << " rad | " << g(p, "plastic_ratio") << " | "
+       << g(p, "ringing_ratio") << " |\n";
   }
   return md.str();
 }

@@ -22,6 +22,8 @@ def medians(path):
     for b in data["benchmarks"]:
         if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
             continue
+        if b.get("error_occurred"):
+            continue  # a benchmark that failed gives no figure (its row is left out)
         name = b["run_name"].replace("/iterations:", "#").split("#")[0].replace("/real_time", "")
         entry = {k: v for k, v in b.items() if isinstance(v, (int, float))}
         entry["s"] = b["real_time"] * UNIT[b["time_unit"]]

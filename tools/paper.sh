@@ -14,7 +14,7 @@ build/testbed batch scenarios/case_*.yaml --reps 10 --jobs "$(nproc)" --out "$ou
 build/testbed batch scenarios/isolated/*.yaml --reps 1 --jobs "$(nproc)" --out "$out/isolated" \
   || status=$?
 build/testbed batch scenarios/isolated/voigt_wag.yaml scenarios/isolated/maxwell_wag.yaml \
-  --reps 10 --jobs "$(nproc)" --out "$out/isolated_kd" \
+  --reps 10 --jobs "$(nproc)" --out "$out/isolated_kd" --no-timeseries \
   --sweep tasks.2.Kd=100,200,400,800,1800,3600 || status=$?
 build/testbed report "$out" --render-dir "$renders"
 exit "$status"

@@ -16,6 +16,7 @@ add_dependencies(batch_bench testbed)
 
 foreach(bench controller_bench render_bench batch_bench)
   target_compile_definitions(${bench} PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(${bench} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(${bench} PRIVATE ${TESTBED_WARNINGS})
   set_target_properties(${bench} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endforeach()

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -24,6 +25,8 @@
 #include <vector>
 
 extern char** environ;
+
+#include "tests/benchmarks/scratch.h"
 
 namespace {
 
@@ -87,22 +90,17 @@ Outcome Run(const std::vector<std::string>& args, bool sample_memory) {
   posix_spawn_file_actions_destroy(&actions);
   if (spawned != 0) return out;
   int status = 0;
-  if (sample_memory) {
-    while (waitpid(pid, &status, WNOHANG) == 0) {
+  for (;;) {
+    const pid_t done = waitpid(pid, &status, sample_memory ? WNOHANG : 0);
+    if (done == pid) break;
+    if (done < 0 && errno != EINTR) return out;  // lost the child: no figure
+    if (done == 0) {
       out.peak_pss_bytes = std::max(out.peak_pss_bytes, TreePssBytes(pid));
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-  } else {
-    waitpid(pid, &status, 0);
   }
   out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return out;
-}
-
-fs::path Scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("testbed_bench_" + name);
-  fs::remove_all(dir);
-  return dir;
 }
 
 std::vector<std::string> SixCases() {
@@ -126,7 +124,7 @@ std::vector<std::string> BatchArgs(int reps, int jobs, const fs::path& out, bool
 void BM_BatchSixCasesTenReps(benchmark::State& state) {
   for (auto _ : state) {
     state.PauseTiming();
-    const fs::path out = Scratch("batch");
+    const fs::path out = bench::Scratch("batch");
     state.ResumeTiming();
     if (Run(BatchArgs(10, static_cast<int>(state.range(0)), out), false).exit_code != 0) {
       state.SkipWithError("the batch failed");
@@ -140,7 +138,7 @@ BENCHMARK(BM_BatchSixCasesTenReps)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Us
 void BM_BatchSixCasesTenRepsNoTimeseries(benchmark::State& state) {
   for (auto _ : state) {
     state.PauseTiming();
-    const fs::path out = Scratch("batch_no_timeseries");
+    const fs::path out = bench::Scratch("batch_no_timeseries");
     state.ResumeTiming();
     if (Run(BatchArgs(10, 2, out, false), false).exit_code != 0) state.SkipWithError("the batch failed");
   }
@@ -151,7 +149,7 @@ BENCHMARK(BM_BatchSixCasesTenRepsNoTimeseries)->Unit(benchmark::kSecond)->UseRea
 void BM_BatchPeakMemory(benchmark::State& state) {
   double peak = 0.0;
   for (auto _ : state) {
-    const Outcome o = Run(BatchArgs(2, 2, Scratch("batch_memory")), true);
+    const Outcome o = Run(BatchArgs(2, 2, bench::Scratch("batch_memory")), true);
     if (o.exit_code != 0) state.SkipWithError("the batch failed");
     peak = std::max(peak, o.peak_pss_bytes);
   }
@@ -163,7 +161,7 @@ BENCHMARK(BM_BatchPeakMemory)->Unit(benchmark::kSecond)->UseRealTime()->Iteratio
 void BM_OneRunCaseVI(benchmark::State& state) {
   double peak = 0.0;
   for (auto _ : state) {
-    const Outcome o = Run({"run", kSource + "/scenarios/case_6.yaml", "--out", Scratch("run").string()}, true);
+    const Outcome o = Run({"run", kSource + "/scenarios/case_6.yaml", "--out", bench::Scratch("run").string()}, true);
     if (o.exit_code != 0) state.SkipWithError("the run failed");
     peak = std::max(peak, o.peak_pss_bytes);
   }
@@ -173,4 +171,4 @@ BENCHMARK(BM_OneRunCaseVI)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterat
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) { return bench::RunAndClean(argc, argv); }

@@ -18,6 +18,7 @@
 #include "controller/controller.h"
 #include "sim/run.h"
 #include "sim/scene.h"
+#include "tests/benchmarks/scratch.h"
 
 namespace {
 
@@ -329,4 +330,4 @@ BENCHMARK(BM_ClosedLoop_Duration)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmar
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) { return bench::RunAndClean(argc, argv); }

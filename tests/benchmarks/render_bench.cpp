@@ -23,6 +23,7 @@
 #include "sim/run.h"
 #include "sim/scenario.h"
 #include "sim/scene.h"
+#include "tests/benchmarks/scratch.h"
 
 namespace {
 
@@ -67,13 +68,6 @@ const Scene& TheScene() {
   return s;
 }
 
-fs::path Scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("testbed_bench_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 sim::RenderOptions Options(int width, int height, const fs::path& dir) {
   sim::RenderOptions o;
   o.enabled = true;
@@ -94,6 +88,7 @@ void BM_BareMujocoFrame(benchmark::State& state) {
   OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   std::vector<uint8_t> buffer(static_cast<size_t>(w) * h * 4), rgb(static_cast<size_t>(w) * h * 3);
   if (context == nullptr || !OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, w, h)) {
+    if (context != nullptr) OSMesaDestroyContext(context);
     state.SkipWithError("OSMesa: no context");
     return;
   }
@@ -126,7 +121,7 @@ BENCHMARK(BM_BareMujocoFrame)->Apply(SizeArgs);
 // ours, without the PNG: copy of the state, scene, ink, arrows, read-back
 void BM_OurFrameCapture(benchmark::State& state) {
   const Scene& s = TheScene();
-  const fs::path dir = Scratch("capture");
+  const fs::path dir = bench::Scratch("capture");
   sim::FrameRenderer r(s.model.get(), Options(state.range(0), state.range(1), dir), "VI", dir.string());
   for (auto _ : state) {
     const sim::Image image = r.Capture(s.data.get(), "overview", s.pushes, s.ink);
@@ -144,7 +139,7 @@ void BM_OurFrameWritten(benchmark::State& state) {
   constexpr int kFrames = 60;
   for (auto _ : state) {
     state.PauseTiming();
-    const fs::path dir = Scratch("written");
+    const fs::path dir = bench::Scratch("written");
     sim::FrameRenderer r(s.model.get(), Options(state.range(0), state.range(1), dir), "VI", dir.string());
     state.ResumeTiming();
     for (int k = 0; k < kFrames; ++k) r.Render(s.data.get(), 1e-5, s.pushes, s.ink);
@@ -165,7 +160,7 @@ BENCHMARK(BM_OurFrameWritten)
 // the PNG encoding of one frame alone (compression 6, as the writer thread does)
 void BM_PngEncode(benchmark::State& state) {
   const Scene& s = TheScene();
-  const fs::path dir = Scratch("png");
+  const fs::path dir = bench::Scratch("png");
   sim::FrameRenderer r(s.model.get(), Options(state.range(0), state.range(1), dir), "VI", dir.string());
   const sim::Image image = r.Capture(s.data.get(), "overview", s.pushes, s.ink);
   r.Finish();
@@ -185,7 +180,7 @@ void BM_RenderedRun(benchmark::State& state) {
   int frames = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    const fs::path dir = Scratch("run");
+    const fs::path dir = bench::Scratch("run");
     sim::RunOptions o;
     o.write = false;
     o.render = Options(1280, 720, dir / "renders");
@@ -216,4 +211,4 @@ BENCHMARK(BM_UnrenderedRun)->Unit(benchmark::kMillisecond)->UseRealTime()->Itera
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) { return bench::RunAndClean(argc, argv); }

@@ -104,18 +104,21 @@ std::string Isolated(const std::string& law) {
 
 // One push, then settling: Voigt springs back, Maxwell keeps the offset its law predicts, in the
 // direction the push drove it; the observer tracks the true torque and the pen keeps drawing.
-void ExpectElasticAndPlastic(const std::string& voigt_file, const std::string& maxwell_file) {
+void ExpectElasticAndPlastic(const std::string& voigt_file, const std::string& maxwell_file,
+                             double min_voigt_peak_rad) {
   const RunResult voigt = RunQuietly(Isolated(voigt_file));
   const RunResult maxwell = RunQuietly(Isolated(maxwell_file));
   ASSERT_TRUE(voigt.ok()) << voigt.status;
   ASSERT_TRUE(maxwell.ok()) << maxwell.status;
   const auto& v = voigt.summary["pushes"][0];
   const auto& m = maxwell.summary["pushes"][0];
-  // the push is of the paper's size: tens of newton-metres on joint 1
-  EXPECT_GT(std::abs(v["peak_tau_ext_true_nm"][0].get<double>()), 20.0);
-  EXPECT_LT(std::abs(v["peak_tau_ext_true_nm"][0].get<double>()), 60.0);
+  // the push is of the paper's size: tens of newton-metres on the joint it torques most
+  double peak = 0.0;
+  for (const auto& t : v["peak_tau_ext_true_nm"]) peak = std::max(peak, std::abs(t.get<double>()));
+  EXPECT_GT(peak, 20.0);
+  EXPECT_LT(peak, 60.0);
   // it moved the arm, and then: elastic return against plastic offset
-  EXPECT_GT(v["peak_displacement_rad"].get<double>(), 0.003);
+  EXPECT_GT(v["peak_displacement_rad"].get<double>(), min_voigt_peak_rad);
   EXPECT_LT(v["plastic_ratio"].get<double>(), 0.1);
   EXPECT_GT(m["plastic_ratio"].get<double>(), 0.8);
   EXPECT_LT(m["plastic_ratio"].get<double>(), 1.2);
@@ -131,13 +134,13 @@ void ExpectElasticAndPlastic(const std::string& voigt_file, const std::string& m
 }
 
 TEST(IsolatedPush, TwoLevelsVoigtSpringsBackAndMaxwellKeepsThePredictedOffset) {
-  ExpectElasticAndPlastic("voigt", "maxwell");
+  ExpectElasticAndPlastic("voigt", "maxwell", 0.02);
 }
 
 // Three levels (cases V, VI): the law's null space turns with the wag; with a Kd that lets the
 // law settle within a quarter of the wag's period the same holds (scenarios/isolated/*_wag.yaml).
 TEST(IsolatedPush, UnderTheWagVoigtSpringsBackAndMaxwellKeepsThePredictedOffset) {
-  ExpectElasticAndPlastic("voigt_wag", "maxwell_wag");
+  ExpectElasticAndPlastic("voigt_wag", "maxwell_wag", 0.005);  // Kd 800: a stiffer law
 }
 
 TEST(Determinism, SameScenarioAndSeedGiveTheSameFiguresWithPushes) {

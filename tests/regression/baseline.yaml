@@ -43,6 +43,6 @@ cases:
     circle_error_max_m: {statistic: max, value: 0.000160765, tolerance: 4.06603e-05, kind: lower_is_better}
     radial_error_rms_m: {statistic: mean, value: 1.62006e-05, tolerance: 4.07052e-06, kind: lower_is_better}
     max_observer_rms_error_fraction: {statistic: max, value: 0.0547646, tolerance: 0.0136533, kind: lower_is_better}
-    max_plastic_ratio: {statistic: mean, value: 3.94214, tolerance: 1.37445, kind: band}
+    max_plastic_ratio: {statistic: mean, value: 3.94214, tolerance: 0.985535, kind: band}
     max_velocity_ratio: {statistic: max, value: 0.95, tolerance: 0.02, kind: lower_is_better}
-    max_torque_ratio: {statistic: max, value: 0.37101, tolerance: 0.149423, kind: lower_is_better}
+    max_torque_ratio: {statistic: max, value: 0.37101, tolerance: 0.0927525, kind: lower_is_better}

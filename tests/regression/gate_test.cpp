@@ -175,6 +175,19 @@ TEST(EmittedJobs, RunUnderGnuParallelWithTheBuiltInRunnersResults) {
   EXPECT_EQ(report.code, 0) << report.output;
   EXPECT_NE(Slurp(external / "report.md").find("| III | circle, Voigt |"), std::string::npos);
   EXPECT_TRUE(fs::exists(external / "figures" / "case_III_torques.png"));
+  EXPECT_NE(Slurp(external / "report.md").find("**Per push**"), std::string::npos);
+  // a run that failed before its pushes settled lacks their figures: the table shows dashes
+  const fs::path first = external / "case_III" / "rep_00" / "summary.json";
+  nlohmann::json failed = sim::ReadJson(first.string());
+  for (auto& p : failed["pushes"]) {
+    for (const char* key : {"plastic_ratio", "ringing_ratio", "settled_displacement_rad", "peak_tau_ext_true_nm"}) {
+      p.erase(key);
+    }
+  }
+  std::ofstream(first) << failed.dump(2);
+  const Outcome again = Shell(kTestbed + " report " + external.string());
+  EXPECT_EQ(again.code, 0) << again.output;
+  EXPECT_NE(Slurp(external / "report.md").find("| — N·m |"), std::string::npos);
   // and any single run's figures
   const Outcome run_figures = Shell("/usr/bin/python3 " + kSource + "/tools/figures.py --run " +
                                     (external / "case_III" / "rep_01").string());

@@ -193,9 +193,7 @@ int main(int argc, char** argv) {
     if (*scene) {
       const sim::Scenario s = sim::LoadScenario(scenario_path);
       const controller::RobotModel robot = controller::LoadUrdf(s.urdf, s.tool_link);
-      sim::SceneParams params;
-      params.timestep_s = s.physics_timestep_s;
-      const std::string xml = sim::ComposeSceneXml(s.urdf, robot, params);
+      const std::string xml = sim::ComposeSceneXml(s.urdf, robot, sim::SceneFor(s, robot));
       sim::CompileXml(xml, s.urdf);
       if (scene_out.empty()) {
         std::cout << xml;

@@ -63,12 +63,14 @@ std::string PushTable(const fs::path& run) {
   if (!fs::exists(run / "summary.json")) return "";
   const nlohmann::json summary = ReadJson((run / "summary.json").string());
   if (!summary.contains("pushes") || summary["pushes"].empty()) return "";
-  // a figure the run did not reach (it failed before the push settled) is a dash
-  auto g = [](const nlohmann::json& p, const char* key, double scale = 1.0) {
-    if (!p.contains(key) || !p[key].is_number()) return std::string("—");
+  auto text = [](double v) {
     char buf[32];
-    std::snprintf(buf, sizeof(buf), "%.3g", scale * p[key].get<double>());
+    std::snprintf(buf, sizeof(buf), "%.3g", v);
     return std::string(buf);
+  };
+  // a figure the run did not reach (it failed before the push settled) is a dash
+  auto g = [&](const nlohmann::json& p, const char* key, double scale = 1.0) {
+    return p.contains(key) && p[key].is_number() ? text(scale * p[key].get<double>()) : std::string("—");
   };
   std::ostringstream md;
   md << "| push | start | body | peak true τ_ext | observer error | peak displacement | before the "
@@ -76,16 +78,16 @@ std::string PushTable(const fs::path& run) {
         "|---|---|---|---|---|---|---|---|---|---|\n";
   int k = 0;
   for (const auto& p : summary["pushes"]) {
-    nlohmann::json peak = nlohmann::json::object();
+    std::string peak = "—";  // on the joint the push torques most
     if (p.contains("peak_tau_ext_true_nm") && p["peak_tau_ext_true_nm"].is_array()) {
       double largest = 0.0;
       for (const auto& v : p["peak_tau_ext_true_nm"]) {
         if (v.is_number()) largest = std::max(largest, std::abs(v.get<double>()));
       }
-      peak["nm"] = largest;
+      peak = text(largest);
     }
     md << "| " << ++k << " | " << g(p, "start_s") << " s | " << p.value("body", std::string("—"))
-       << " | " << g(peak, "nm") << " N·m | " << g(p, "observer_rms_error_fraction", 100.0) << " % | "
+       << " | " << peak << " N·m | " << g(p, "observer_rms_error_fraction", 100.0) << " % | "
        << g(p, "peak_displacement_rad") << " rad | " << g(p, "settled_displacement_rad") << " rad | "
        << g(p, "predicted_plastic_offset_rad") << " rad | " << g(p, "plastic_ratio") << " | "
        << g(p, "ringing_ratio") << " |\n";

@@ -174,6 +174,17 @@ std::string RenderDirectory(const Scenario& s, const RunOptions& options) {
   return dir.string();
 }
 
+SceneParams SceneFor(const Scenario& s, const controller::RobotModel& robot) {
+  controller::RobotData data(robot);
+  controller::ForwardKinematics(robot, data, s.q0);
+  const Eigen::Vector3d p0 = controller::FramePose(data, robot.tool).translation();
+  const controller::CircleTrajectory circle(s.controller.circle, p0);
+  SceneParams scene;
+  scene.timestep_s = s.physics_timestep_s;
+  scene.board_center = Eigen::Vector3d(circle.center().x(), circle.center().y(), p0.z());
+  return scene;
+}
+
 RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
 
@@ -190,11 +201,9 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   const Eigen::Vector3d p0 = controller::FramePose(data, robot.tool).translation();
   const controller::CircleTrajectory circle(s.controller.circle, p0);
   CheckReach(s, robot, data, circle);
-  SceneParams scene;
-  scene.timestep_s = s.physics_timestep_s;
+  SceneParams scene = SceneFor(s, robot);
   scene.offscreen_width = std::max(scene.offscreen_width, options.render.width);
   scene.offscreen_height = std::max(scene.offscreen_height, options.render.height);
-  scene.board_center = Eigen::Vector3d(circle.center().x(), circle.center().y(), p0.z());
   const ModelPtr model = CompileXml(ComposeSceneXml(s.urdf, robot, scene), s.urdf);
 
   // the run, and for pushes the same run without them (same seed, same noise)

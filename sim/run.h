@@ -6,6 +6,7 @@
 
 #include "sim/renderer.h"
 #include "sim/scenario.h"
+#include "sim/scene.h"
 #include "sim/statistics.h"
 
 namespace sim {
@@ -24,6 +25,10 @@ struct RunResult {
   std::string directory;
   bool ok() const { return status == "ok"; }
 };
+
+// The scene a run of `s` simulates: its physics step, and the whiteboard under the circle at the
+// pen tip's start height.
+SceneParams SceneFor(const Scenario& s, const controller::RobotModel& robot);
 
 // Pushes of repetition `rep`: start times, magnitudes and directions jittered from the seed.
 std::vector<PushSpec> JitteredPushes(const Scenario& s, uint64_t seed);

@@ -63,12 +63,12 @@ def main(directory):
         row("a 17.3 s run of case II, nothing written, against bare mj_step",
             "%.0f ms vs %.0f ms: %.2fx, %.0fx real time" % (loop * 1e3, bare * 1e3, loop / bare, 17.3 / loop),
             "<= 1.5x")
-    if have(c, "BM_ClosedLoop_CaseII", "BM_ClosedLoop_CaseII_Written"):
-        loop, written = c["BM_ClosedLoop_CaseII"]["s"], c["BM_ClosedLoop_CaseII_Written"]["s"]
+    if have(c, "BM_ClosedLoop_CaseII", "BM_ClosedLoop_CaseII_Written/timeseries:1"):
+        loop, written = c["BM_ClosedLoop_CaseII"]["s"], c["BM_ClosedLoop_CaseII_Written/timeseries:1"]["s"]
         row("the same run writing its results (time series, summary, whiteboard)",
             "%.0f ms: writing is %.0f %% of the run" % (written * 1e3, 100 * (written - loop) / written))
-    if have(c, "BM_ClosedLoop_CaseII_Written", "BM_ClosedLoop_CaseII_WrittenNoTimeseries"):
-        written, rest = c["BM_ClosedLoop_CaseII_Written"]["s"], c["BM_ClosedLoop_CaseII_WrittenNoTimeseries"]["s"]
+    if have(c, "BM_ClosedLoop_CaseII_Written/timeseries:1", "BM_ClosedLoop_CaseII_Written/timeseries:0"):
+        written, rest = c["BM_ClosedLoop_CaseII_Written/timeseries:1"]["s"], c["BM_ClosedLoop_CaseII_Written/timeseries:0"]["s"]
         row("... and all but the time series (--no-timeseries)",
             "%.0f ms: the time series is %.0f %% of the run" % (rest * 1e3, 100 * (written - rest) / written),
             "<= 10 %")
@@ -93,12 +93,12 @@ def main(directory):
         row("a rendered run (case VI, 3 s, %d frames at 1280x720) against the bare render of its frames"
             % frames, "%.1f s vs %.1f s: %.2fx (the run alone: %.2f s)" % (
                 run, bare, run / bare, r["BM_UnrenderedRun"]["s"]), "<= 1.3x")
-    if have(b, "BM_BatchSixCasesTenReps/1", "BM_BatchSixCasesTenReps/2"):
-        one, two = b["BM_BatchSixCasesTenReps/1"], b["BM_BatchSixCasesTenReps/2"]
+    if have(b, "BM_BatchSixCasesTenReps/jobs:1/timeseries:1", "BM_BatchSixCasesTenReps/jobs:2/timeseries:1"):
+        one, two = b["BM_BatchSixCasesTenReps/jobs:1/timeseries:1"], b["BM_BatchSixCasesTenReps/jobs:2/timeseries:1"]
         row("batch, six cases x ten repetitions: --jobs 1 / --jobs 2",
             "%.1f s / %.1f s: speed-up %.2fx" % (one["s"], two["s"], one["s"] / two["s"]), ">= 1.8x")
-    if have(b, "BM_BatchSixCasesTenReps/2", "BM_BatchSixCasesTenRepsNoTimeseries"):
-        two, bare = b["BM_BatchSixCasesTenReps/2"]["s"], b["BM_BatchSixCasesTenRepsNoTimeseries"]["s"]
+    if have(b, "BM_BatchSixCasesTenReps/jobs:2/timeseries:1", "BM_BatchSixCasesTenReps/jobs:2/timeseries:0"):
+        two, bare = b["BM_BatchSixCasesTenReps/jobs:2/timeseries:1"]["s"], b["BM_BatchSixCasesTenReps/jobs:2/timeseries:0"]["s"]
         row("the same batch (--jobs 2) with --no-timeseries", "%.1f s: the 60 time series are %.0f %% of "
             "the batch" % (bare, 100 * (two - bare) / two), "<= 10 %")
     if have(b, "BM_OneRunCaseVI", "BM_BatchPeakMemory"):

@@ -120,30 +120,27 @@ std::vector<std::string> BatchArgs(int reps, int jobs, const fs::path& out, bool
   return args;
 }
 
-// wall time of the six cases x ten repetitions (60 runs), --jobs 1 or 2
+// wall time of the six cases x ten repetitions (60 runs), --jobs 1 or 2, and with --jobs 2 and
+// --no-timeseries (timeseries 0): what writing the 60 time series costs the batch
 void BM_BatchSixCasesTenReps(benchmark::State& state) {
   for (auto _ : state) {
     state.PauseTiming();
     const fs::path out = bench::Scratch("batch");
     state.ResumeTiming();
-    if (Run(BatchArgs(10, static_cast<int>(state.range(0)), out), false).exit_code != 0) {
+    if (Run(BatchArgs(10, static_cast<int>(state.range(0)), out, state.range(1) != 0), false).exit_code != 0) {
       state.SkipWithError("the batch failed");
     }
   }
   state.counters["runs"] = 60;
 }
-BENCHMARK(BM_BatchSixCasesTenReps)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
-
-// the same with --jobs 2 and --no-timeseries: what writing the 60 time series costs the batch
-void BM_BatchSixCasesTenRepsNoTimeseries(benchmark::State& state) {
-  for (auto _ : state) {
-    state.PauseTiming();
-    const fs::path out = bench::Scratch("batch_no_timeseries");
-    state.ResumeTiming();
-    if (Run(BatchArgs(10, 2, out, false), false).exit_code != 0) state.SkipWithError("the batch failed");
-  }
-}
-BENCHMARK(BM_BatchSixCasesTenRepsNoTimeseries)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_BatchSixCasesTenReps)
+    ->ArgNames({"jobs", "timeseries"})
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->Args({2, 0})
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 // peak memory of a batch (six cases x two repetitions) with --jobs 2: the batch and its runs
 void BM_BatchPeakMemory(benchmark::State& state) {

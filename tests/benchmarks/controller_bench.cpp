@@ -268,7 +268,7 @@ BENCHMARK(BM_ClosedLoop_CaseII)->Unit(benchmark::kMillisecond)->Iterations(5);
 void BM_BareMjStep_CaseII(benchmark::State& state) {
   const sim::Scenario s = sim::LoadScenario(kSource + "/scenarios/case_2.yaml");
   const controller::RobotModel robot = controller::LoadUrdf(s.urdf, s.tool_link);
-  const sim::ModelPtr m = sim::CompileXml(sim::ComposeSceneXml(s.urdf, robot, sim::SceneParams{}), s.urdf);
+  const sim::ModelPtr m = sim::CompileXml(sim::ComposeSceneXml(s.urdf, robot, sim::SceneFor(s, robot)), s.urdf);
   sim::DataPtr d(mj_makeData(m.get()));
   const int steps = static_cast<int>(std::lround(s.duration_s / s.physics_timestep_s));
   for (auto _ : state) {
@@ -280,32 +280,19 @@ void BM_BareMjStep_CaseII(benchmark::State& state) {
 }
 BENCHMARK(BM_BareMjStep_CaseII)->Unit(benchmark::kMillisecond)->Iterations(5);
 
-// the same run writing its results (timeseries.csv, summary.json, whiteboard.png, scenario.yaml)
+// the same run writing its results (timeseries.csv, summary.json, whiteboard.png, scenario.yaml),
+// and (argument 0) all but timeseries.csv, as --no-timeseries: the difference is the time series
 void BM_ClosedLoop_CaseII_Written(benchmark::State& state) {
   const sim::Scenario s = sim::LoadScenario(kSource + "/scenarios/case_2.yaml");
   sim::RunOptions o;
-  o.out_dir = (std::filesystem::temp_directory_path() / "testbed_bench_written").string();
+  o.out_dir = bench::Scratch("written").string();
+  o.write_timeseries = state.range(0) != 0;
   for (auto _ : state) {
     const sim::RunResult r = sim::RunScenario(s, o);
     benchmark::DoNotOptimize(r.summary.size());
   }
-  std::filesystem::remove_all(o.out_dir);
 }
-BENCHMARK(BM_ClosedLoop_CaseII_Written)->Unit(benchmark::kMillisecond)->Iterations(5);
-
-// ... and writing all but timeseries.csv (--no-timeseries): the difference is the time series
-void BM_ClosedLoop_CaseII_WrittenNoTimeseries(benchmark::State& state) {
-  const sim::Scenario s = sim::LoadScenario(kSource + "/scenarios/case_2.yaml");
-  sim::RunOptions o;
-  o.out_dir = (std::filesystem::temp_directory_path() / "testbed_bench_written_no_ts").string();
-  o.write_timeseries = false;
-  for (auto _ : state) {
-    const sim::RunResult r = sim::RunScenario(s, o);
-    benchmark::DoNotOptimize(r.summary.size());
-  }
-  std::filesystem::remove_all(o.out_dir);
-}
-BENCHMARK(BM_ClosedLoop_CaseII_WrittenNoTimeseries)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_ClosedLoop_CaseII_Written)->ArgName("timeseries")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 // growth with the duration: case II's run (written) for 4.325, 8.65, 17.3 and 34.6 s; the time
 // per simulated second should not grow
@@ -315,12 +302,11 @@ void BM_ClosedLoop_Duration(benchmark::State& state) {
   const sim::Scenario s = sim::LoadScenario(kSource + "/scenarios/case_2.yaml",
                                             {"simulation.duration_s=" + value, "circle.duration_s=" + value});
   sim::RunOptions o;
-  o.out_dir = (std::filesystem::temp_directory_path() / "testbed_bench_duration").string();
+  o.out_dir = bench::Scratch("duration").string();
   for (auto _ : state) {
     const sim::RunResult r = sim::RunScenario(s, o);
     benchmark::DoNotOptimize(r.summary.size());
   }
-  std::filesystem::remove_all(o.out_dir);
   state.counters["simulated_s"] = duration;
   state.counters["ms_per_simulated_s"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * duration * 1e-3,

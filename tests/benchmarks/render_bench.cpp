@@ -45,10 +45,8 @@ struct Scene {
     controller::ForwardKinematics(robot, rd, scenario.q0);
     const Eigen::Vector3d p0 = controller::FramePose(rd, robot.tool).translation();
     const controller::CircleTrajectory circle(scenario.controller.circle, p0);
-    sim::SceneParams params;
-    params.timestep_s = scenario.physics_timestep_s;
-    params.board_center = Eigen::Vector3d(circle.center().x(), circle.center().y(), p0.z());
-    model = sim::CompileXml(sim::ComposeSceneXml(scenario.urdf, robot, params), scenario.urdf);
+    model = sim::CompileXml(sim::ComposeSceneXml(scenario.urdf, robot, sim::SceneFor(scenario, robot)),
+                            scenario.urdf);
     data.reset(mj_makeData(model.get()));
     for (int i = 0; i < robot.n; ++i) data->qpos[i] = scenario.q0(i);
     mj_forward(model.get(), data.get());

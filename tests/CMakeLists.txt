@@ -47,6 +47,7 @@ testbed_add_test(case_tests integration
   integration/robots_test.cpp
   integration/robot_interface_test.cpp
   integration/hand_test.cpp
+  integration/output_keys_test.cpp
   LIBS app PNG::PNG)
 add_dependencies(case_tests testbed)
 

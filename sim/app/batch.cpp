@@ -91,9 +91,7 @@ std::string Mixing(const std::vector<Job>& jobs) {
 void RefuseOtherScenario(const Scenario& s, const std::string& out_dir, int rep) {
   const fs::path dir = RunDirectory(out_dir, s.case_name, rep);
   if (!fs::exists(dir / "scenario.yaml")) return;
-  YAML::Emitter yaml;
-  yaml << s.resolved;
-  if (Recorded(dir) != std::string(yaml.c_str()) + "\n") {
+  if (Recorded(dir) != ResolvedText(s)) {
     throw std::runtime_error(dir.string() +
                              " holds a run of another scenario (its scenario.yaml differs); "
                              "choose another --out, or --force to replace it");
@@ -248,9 +246,7 @@ int RunBatch(const BatchOptions& o) {
         job.dir = RunDirectory(dir, s.case_name, r);
         job.label = (is_sweep ? PointDirectoryName(p) + "/" : "") + CaseDirectoryName(s.case_name) +
                     "/" + RepDirectoryName(r);
-        YAML::Emitter yaml;
-        yaml << s.resolved;
-        job.scenario = std::string(yaml.c_str()) + "\n";
+        job.scenario = ResolvedText(s);
         jobs.push_back(job);
       }
     }

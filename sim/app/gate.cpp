@@ -232,9 +232,18 @@ int CheckRegression(const GateOptions& o, std::string* report) {
     }
     const auto& runs = it->second;
     std::vector<std::string> failures;
-    int not_ok = 0;
-    for (const RunSummary& r : runs) not_ok += !r.ok();
+    int not_ok = 0, untracked = 0;
+    std::string first_untracked;
+    for (const RunSummary& r : runs) {
+      not_ok += !r.ok();
+      if (r.ok() && !r.tracked() && untracked++ == 0)
+        first_untracked = RepDirectoryName(r.rep) + ": " + r.tracking;
+    }
     if (not_ok > 0) failures.push_back(std::to_string(not_ok) + " run(s) did not finish ok");
+    if (untracked > 0) {
+      failures.push_back(std::to_string(untracked) + " run(s) did not track their path (" +
+                         first_untracked + ")");
+    }
     for (const Watch& w : watches) {
       const Spread s = SpreadOf(Pointers(runs), w.figure);
       const bool found = s.count > 0;

@@ -9,6 +9,7 @@
 //   testbed check DIR --baseline FILE [--junit FILE] [--update]   the regression gate
 //   testbed scene SCENARIO [-o scene.xml]      the generated MuJoCo scene, for viewing
 //   testbed scenario SCENARIO [--set ...]      the scenario as it runs, every default included
+//   testbed keys                               every key and column of the output files
 //
 // Exit codes: 0 success; 1 the regression gate found a figure worse than its tolerance;
 // 2 bad input (scenario, model, baseline, results directory, command line), nothing run or
@@ -26,6 +27,7 @@
 #include "sim/app/batch.h"
 #include "sim/app/gate.h"
 #include "sim/app/report.h"
+#include "sim/experiment/output_keys.h"
 #include "sim/experiment/profile.h"
 #include "sim/experiment/results.h"
 #include "sim/experiment/rollout.h"
@@ -153,6 +155,9 @@ int main(int argc, char** argv) {
   resolved->add_option("--profile", profile, "apply a profile's settings first");
   resolved->add_flag("--no-jitter", no_jitter, "the pushes as the file writes them");
 
+  CLI::App* keys = app.add_subcommand(
+      "keys", "print every key of summary.json and every column of the CSV files, with units");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -187,6 +192,10 @@ int main(int argc, char** argv) {
       "--size",    size,    "--render-dir", std::filesystem::absolute(render_dir).string()};
   if (mp4) render_args.push_back("--mp4");
 
+  if (*keys) {
+    std::cout << sim::OutputKeysMarkdown();
+    return 0;
+  }
   try {
     if (!profile.empty()) overrides = sim::WithProfile(sim::ReadProfile(profile), overrides);
     if (no_jitter) {
@@ -197,9 +206,7 @@ int main(int argc, char** argv) {
     }
     if (*resolved) {
       const sim::Scenario s = sim::LoadScenario(scenario_path, overrides);
-      YAML::Emitter yaml;
-      yaml << s.resolved;
-      std::cout << yaml.c_str() << "\n";
+      std::cout << sim::ResolvedText(s);
       return 0;
     }
     if (*run) {

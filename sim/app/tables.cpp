@@ -132,14 +132,14 @@ std::string WriteBatchSummary(const std::string& out_dir) {
   if (is_sweep) {
     std::string tidy = "point,";
     for (const std::string& k : keys) tidy += Cell(k) + ",";
-    tidy += "case,rep,seed,status";
+    tidy += "case,rep,seed,status,tracking";
     for (const std::string& f : figures) tidy += "," + f;
     tidy += "\n";
     for (const RunRecord& r : runs) {
       tidy += r.point + ",";
       for (const std::string& k : keys) tidy += Cell(params_of[r.point][k].as<std::string>()) + ",";
       tidy += r.case_name + "," + std::to_string(r.rep) + "," + std::to_string(r.summary.seed) +
-              "," + Cell(r.summary.status);
+              "," + Cell(r.summary.status) + "," + Cell(r.summary.tracking);
       for (const std::string& f : figures) {
         tidy += ',';
         if (const std::optional<double> v = r.summary.Number(f)) AppendNumber(tidy, *v);

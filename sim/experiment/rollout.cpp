@@ -1,5 +1,6 @@
 #include "sim/experiment/rollout.h"
 
+#include <chrono>
 #include <cmath>
 
 namespace sim {
@@ -133,7 +134,10 @@ void FrameSink::OnStep(const StepView& step) {
     for (const AppliedForce& a : step.plant.ActivePushes()) arrows.push_back({a.point, a.force});
     for (const Hands::View& h : step.plant.hands().Views())
       arrows.push_back({h.surface, h.force, kHandRadius, h.direction});
+    const auto start = std::chrono::steady_clock::now();
     renderer_->Render(step.plant.data(), (rep.p_tip - rep.p_desired).norm(), arrows, ink_);
+    render_seconds_ +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++next_frame_;
   }
 }

@@ -84,12 +84,14 @@ class FrameSink : public RolloutSink {
   FrameSink(FrameRenderer* renderer, InkTrail ink, double fps)
       : renderer_(renderer), ink_(std::move(ink)), fps_(fps) {}
   void OnStep(const StepView& step) override;
+  double render_seconds() const { return render_seconds_; }  // wall time spent rendering
 
  private:
   FrameRenderer* renderer_;
   InkTrail ink_;
   double fps_;
   int next_frame_ = 0;
+  double render_seconds_ = 0.0;
 };
 
 }  // namespace sim

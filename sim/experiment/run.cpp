@@ -14,6 +14,7 @@
 #include "sim/experiment/figures.h"
 #include "sim/experiment/results.h"
 #include "sim/experiment/rollout.h"
+#include "sim/experiment/scenario_reader.h"
 #include "sim/render/whiteboard.h"
 
 namespace sim {
@@ -119,10 +120,13 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   const uint64_t seed = s.simulation.seed + static_cast<uint64_t>(options.rep);
   const std::vector<PushSpec> pushes = JitteredPushes(s, seed);
   std::unique_ptr<FrameRenderer> renderer;
+  double render_wall = 0.0;  // the frames' own time, kept apart from the simulation's
   if (options.render.enabled) {
+    const auto start = std::chrono::steady_clock::now();
     renderer = std::make_unique<FrameRenderer>(
         model, options.render, s.case_name,
         RenderDirectory(options.render.dir, s.case_name, options.rep).string());
+    render_wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   // the results can be written, before anything runs
   if (options.write) {
@@ -142,14 +146,20 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
     sinks.push_back(frames.get());
   }
   const std::string status = Rollout(s, robot, plant, pushes, s.hands, seed, sinks);
-  if (renderer) renderer->Finish();
+  if (renderer) {
+    const auto start = std::chrono::steady_clock::now();
+    renderer->Finish();
+    render_wall += frames->render_seconds() +
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
   std::unique_ptr<TraceSink> push_free;
   if (!pushes.empty() || !s.hands.empty()) {
     push_free = std::make_unique<TraceSink>(s, robot.n);
     Rollout(s, robot, plant, {}, {}, seed, {push_free.get()});
   }
   const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count() -
+      render_wall;
 
   // figures
   RunResult result;
@@ -200,6 +210,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   }
   summary.wall_time_s = wall;
   summary.realtime_factor = wall > 0.0 ? summary.duration_s / wall : 0.0;
+  summary.render_wall_time_s = render_wall;
 
   // files, all or nothing
   result.directory = RunDirectory(options.out_dir, s.case_name, options.rep).string();
@@ -220,9 +231,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
           DesiredPath(run.trace.p_desired.topRows(run.trace.size));
       WritePng(staging + "/whiteboard.png",
                DrawWhiteboard(view, desired, {{&ink, InkColour(s.case_name)}}));
-      YAML::Emitter yaml;
-      yaml << s.resolved;
-      WriteFileAtomic(staging + "/scenario.yaml", std::string(yaml.c_str()) + "\n");
+      WriteFileAtomic(staging + "/scenario.yaml", ResolvedText(s));
       WriteFileAtomic(staging + "/summary.json", SummaryJson(summary));
       CommitAtomicDirectory(staging, result.directory);
     } catch (...) {

@@ -221,6 +221,7 @@ std::vector<std::pair<std::string, double>> RunSummary::Numbers() const {
   if (circle_radius_m) out.emplace_back("circle_radius_m", *circle_radius_m);
   out.emplace_back("wall_time_s", wall_time_s);
   out.emplace_back("realtime_factor", realtime_factor);
+  out.emplace_back("render_wall_time_s", render_wall_time_s);
   return out;
 }
 
@@ -230,6 +231,9 @@ std::optional<double> RunSummary::Number(const std::string& key) const {
   }
   return std::nullopt;
 }
+
+const std::vector<std::string> kTimingKeys = {"wall_time_s", "realtime_factor",
+                                              "render_wall_time_s"};
 
 std::string SummaryJson(const RunSummary& s) {
   json j;
@@ -262,6 +266,7 @@ std::string SummaryJson(const RunSummary& s) {
     if (s.circle_radius_m) j["circle_radius_m"] = *s.circle_radius_m;
     j["wall_time_s"] = s.wall_time_s;
     j["realtime_factor"] = s.realtime_factor;
+    j["render_wall_time_s"] = s.render_wall_time_s;
   }
   return j.dump(2) + "\n";
 }
@@ -297,6 +302,7 @@ RunSummary ReadRunSummary(const std::string& path) {
     if (j.contains("circle_radius_m")) s.circle_radius_m = j.at("circle_radius_m").get<double>();
     s.wall_time_s = j.at("wall_time_s").get<double>();
     s.realtime_factor = j.at("realtime_factor").get<double>();
+    s.render_wall_time_s = j.value("render_wall_time_s", 0.0);
   } catch (const json::exception& e) {
     throw std::runtime_error(path + ": not a run's summary.json: " + e.what());
   }

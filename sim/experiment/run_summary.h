@@ -95,7 +95,9 @@ struct RunSummary {
   double board_z_m = 0.0;
   std::vector<double> circle_center_m;    // the reference's centre
   std::optional<double> circle_radius_m;  // the circle's radius (none for another shape)
-  double wall_time_s = 0.0, realtime_factor = 0.0;
+  // timing: the simulation's wall time (the run and its push-free reference, rendering apart)
+  // and its real-time factor; the rendering's own wall time (its context, frames and PNGs)
+  double wall_time_s = 0.0, realtime_factor = 0.0, render_wall_time_s = 0.0;
 
   bool ok() const { return status == "ok"; }
   bool tracked() const { return tracking == "ok"; }
@@ -103,6 +105,9 @@ struct RunSummary {
   std::vector<std::pair<std::string, double>> Numbers() const;
   std::optional<double> Number(const std::string& key) const;
 };
+
+// the keys of summary.json that differ between two runs of the same scenario and seed
+extern const std::vector<std::string> kTimingKeys;
 
 std::string SummaryJson(const RunSummary& summary);  // the file's text
 // Throws std::runtime_error naming the file if it is not a summary.

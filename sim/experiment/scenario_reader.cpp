@@ -13,6 +13,10 @@ namespace sim {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
+
+// a default angle in radians as the degrees a scenario records (60, not 59.99999999999999);
+// the run then uses the recorded degrees, so its scenario.yaml reruns it exactly
+double DefaultDegrees(double rad) { return std::round(rad / kDeg * 1e9) / 1e9; }
 using controller::ParameterError;
 
 // numbers of a section, each defaulting to the value its struct holds
@@ -182,7 +186,7 @@ controller::TaskParams ReadTask(MapReader& r, int n) {
   } else if (type == "joint_tracking") {
     controller::JointTrackingParams p;
     p.joint = r.Require<int>("joint") - 1;
-    p.amplitude_rad = r.Number("amplitude_deg", p.amplitude_rad / kDeg) * kDeg;
+    p.amplitude_rad = r.Number("amplitude_deg", DefaultDegrees(p.amplitude_rad)) * kDeg;
     ReadNumbers(r, {{"omega_rad_per_s", &p.omega_rad_per_s},
                     {"gain_per_s", &p.gain_per_s},
                     {"fade_in_s", &p.fade_in_s}});
@@ -198,7 +202,7 @@ controller::TaskParams ReadTask(MapReader& r, int n) {
     p.law.Cd = r.PerJoint("Cd", defaults.Cd, n);
     p.law.Kd = r.PerJoint("Kd", defaults.Kd, n);
     p.joint_limit_spring = r.Get<bool>("joint_limit_spring", p.joint_limit_spring);
-    p.spring_sigma_rad = r.Number("spring_sigma_deg", p.spring_sigma_rad / kDeg) * kDeg;
+    p.spring_sigma_rad = r.Number("spring_sigma_deg", DefaultDegrees(p.spring_sigma_rad)) * kDeg;
     task = p;
   } else {
     r.Fail(r.At("type"), "type",
@@ -266,6 +270,7 @@ std::vector<T> ReadList(MapReader& top, Scenario& s, const std::string& key, con
     out.push_back(read(r));
     resolved.push_back(item);
   }
+  if (out.empty()) resolved.SetStyle(YAML::EmitterStyle::Flow);  // "pushes: []"
   top.Record(key, resolved);
   return out;
 }
@@ -404,6 +409,12 @@ void Scenario::Fail(const std::string& key, const std::string& what) const {
     at = at.find('.') == std::string::npos ? "" : at.substr(0, at.rfind('.'));
   throw ScenarioError(file + (at.empty() ? "" : ":" + std::to_string(lines.at(at))) + ": '" + key +
                       "': " + what);
+}
+
+std::string ResolvedText(const Scenario& s) {
+  YAML::Emitter yaml;
+  yaml << s.resolved;
+  return std::string(yaml.c_str()) + "\n";
 }
 
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {

@@ -18,4 +18,8 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
 Scenario ParseScenario(const std::string& text, const std::string& path,
                        const std::vector<std::string>& overrides = {});
 
+// The scenario as it runs, every default included: the text of a run's scenario.yaml and of
+// `testbed scenario`, itself a valid scenario that reruns the run exactly.
+std::string ResolvedText(const Scenario& s);
+
 }  // namespace sim

@@ -1,6 +1,7 @@
 #include "sim/experiment/yaml_reader.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
@@ -37,6 +38,32 @@ const char* TypeName() {
   if constexpr (std::is_same_v<T, bool>) return "true or false";
   if constexpr (std::is_same_v<T, std::string>) return "a string";
   return "a list of numbers";
+}
+
+// How a value read is recorded: numbers in their shortest text that reads back to the same
+// double (17.3, not 17.300000000000001), lists of numbers on one line.
+template <typename T>
+YAML::Node Recorded(const T& value) {
+  return YAML::Node(value);
+}
+
+std::string Shortest(double v) {
+  char text[32];
+  const auto r = std::to_chars(text, text + sizeof(text), v);
+  return std::string(text, r.ptr);
+}
+
+template <>
+YAML::Node Recorded<double>(const double& value) {
+  return YAML::Node(Shortest(value));
+}
+
+template <>
+YAML::Node Recorded<std::vector<double>>(const std::vector<double>& value) {
+  YAML::Node list(YAML::NodeType::Sequence);
+  for (double v : value) list.push_back(Shortest(v));
+  list.SetStyle(YAML::EmitterStyle::Flow);
+  return list;
 }
 
 bool IsIndex(const std::string& s) {
@@ -124,7 +151,7 @@ T MapReader::Get(const std::string& key, const T& fallback) {
   Note(key);
   T value = fallback;
   if (Has(key)) value = Convert<T>(node_[key], key);
-  resolved_[key] = value;
+  resolved_[key] = Recorded(value);
   return value;
 }
 

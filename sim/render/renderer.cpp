@@ -156,6 +156,9 @@ void FrameRenderer::Draw(const mjData* d, int camera, const std::vector<PushArro
     const Eigen::Vector3d from = p.point - 0.004 * p.force;
     mjv_makeConnector(g, mjGEOM_ARROW, 0.015, from.x(), from.y(), from.z(), p.point.x(),
                       p.point.y(), p.point.z());
+    // MuJoCo 2.2's renderer draws an arrow half as long as the size[2] the connector sets (the
+    // frames measured it: render_test's arrow test), so the length is doubled here
+    g->size[2] *= 2.0f;
     g->category = mjCAT_DECOR;
   }
 

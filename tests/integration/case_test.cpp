@@ -73,8 +73,7 @@ TEST(CommandLine, NoTimeseriesWritesTheSameFiguresWithoutTheCsv) {
   nlohmann::json a = testing_support::ReadJson((with / "summary.json").string());
   nlohmann::json b = testing_support::ReadJson((without / "summary.json").string());
   for (nlohmann::json* j : {&a, &b}) {
-    j->erase("wall_time_s");
-    j->erase("realtime_factor");
+    for (const std::string& timing : kTimingKeys) j->erase(timing);
   }
   EXPECT_EQ(a.dump(), b.dump());
   fs::remove_all(out);
@@ -175,6 +174,7 @@ TEST(Determinism, SameScenarioAndSeedGiveTheSameFiguresWithPushes) {
   EXPECT_EQ(a.summary.figures.circle_error_rms_m, b.summary.figures.circle_error_rms_m);
   RunSummary x = a.summary, y = b.summary;
   x.wall_time_s = y.wall_time_s = x.realtime_factor = y.realtime_factor = 0.0;
+  x.render_wall_time_s = y.render_wall_time_s = 0.0;
   EXPECT_EQ(SummaryJson(x), SummaryJson(y));
 }
 

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "sim/experiment/run_summary.h"
 #include "sim/plant/plant_model.h"
 #include "sim/plant/scene.h"
 #include "sim/render/renderer.h"
@@ -124,6 +125,59 @@ TEST(Render, ThePenTipAppearsWhereTheCameraProjectsItAndTheFrameIsNotBlank) {
   }
 }
 
+// The red pixels of a push's arrow in a frame, along the arrow's direction on the screen: their
+// first and last extent against the projections of its tail and its tip.
+struct ArrowExtent {
+  double tail, tip;  // pixels along the projected direction, from the projected tail
+  double length;     // the projected length
+  int pixels;
+};
+
+ArrowExtent MeasureArrow(const Image& frame, const Eigen::Vector2d& tail,
+                         const Eigen::Vector2d& tip) {
+  const Eigen::Vector2d axis = (tip - tail).normalized();
+  const Eigen::Vector2d normal(-axis.y(), axis.x());
+  ArrowExtent e{1e9, -1e9, (tip - tail).norm(), 0};
+  for (int y = 0; y < frame.height; ++y) {
+    for (int x = 0; x < frame.width; ++x) {
+      const Rgb c = frame.at(x, y);
+      if (c.r < 90 || c.r < 2.5 * c.g || c.r < 2.5 * c.b) continue;  // the arrow's red
+      const Eigen::Vector2d d = Eigen::Vector2d(x + 0.5, y + 0.5) - tail;
+      if (std::abs(d.dot(normal)) > 25.0) continue;
+      e.tail = std::min(e.tail, d.dot(axis));
+      e.tip = std::max(e.tip, d.dot(axis));
+      ++e.pixels;
+    }
+  }
+  return e;
+}
+
+TEST(Render, APushArrowEndsAtItsPointOfApplicationFourMillimetresANewton) {
+  Fixture f;
+  RenderOptions options;
+  options.width = 640;
+  options.height = 480;
+  FrameRenderer renderer(f.model.get(), options, "I",
+                         (fs::temp_directory_path() / "testbed_render_arrow").string());
+  // a point in free space beside the arm, seen whole by the overview camera
+  PushArrow push;
+  push.point = Eigen::Vector3d(0.9, -0.3, 0.7);
+  for (const Eigen::Vector3d force :
+       {Eigen::Vector3d(40, 40, -40), Eigen::Vector3d(0, 0, -60), Eigen::Vector3d(-50, -50, 0)}) {
+    push.force = force;
+    const Image frame = renderer.Capture(f.data.get(), "overview", {push}, InkTrail(0.0));
+    const LookAt& camera = kCameras.at("overview");
+    const Eigen::Vector2d tail =
+        Pinhole(camera, options.width, options.height, push.point - 0.004 * force);
+    const Eigen::Vector2d tip = Pinhole(camera, options.width, options.height, push.point);
+    const ArrowExtent e = MeasureArrow(frame, tail, tip);
+    ASSERT_GT(e.pixels, 50) << force.transpose();
+    ASSERT_GT(e.length, 60.0) << force.transpose();
+    EXPECT_NEAR(e.tail, 0.0, 4.0) << force.transpose();
+    EXPECT_NEAR(e.tip, e.length, 4.0) << force.transpose();
+  }
+}
+
 std::string RunCommand(const std::string& args) {
   return std::string(TESTBED_BINARY) + " run " + kSource + "/scenarios/case_1.yaml --quiet " + args;
 }
@@ -155,6 +209,14 @@ TEST(Render, RenderingTwiceGivesTheSameBytesAndNeverChangesTheSimulation) {
   EXPECT_TRUE(fs::exists(a / "renders" / "case_I" / "board" / "frame_00003.png"));
   EXPECT_EQ(Slurp(a / "results/case_I/rep_00/timeseries.csv"),
             Slurp(plain / "results/case_I/rep_00/timeseries.csv"));
+  // the rendering's wall time is its own: the simulation's (and its real-time factor) leave
+  // it out, so a rendered run's simulation time is that of a run without frames
+  const RunSummary rendered = ReadRunSummary((a / "results/case_I/rep_00/summary.json").string());
+  const RunSummary bare = ReadRunSummary((plain / "results/case_I/rep_00/summary.json").string());
+  EXPECT_EQ(bare.render_wall_time_s, 0.0);
+  EXPECT_GT(rendered.render_wall_time_s, 0.05);  // an OSMesa context and eight frames
+  EXPECT_LT(rendered.wall_time_s, rendered.render_wall_time_s);
+  EXPECT_NEAR(rendered.realtime_factor, 0.4 / rendered.wall_time_s, 1e-6);
 }
 
 TEST(Whiteboard, CaseOneInkFormsTheCircle) {

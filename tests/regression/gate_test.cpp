@@ -8,9 +8,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "sim/experiment/run_summary.h"
 #include "support/process.h"
 
 namespace {
+
+using sim::kTimingKeys;
 
 namespace fs = std::filesystem;
 
@@ -85,6 +88,20 @@ TEST(Gate, FailsOnADegradedControllerNamingTheCaseAndTheFigure) {
   check = Shell(kTestbed + " check " + damped.string() + " --baseline " + baseline.string());
   EXPECT_EQ(check.code, 1) << check.output;
   EXPECT_NE(check.output.find("case I is worse"), std::string::npos) << check.output;
+
+  // figures within the baseline, but the runs did not draw their path by the scenario's own
+  // bound (case I's 2.8 um RMS against 1 um): a tracking failure fails the case
+  const fs::path untracked = Fresh("gate_untracked");
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_1.yaml", 2, untracked,
+                        "--set simulation.max_circle_error_m=1e-6"))
+                .code,
+            0);
+  check = Shell(kTestbed + " check " + untracked.string() + " --baseline " + baseline.string());
+  EXPECT_EQ(check.code, 1) << check.output;
+  EXPECT_NE(check.output.find("case I is worse: 2 run(s) did not track their path (rep_00: "
+                              "tracking_failed: RMS circle error"),
+            std::string::npos)
+      << check.output;
 }
 
 TEST(Gate, RefusesAMissingCaseOrAMalformedResultsDirectory) {
@@ -304,7 +321,7 @@ TEST(EmittedJobs, RunUnderGnuParallelWithTheBuiltInRunnersResults) {
         << run;
     nlohmann::json a = testing_support::ReadJson((builtin / run / "summary.json").string());
     nlohmann::json b = testing_support::ReadJson((external / run / "summary.json").string());
-    for (const char* timing : {"wall_time_s", "realtime_factor"}) a.erase(timing), b.erase(timing);
+    for (const std::string& timing : kTimingKeys) a.erase(timing), b.erase(timing);
     EXPECT_EQ(a, b) << run;
   }
   // the gate and the tables work on the merged results whichever engine made them

@@ -15,9 +15,12 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "sim/experiment/run_summary.h"
 #include "support/process.h"
 
 namespace {
+
+using sim::kTimingKeys;
 
 namespace fs = std::filesystem;
 using testing_support::Shell;
@@ -68,7 +71,8 @@ TEST(Golden, TheSixCasesWriteTheSameTimeSeriesAndFigures) {
     const fs::path run = out / (std::string("case_") + g.case_name) / "rep_01";
     const uint64_t timeseries = Fnv1a(Slurp(run / "timeseries.csv"));
     nlohmann::json summary = nlohmann::json::parse(Slurp(run / "summary.json"));
-    for (const char* key : {"wall_time_s", "realtime_factor", "scenario"}) summary.erase(key);
+    for (const std::string& key : kTimingKeys) summary.erase(key);
+    summary.erase("scenario");
     const uint64_t figures = Fnv1a(summary.dump());
     if (print) {
       std::printf("    {\"%s\", \"%s\", 0x%016" PRIx64 "ULL, 0x%016" PRIx64 "ULL},\n", g.file,

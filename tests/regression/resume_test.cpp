@@ -13,11 +13,14 @@
 #include <sstream>
 #include <thread>
 
+#include "sim/experiment/run_summary.h"
 #include "support/process.h"
 
 extern char** environ;
 
 namespace {
+
+using sim::kTimingKeys;
 
 namespace fs = std::filesystem;
 
@@ -99,7 +102,7 @@ TEST(Resume, AKilledBatchResumedEndsWithTheUninterruptedResults) {
     EXPECT_EQ(Slurp(whole / rep / "timeseries.csv"), Slurp(killed / rep / "timeseries.csv")) << rep;
     nlohmann::json a = testing_support::ReadJson((whole / rep / "summary.json").string());
     nlohmann::json b = testing_support::ReadJson((killed / rep / "summary.json").string());
-    for (const char* timing : {"wall_time_s", "realtime_factor"}) a.erase(timing), b.erase(timing);
+    for (const std::string& timing : kTimingKeys) a.erase(timing), b.erase(timing);
     EXPECT_EQ(a, b) << rep;
   }
   EXPECT_TRUE(fs::exists(killed / "summary.csv"));

@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 namespace sim {
 
@@ -121,6 +123,59 @@ void TraceSink::OnEnd(const controller::Controller& controller, const SimulatedR
     push_projectors.push_back(controller.compliance_projector());
   monitor = plant.monitor();
   contacts = plant.hands().Records();
+}
+
+namespace {
+
+// a per-joint value as one number when every joint has it, else the list
+std::string Values(const Eigen::VectorXd& v) {
+  std::ostringstream out;
+  out << std::setprecision(4);
+  if (v.size() > 0 && (v.array() == v(0)).all()) {
+    out << v(0);
+  } else {
+    out << "[";
+    for (Eigen::Index i = 0; i < v.size(); ++i) out << (i ? " " : "") << v(i);
+    out << "]";
+  }
+  return out.str();
+}
+
+struct LevelName {
+  std::string operator()(const controller::TipPositionParams&) const { return "tip position"; }
+  std::string operator()(const controller::TipPoseParams&) const { return "tip pose"; }
+  std::string operator()(const controller::JointTrackingParams& p) const {
+    return "joint " + std::to_string(p.joint + 1) + " wag";
+  }
+  std::string operator()(const controller::ComplianceParams& p) const {
+    return p.model == controller::ViscoelasticModel::kMaxwell ? "Maxwell" : "Voigt";
+  }
+};
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> FrameCaption(const Scenario& s) {
+  std::string law = "none: the arm stiff", levels;
+  for (const controller::TaskParams& task : s.tasks) {
+    levels += (levels.empty() ? "" : " > ") + std::visit(LevelName{}, task);
+  }
+  if (const controller::ComplianceParams* c = controller::FindCompliance(s.tasks)) {
+    law = std::visit(LevelName{}, controller::TaskParams(*c)) + ": Md " + Values(c->law.Md) +
+          ", Cd " + Values(c->law.Cd) + ", Kd " + Values(c->law.Kd);
+  }
+  return {{"law", law}, {"levels", levels}};
+}
+
+std::vector<Eigen::Vector3d> SampledPath(const controller::Trajectory& reference, double duration,
+                                         double spacing) {
+  std::vector<Eigen::Vector3d> path;
+  const int steps = std::max(2, static_cast<int>(std::ceil(duration / 1e-3)));
+  for (int k = 0; k <= steps; ++k) {
+    Eigen::Vector3d p, v;
+    reference.Evaluate(duration * k / steps, &p, &v);
+    if (path.empty() || (p - path.back()).norm() >= spacing || k == steps) path.push_back(p);
+  }
+  return path;
 }
 
 // how a hand is drawn: a sphere of a palm's size

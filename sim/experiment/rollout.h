@@ -79,6 +79,14 @@ class TraceSink : public RolloutSink {
 };
 
 // Frames at the state just measured, with the ink so far and the pushes' arrows.
+// The frames' caption of a scenario: ("law", "Maxwell: Md 2, Cd 60, Kd 100") (or "none: the arm
+// stiff"), ("levels", "tip position > joint 1 wag > Maxwell").
+std::vector<std::pair<std::string, std::string>> FrameCaption(const Scenario& s);
+
+// The reference's path over [0, duration] every `spacing` metres of its length, for frames.
+std::vector<Eigen::Vector3d> SampledPath(const controller::Trajectory& reference, double duration,
+                                         double spacing);
+
 class FrameSink : public RolloutSink {
  public:
   FrameSink(FrameRenderer* renderer, InkTrail ink, double fps)

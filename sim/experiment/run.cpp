@@ -126,6 +126,8 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
     renderer = std::make_unique<FrameRenderer>(
         model, options.render, s.case_name,
         RenderDirectory(options.render.dir, s.case_name, options.rep).string());
+    renderer->SetCaption(FrameCaption(s));
+    renderer->SetDesiredPath(SampledPath(*reference, s.simulation.duration_s, kRenderedInkSpacing));
     render_wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   // the results can be written, before anything runs

@@ -254,12 +254,14 @@ std::string ComposeSceneXml(const PlantModel& plant, const SceneParams& params) 
       << " " << Num(params.board_size.y() / 2) << " " << Num(thickness / 2) << "\" pos=\""
       << Vec(board_pos) << "\" material=\"board\" contype=\"0\" conaffinity=\"0\"/>\n";
 
-  // named cameras: overview, side, top-down on the board (from high up, the arm in between),
-  // and an oblique view of the board from the front that the arm does not hide
+  // named cameras: overview, side, top (the board from high up, 30 degrees off the vertical on
+  // the far side of the arm, so that the pen shows beneath the wrist: straight down, the wrist
+  // hides it), and an oblique view of the board from the front that the arm does not hide
   const Eigen::Vector3d c = params.board_center;
+  const double tilt = 30.0 * M_PI / 180.0;
   out << Camera("overview", Eigen::Vector3d(1.45, -1.1, 1.0), Eigen::Vector3d(0.35, 0.02, 0.35), 45)
       << Camera("side", Eigen::Vector3d(0.45, -2.0, 0.5), Eigen::Vector3d(0.45, 0.0, 0.45), 45)
-      << Camera("top", Eigen::Vector3d(c.x(), c.y(), c.z() + 2.5), c, 14)
+      << Camera("top", c + 2.5 * Eigen::Vector3d(std::sin(tilt), 0.0, std::cos(tilt)), c, 14)
       << Camera("board", c + Eigen::Vector3d(0.75, -0.05, 0.55), c, 40);
 
   // the robot, imported from the URDF

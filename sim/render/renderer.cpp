@@ -122,7 +122,22 @@ void FrameRenderer::Draw(const mjData* d, int camera, const std::vector<PushArro
   mjv_updateScene(model_, copy_, &gl_->option, nullptr, &gl_->camera, mjCAT_ALL, &gl_->scene);
   mjvScene& scn = gl_->scene;
 
-  // the ink: flat capsules just above the board
+  // the desired path, a thin grey line 0.6 mm above the board (nearer, the depth buffer loses it
+  // in places from 2.5 m), under the ink
+  const float path_rgba[4] = {0.35f, 0.35f, 0.35f, 1.0f};
+  for (size_t i = 1; i < desired_.size() && scn.ngeom < scn.maxgeom - 16; ++i) {
+    mjvGeom* g = scn.geoms + scn.ngeom++;
+    mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, path_rgba);
+    const Eigen::Vector3d& a = desired_[i - 1];
+    const Eigen::Vector3d& b = desired_[i];
+    mjv_makeConnector(g, mjGEOM_LINE, 2.0, a.x(), a.y(), a.z() + 0.0006, b.x(), b.y(),
+                      b.z() + 0.0006);
+    g->category = mjCAT_DECOR;
+    g->specular = 0.0f;  // no highlight washing it out
+    g->emission = 0.1f;
+  }
+
+  // the ink: lines just above the board
   const Rgb c = InkColour(case_name_);
   const float ink_rgba[4] = {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, 1.0f};
   for (const auto& stroke : ink.strokes()) {
@@ -131,8 +146,8 @@ void FrameRenderer::Draw(const mjData* d, int camera, const std::vector<PushArro
       mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, ink_rgba);
       const Eigen::Vector3d& a = stroke[i - 1];
       const Eigen::Vector3d& b = stroke[i];
-      mjv_makeConnector(g, mjGEOM_LINE, 3.0, a.x(), a.y(), a.z() + 0.0002, b.x(), b.y(),
-                        b.z() + 0.0002);
+      mjv_makeConnector(g, mjGEOM_LINE, 3.0, a.x(), a.y(), a.z() + 0.0012, b.x(), b.y(),
+                        b.z() + 0.0012);
       g->category = mjCAT_DECOR;
       g->emission = 0.4f;
     }
@@ -166,10 +181,13 @@ void FrameRenderer::Draw(const mjData* d, int camera, const std::vector<PushArro
   const mjrRect viewport{0, 0, options_.width, options_.height};
   mjr_render(viewport, &scn, &gl_->render);
   if (overlay) {
-    char values[128];
-    std::snprintf(values, sizeof(values), "%s\n%.3f s\n%.1f um", case_name_.c_str(), d->time,
-                  circle_error * 1e6);
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, "case\ntime\ncircle error", values,
+    std::string labels = "case", values = case_name_;
+    for (const auto& [label, value] : caption_) labels += "\n" + label, values += "\n" + value;
+    char now[64];
+    std::snprintf(now, sizeof(now), "\n%.3f s\n%.1f um", d->time, circle_error * 1e6);
+    labels += "\ntime\ncircle error";
+    values += now;
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels.c_str(), values.c_str(),
                 &gl_->render);
   }
   mjr_readPixels(rgb_.data(), nullptr, viewport, &gl_->render);

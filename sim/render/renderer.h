@@ -1,10 +1,11 @@
 // Off-screen rendering of a run with OSMesa: no display and no GPU.
 //
-// Each frame shows the scene's camera view with, added to MuJoCo's scene, the ink the pen has
-// left on the whiteboard so far (a trail of lines where the tip came within 1 mm of the board),
-// an arrow for each push while it acts (at its point of application, 4 mm per newton), and a
-// text overlay with the case, the time and the current circle error. Rendering works on a
-// copy of the simulation state: it never changes the simulation.
+// Each frame shows the scene's camera view with, added to MuJoCo's scene, the desired path on the
+// board (a thin grey line), the ink the pen has left on the whiteboard so far (a trail of lines
+// where the tip touched or came within 1 mm of the board), an arrow for each push while it acts
+// (ending at its point of application, 4 mm per newton), and a text overlay with the case, the
+// caption's lines (the law and the task levels), the time and the current circle error. Rendering
+// works on a copy of the simulation state: it never changes the simulation.
 //
 // PNG encoding runs on a writer thread, so a rendered run waits for it only when the queue of
 // frames is full.
@@ -66,6 +67,13 @@ class FrameRenderer {
                           const Eigen::Vector3d& p) const;
   int frames() const { return frame_; }
 
+  // the overlay's lines after the case: (label, value), e.g. ("law", "Maxwell: Md 2, ...")
+  void SetCaption(std::vector<std::pair<std::string, std::string>> caption) {
+    caption_ = std::move(caption);
+  }
+  // the desired path, drawn on the board under the ink (W)
+  void SetDesiredPath(std::vector<Eigen::Vector3d> path) { desired_ = std::move(path); }
+
  private:
   struct Job {
     std::string path;
@@ -79,6 +87,8 @@ class FrameRenderer {
   const mjModel* model_;
   RenderOptions options_;
   std::string case_name_, out_dir_;
+  std::vector<std::pair<std::string, std::string>> caption_;
+  std::vector<Eigen::Vector3d> desired_;
   struct Gl;
   std::unique_ptr<Gl> gl_;
   mjData* copy_ = nullptr;

@@ -10,7 +10,9 @@
 #include <set>
 #include <sstream>
 
+#include "sim/experiment/rollout.h"
 #include "sim/experiment/run_summary.h"
+#include "sim/experiment/scenario_reader.h"
 #include "sim/plant/plant_model.h"
 #include "sim/plant/scene.h"
 #include "sim/render/renderer.h"
@@ -63,9 +65,11 @@ struct LookAt {
   Eigen::Vector3d pos, target;
   double fovy_deg;
 };
+const Eigen::Vector3d kBoard(0.61, 0.1, 0.008);  // SceneParams' board centre
 const std::map<std::string, LookAt> kCameras = {
     {"overview", {{1.45, -1.1, 1.0}, {0.35, 0.02, 0.35}, 45.0}},
-    {"side", {{0.45, -2.0, 0.5}, {0.45, 0.0, 0.45}, 45.0}}};
+    {"side", {{0.45, -2.0, 0.5}, {0.45, 0.0, 0.45}, 45.0}},
+    {"top", {kBoard + 2.5 * Eigen::Vector3d(0.5, 0.0, std::sqrt(3.0) / 2.0), kBoard, 14.0}}};
 
 Eigen::Vector2d Pinhole(const LookAt& c, int width, int height, const Eigen::Vector3d& p) {
   const Eigen::Vector3d forward = (c.target - c.pos).normalized();
@@ -82,13 +86,13 @@ TEST(Render, ThePenTipAppearsWhereTheCameraProjectsItAndTheFrameIsNotBlank) {
   RenderOptions options;
   options.width = 640;
   options.height = 480;
-  options.cameras = {"side", "overview"};
+  options.cameras = {"side", "overview", "top"};
   FrameRenderer renderer(f.model.get(), options, "I",
                          (fs::temp_directory_path() / "testbed_render_unit").string());
   const int tip = mj_name2id(f.model.get(), mjOBJ_BODY, "pen_tip");
   const int marker = f.model->body_geomadr[mj_name2id(f.model.get(), mjOBJ_BODY, "marker")];
   const Eigen::Vector3d p_tip(f.data->xpos + 3 * tip);
-  for (const std::string camera : {"side", "overview"}) {
+  for (const std::string camera : {"side", "overview", "top"}) {
     // the marker's pixels from a segmentation image: its lowest row is the pen tip
     const Image seg = renderer.Capture(f.data.get(), camera, {}, InkTrail(0.0), true);
     int lowest = -1;
@@ -105,8 +109,11 @@ TEST(Render, ThePenTipAppearsWhereTheCameraProjectsItAndTheFrameIsNotBlank) {
     ASSERT_GT(count, 0) << camera << ": the marker is not in the picture";
     const Eigen::Vector2d expected =
         Pinhole(kCameras.at(camera), options.width, options.height, p_tip);
-    EXPECT_NEAR(column / count, expected.x(), 3.0) << camera;
-    EXPECT_NEAR(lowest + 0.5, expected.y(), 3.0) << camera;
+    // seen steeply from above (top), the lowest marker pixel is the near rim of the felt tip,
+    // about 2 mm (4 pixels at this zoom) below the tip's centre
+    const double tolerance = camera == "top" ? 5.0 : 3.0;
+    EXPECT_NEAR(column / count, expected.x(), tolerance) << camera;
+    EXPECT_NEAR(lowest + 0.5, expected.y(), tolerance) << camera;
     // the renderer's own projection (used for the overlays) agrees with ours
     const Eigen::Vector2d own = renderer.Project(f.data.get(), camera, p_tip);
     EXPECT_NEAR(own.x(), expected.x(), 0.5) << camera;
@@ -176,6 +183,66 @@ TEST(Render, APushArrowEndsAtItsPointOfApplicationFourMillimetresANewton) {
     EXPECT_NEAR(e.tail, 0.0, 4.0) << force.transpose();
     EXPECT_NEAR(e.tip, e.length, 4.0) << force.transpose();
   }
+}
+
+// The desired circle is drawn on the board where the camera projects it, and the overlay carries
+// the law and the levels.
+TEST(Render, TheDesiredCircleShowsOnTheBoardAndTheOverlayNamesTheLawAndTheLevels) {
+  Fixture f;
+  RenderOptions options;
+  options.width = 640;
+  options.height = 480;
+  FrameRenderer renderer(f.model.get(), options, "I",
+                         (fs::temp_directory_path() / "testbed_render_circle").string());
+  const Image bare = renderer.Capture(f.data.get(), "top", {}, InkTrail(0.0));
+  std::vector<Eigen::Vector3d> circle;  // the circle of case I: centre (0.61, 0.1), radius 0.1 m
+  for (int k = 0; k <= 360; ++k) {
+    const double a = k * M_PI / 180.0;
+    circle.emplace_back(0.61 + 0.1 * std::cos(a), 0.1 + 0.1 * std::sin(a), 0.008);
+  }
+  renderer.SetDesiredPath(circle);
+  const Image drawn = renderer.Capture(f.data.get(), "top", {}, InkTrail(0.0));
+  int darker = 0, seen = 0;
+  for (int k = 0; k < 360; k += 6) {
+    const Eigen::Vector2d p = Pinhole(kCameras.at("top"), options.width, options.height, circle[k]);
+    const int x = static_cast<int>(p.x()), y = static_cast<int>(p.y());
+    const Rgb before = bare.at(x, y);
+    if (before.r < 200) continue;  // the arm hides the board here
+    ++seen;
+    int least = 255;  // the darkest pixel within one of the projection
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) least = std::min<int>(least, drawn.at(x + dx, y + dy).r);
+    }
+    darker += least < before.r - 60;
+  }
+  ASSERT_GT(seen, 30);
+  EXPECT_GT(darker, 0.9 * seen) << darker << " of " << seen;
+
+  // the overlay: two more lines of text make its box taller
+  auto box_rows = [](const Image& image) {
+    int rows = 0;  // rows of the top-left corner whose pixels differ from the plain frame's
+    for (int y = 0; y < image.height / 2; ++y) rows += image.at(12, y).r < 110;
+    return rows;
+  };
+  const int plain = box_rows(drawn);
+  renderer.SetCaption({{"law", "Maxwell: Md 2, Cd 60, Kd 100"}, {"levels", "tip position"}});
+  const int captioned = box_rows(renderer.Capture(f.data.get(), "top", {}, InkTrail(0.0)));
+  EXPECT_GT(captioned, plain + 30) << plain << " -> " << captioned;
+}
+
+TEST(Render, TheCaptionOfACaseNamesItsLawWithItsCoefficientsAndItsLevelsInOrder) {
+  const Scenario six = LoadScenario(kSource + "/scenarios/case_6.yaml");
+  const auto caption = FrameCaption(six);
+  ASSERT_EQ(caption.size(), 2u);
+  EXPECT_EQ(caption[0],
+            std::make_pair(std::string("law"), std::string("Maxwell: Md 2, Cd 60, Kd 100")));
+  EXPECT_EQ(caption[1], std::make_pair(std::string("levels"),
+                                       std::string("tip position > joint 1 wag > Maxwell")));
+  const Scenario three = LoadScenario(kSource + "/scenarios/case_3.yaml",
+                                      {"tasks.1.Kd=[100, 100, 100, 100, 100, 100, 50]"});
+  EXPECT_EQ(FrameCaption(three)[0].second, "Voigt: Md 2, Cd 60, Kd [100 100 100 100 100 100 50]");
+  EXPECT_EQ(FrameCaption(LoadScenario(kSource + "/scenarios/case_1.yaml"))[0].second,
+            "none: the arm stiff");
 }
 
 std::string RunCommand(const std::string& args) {

@@ -48,6 +48,7 @@ testbed_add_test(case_tests integration
   integration/robot_interface_test.cpp
   integration/hand_test.cpp
   integration/output_keys_test.cpp
+  integration/readme_test.cpp
   LIBS app PNG::PNG)
 add_dependencies(case_tests testbed)
 
@@ -58,3 +59,14 @@ testbed_add_test(regression_tests regression
   regression/resume_test.cpp
   LIBS app)
 add_dependencies(regression_tests testbed)
+
+# the report's plots (tools/figures.py) on synthetic results with known answers, with Debian's
+# interpreter (where python3-matplotlib is installed), as `testbed report` runs them
+if(EXISTS /usr/bin/python3)
+  set(TESTBED_PYTHON /usr/bin/python3)
+else()
+  set(TESTBED_PYTHON python3)
+endif()
+add_test(NAME Figures.ThePlotsShowWhatTheyClaim
+         COMMAND ${TESTBED_PYTHON} -W ignore ${CMAKE_CURRENT_SOURCE_DIR}/figures/figures_test.py)
+set_tests_properties(Figures.ThePlotsShowWhatTheyClaim PROPERTIES LABELS unit)

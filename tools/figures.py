@@ -6,9 +6,13 @@
 
 Reads the CSV and JSON files the testbed wrote and writes PNG and SVG figures:
   case_<c>_joints     joint positions over time (the paper's Figs. 5a-10b)
-  case_<c>_torques    estimated against true external joint torques, pushes shaded (Figs. 7a-10a)
-  case_<c>_path       the tip path in the X-Y plane against the circle (Fig. 5b, 6b)
+  case_<c>_torques    estimated against true external joint torques, pushes shaded (Figs. 7a-10a),
+                      and beside each joint the residual estimate - truth
+  case_<c>_path       the tip path in the X-Y plane against the circle (Fig. 5b, 6b), and the
+                      same path with its radial error magnified x1000
   case_<c>_error      the circle error over time
+  fig11_radial_error  the drawn path's radial deviation from the circle against the angle, per
+                      case, in micrometres (the whiteboards of Fig. 11, magnified)
   fig12_circle_error  RMS circle error per case, min-max bars over the repetitions, with the
                       paper's published values for cases III and V (Fig. 12)
   voigt_vs_maxwell    a joint's displacement after the same push under each law, from the
@@ -49,10 +53,22 @@ def read_columns(path):
 
 
 def save(fig, out, name):
+    """Writes the figure as PNG and SVG; the caller (main) closes it, a test may inspect it."""
     fig.tight_layout()
     for ext in ("png", "svg"):
         fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=130, metadata={"Date": None} if ext == "svg" else None)
-    plt.close(fig)
+    return fig
+
+
+def radial(c, summary):
+    """(angle in degrees, radial deviation in m) of the drawn path (p_true) about the circle."""
+    cx, cy = summary["circle_center_m"][0], summary["circle_center_m"][1]
+    r = summary["circle_radius_m"]
+    angle, deviation = [], []
+    for x, y in zip(c["p_true_x"], c["p_true_y"]):
+        angle.append(math.degrees(math.atan2(y - cy, x - cx)) % 360.0)
+        deviation.append(math.hypot(x - cx, y - cy) - r)
+    return angle, deviation
 
 
 def joints_of(columns, prefix):
@@ -102,30 +118,58 @@ def case_figures(results, out, case, run=None):
     windows = push_windows(c)
     if windows:
         shown = [k for k in joints if max(abs(v) for v in c[f"tau_ext_true{k}"]) > 1.0] or joints[:2]
-        fig, axes = plt.subplots(len(shown), 1, figsize=(6.4, 1.5 + 1.3 * len(shown)), sharex=True)
-        axes = axes if len(shown) > 1 else [axes]
-        for ax, k in zip(axes, shown):
+        fig, grid = plt.subplots(len(shown), 2, figsize=(9.6, 1.5 + 1.3 * len(shown)), sharex=True,
+                                 squeeze=False, gridspec_kw={"width_ratios": [3, 2]})
+        for row, k in zip(grid, shown):
+            ax, res = row
             for a, b in windows:
                 ax.axvspan(a, b, color="0.88", lw=0)
+                res.axvspan(a, b, color="0.88", lw=0)
             ax.plot(t, c[f"tau_ext_true{k}"], color="k", lw=1.2, label="true")
             ax.plot(t, c[f"tau_ext_hat{k}"], color="tab:orange", lw=0.9, ls="--", label="observer")
             ax.set_ylabel(f"joint {k} (N m)")
-        axes[0].set_title(f"Case {case}: external joint torques, observer against truth (pushes shaded)")
-        axes[0].legend(fontsize=7, loc="upper right")
-        axes[-1].set_xlabel("time (s)")
+            res.plot(t, [h - x for h, x in zip(c[f"tau_ext_hat{k}"], c[f"tau_ext_true{k}"])],
+                     color="tab:red", lw=0.8)
+            res.axhline(0, color="0.5", lw=0.6)
+            res.set_ylabel(f"residual {k} (N m)")
+        grid[0][0].set_title(f"Case {case}: external joint torques, observer against truth (pushes shaded)")
+        grid[0][1].set_title("residual: observer - truth")
+        grid[0][0].legend(fontsize=7, loc="upper right")
+        grid[-1][0].set_xlabel("time (s)")
+        grid[-1][1].set_xlabel("time (s)")
         save(fig, out, f"case_{case}_torques")
 
     # the tip path in the X-Y plane against the reference (the circle, or any other shape)
-    fig, ax = plt.subplots(figsize=(4.2, 4.2))
-    ax.plot([1e3 * v for v in c["p_desired_x"]], [1e3 * v for v in c["p_desired_y"]],
-            color="0.6", lw=0.8, label="desired path")
+    # the desired path on top, dashed, so that the pen's line beneath it shows; beside it, for a
+    # circle, the drawn path with its radial error magnified x1000
+    circle = "circle_radius_m" in summary
+    fig, axes = plt.subplots(1, 2 if circle else 1, figsize=(8.4 if circle else 4.2, 4.2), squeeze=False)
+    ax = axes[0][0]
     ax.plot([1e3 * v for v in c["p_true_x"]], [1e3 * v for v in c["p_true_y"]], color=INK.get(case, "k"),
-            lw=1.0, label="pen tip")
+            lw=2.2, label="pen tip", zorder=2)
+    ax.plot([1e3 * v for v in c["p_desired_x"]], [1e3 * v for v in c["p_desired_y"]],
+            color="0.85", lw=0.9, ls=(0, (4, 3)), label="desired path", zorder=3)
     ax.set_aspect("equal")
     ax.set_xlabel("X (mm)")
     ax.set_ylabel("Y (mm)")
     ax.set_title(f"Case {case}: tip path")
     ax.legend(fontsize=7, loc="center")
+    if circle:
+        mag = axes[0][1]
+        cx, cy = summary["circle_center_m"][0], summary["circle_center_m"][1]
+        r = summary["circle_radius_m"]
+        angle, deviation = radial(c, summary)
+        xs = [1e3 * (cx + (r + 1000 * d) * math.cos(math.radians(a))) for a, d in zip(angle, deviation)]
+        ys = [1e3 * (cy + (r + 1000 * d) * math.sin(math.radians(a))) for a, d in zip(angle, deviation)]
+        ring = [math.radians(k) for k in range(361)]
+        mag.plot([1e3 * (cx + r * math.cos(a)) for a in ring], [1e3 * (cy + r * math.sin(a)) for a in ring],
+                 color="0.6", lw=0.8, label="circle")
+        mag.plot(xs, ys, color=INK.get(case, "k"), lw=0.8, label="pen tip, error x1000")
+        mag.set_aspect("equal")
+        mag.set_xlabel("X (mm)")
+        mag.set_title(f"radial error x1000 (1 mm here = 1 µm); RMS {summary['radial_error_rms_m'] * 1e6:.1f} µm",
+                      fontsize=8)
+        mag.legend(fontsize=7, loc="center")
     save(fig, out, f"case_{case}_path")
 
     # the circle error over time
@@ -134,10 +178,36 @@ def case_figures(results, out, case, run=None):
         ax.axvspan(a, b, color="0.88", lw=0)
     ax.plot(t, [1e6 * v for v in c["error"]], color=INK.get(case, "k"), lw=0.8)
     ax.set_xlabel("time (s)")
-    ax.set_ylabel("circle error (um)")
-    ax.set_title(f"Case {case}: circle error |p(q) - p_d|, RMS {summary['circle_error_rms_m'] * 1e6:.1f} um")
+    ax.set_ylabel("circle error (µm)")
+    ax.set_title(f"Case {case}: circle error |p(q) - p_d|, RMS {summary['circle_error_rms_m'] * 1e6:.1f} µm")
     save(fig, out, f"case_{case}_error")
     return True
+
+
+def fig11_radial_error(results, out):
+    """Each case's drawn path, radial deviation from the circle against the angle (rep 0)."""
+    runs = []
+    for k in CASES:
+        run = os.path.join(results, f"case_{k}", "rep_00")
+        path = os.path.join(run, "timeseries.csv")
+        if not os.path.exists(path):
+            continue
+        summary = json.load(open(os.path.join(run, "summary.json")))
+        if "circle_radius_m" in summary:
+            runs.append((k, radial(read_columns(path), summary)))
+    if not runs:
+        return None
+    fig, axes = plt.subplots(len(runs), 1, figsize=(6.4, 1.0 + 1.1 * len(runs)), sharex=True, squeeze=False)
+    for (k, (angle, deviation)), row in zip(runs, axes):
+        ax = row[0]
+        ax.plot(angle, [1e6 * d for d in deviation], ",", color=INK.get(k, "k"))
+        ax.axhline(0, color="0.5", lw=0.6)
+        ax.set_ylabel(f"{k} (µm)")
+    axes[0][0].set_title("Fig. 11 magnified: the drawn path's radial deviation from the circle")
+    axes[-1][0].set_xlabel("angle about the circle's centre (deg)")
+    axes[-1][0].set_xlim(0, 360)
+    axes[-1][0].set_xticks(range(0, 361, 45))
+    return save(fig, out, "fig11_radial_error")
 
 
 def fig12(results, out):
@@ -147,27 +217,33 @@ def fig12(results, out):
     if not cases:
         return
     fig, ax = plt.subplots(figsize=(6.4, 3.4))
+    shown = []  # every value drawn, um: the axis hugs them
     for i, k in enumerate(cases):
-        mean, lo, hi = (float(rows[k][f"circle_error_rms_m_{s}"]) for s in ("mean", "min", "max"))
-        ax.errorbar(i - 0.12, mean * 1e6, yerr=[[(mean - lo) * 1e6], [(hi - mean) * 1e6]], fmt="o",
-                    color=INK.get(k, "k"), capsize=4, label="simulation (this testbed)" if i == 0 else None)
+        mean, lo, hi = (float(rows[k][f"circle_error_rms_m_{s}"]) * 1e6 for s in ("mean", "min", "max"))
+        shown += [lo, hi]
+        # the min-max bar drawn thick behind a small hollow marker, so that both show
+        ax.errorbar(i - 0.12, mean, yerr=[[mean - lo], [hi - mean]], fmt="o", ms=4, mfc="white",
+                    color=INK.get(k, "k"), elinewidth=2.0, capsize=6, capthick=1.5,
+                    label="simulation (this testbed)" if i == 0 else None)
         if k in PAPER:
-            m, pl, ph = PAPER[k]
-            ax.errorbar(i + 0.12, m * 1e6, yerr=[[(m - pl) * 1e6], [(ph - m) * 1e6]], fmt="s", mfc="none",
-                        color="0.3", capsize=4, label="paper, real robot (Fig. 12)" if k == "III" else None)
+            m, pl, ph = (v * 1e6 for v in PAPER[k])
+            shown += [pl, ph]
+            ax.errorbar(i + 0.12, m, yerr=[[m - pl], [ph - m]], fmt="s", ms=4, mfc="white", color="0.3",
+                        elinewidth=2.0, capsize=6, capthick=1.5,
+                        label="paper, real robot (Fig. 12)" if k == "III" else None)
     ax.set_xticks(range(len(cases)))
     ax.set_xticklabels([f"case {k}" for k in cases])
-    ax.set_ylabel("RMS circle error (um)")
+    ax.set_ylabel("RMS circle error (µm)")
     ax.set_yscale("log")
-    ticks = [v for v in (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000)]
+    low, high = min(shown) / 1.5, max(shown) * 1.5
+    ticks = [v for v in (0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000) if low <= v <= high]
     ax.set_yticks(ticks)
-    ax.set_yticklabels([str(v) for v in ticks])
+    ax.set_yticklabels([f"{v:g}" for v in ticks])
     ax.minorticks_off()
-    lo, hi = ax.get_ylim()
-    ax.set_ylim(lo, hi)
+    ax.set_ylim(low, high)
     ax.set_title("Fig. 12: RMS circle error over the repetitions (min-max bars)")
     ax.legend(fontsize=7)
-    save(fig, out, "fig12_circle_error")
+    return save(fig, out, "fig12_circle_error")
 
 
 def voigt_vs_maxwell(results, out):
@@ -223,12 +299,15 @@ def kd_under_the_wag(results, out):
     ax.axvline(100, color="0.4", lw=0.8, ls="--")
     ax.text(105, ax.get_ylim()[1] * 0.92, "paper's Kd", fontsize=7, color="0.3")
     ax.set_xscale("log")
+    values = sorted({k for law in points.values() for k in law})
+    ax.set_xticks(values)
+    ax.set_xticklabels([f"{v:g}" for v in values])
+    ax.minorticks_off()
     ax.set_xlabel("Kd (N m/rad), Md = 2, Cd = 60")
     ax.set_ylabel("plastic_ratio after one push")
     ax.set_title("One push under the wag: settled offset / predicted, against Kd")
     ax.legend(fontsize=7)
-    save(fig, out, "kd_under_the_wag")
-    return True
+    return save(fig, out, "kd_under_the_wag")
 
 
 def hand_force(results, out):
@@ -271,6 +350,7 @@ def main():
             out = os.path.join(run, "figures")
             os.makedirs(out, exist_ok=True)
             case_figures(None, out, summary["case"], run)
+            plt.close("all")
             print(f"figures of {run} in {out}")
         return
     if len(sys.argv) != 2:
@@ -278,11 +358,14 @@ def main():
     results = sys.argv[1]
     out = os.path.join(results, "figures")
     os.makedirs(out, exist_ok=True)
-    made = [k for k in CASES if case_figures(results, out, k)]
-    fig12(results, out)
-    voigt_vs_maxwell(results, out)
-    kd_under_the_wag(results, out)
-    hand_force(results, out)
+    made = []
+    for k in CASES:
+        if case_figures(results, out, k):
+            made.append(k)
+        plt.close("all")
+    for figure in (fig11_radial_error, fig12, voigt_vs_maxwell, kd_under_the_wag, hand_force):
+        figure(results, out)
+        plt.close("all")
     print(f"figures for cases {', '.join(made) or 'none'} in {out}")
 
 

@@ -131,7 +131,7 @@ std::string ContactRows(const fs::path& dir) {
   return md.str();
 }
 
-// the whiteboards of all cases, overlaid (first repetition of each)
+// the whiteboards of all cases side by side (first repetition of each)
 void DrawCases(const fs::path& dir) {
   std::vector<DrawnRun> runs;
   std::vector<std::string> drawn;
@@ -146,12 +146,11 @@ void DrawCases(const fs::path& dir) {
     drawn.push_back(c);
   }
   if (runs.empty()) return;
-  std::vector<InkLayer> layers;
-  for (size_t i = 0; i < runs.size(); ++i) layers.push_back({&runs[i].ink, InkColour(drawn[i])});
+  std::vector<CasePanel> panels;
+  for (size_t i = 0; i < runs.size(); ++i) panels.push_back({drawn[i], &runs[i]});
   BoardView view;
   view.center = center;
-  WritePng((dir / "figures" / "whiteboard_cases.png").string(),
-           DrawWhiteboard(view, runs.front().desired, layers));
+  WritePng((dir / "figures" / "whiteboard_cases.png").string(), DrawCaseGrid(view, panels));
 }
 
 }  // namespace

@@ -49,6 +49,51 @@ std::vector<Eigen::Vector3d> DesiredPath(const Eigen::MatrixXd& p_desired) {
   return path;
 }
 
+namespace {
+
+// a Roman numeral of I, V and X in strokes, its top-left corner at (x, y), `h` pixels high
+void DrawNumeral(Image& image, double x, double y, double h, const std::string& text, Rgb c) {
+  const double w = 0.6 * h, gap = 0.3 * h, line = std::max(2.0, 0.12 * h);
+  for (char ch : text) {
+    if (ch == 'I') {
+      image.Line(x + 0.1 * h, y, x + 0.1 * h, y + h, line, c);
+      x += 0.2 * h + gap;
+    } else if (ch == 'V') {
+      image.Line(x, y, x + 0.5 * w, y + h, line, c);
+      image.Line(x + 0.5 * w, y + h, x + w, y, line, c);
+      x += w + gap;
+    } else if (ch == 'X') {
+      image.Line(x, y, x + w, y + h, line, c);
+      image.Line(x + w, y, x, y + h, line, c);
+      x += w + gap;
+    } else {
+      x += w + gap;  // another letter: a space (the drawing stays, unnamed)
+    }
+  }
+}
+
+}  // namespace
+
+Image DrawCaseGrid(const BoardView& view, const std::vector<CasePanel>& panels, int columns) {
+  const int size = static_cast<int>(std::lround(view.size_m * view.pixels_per_m));
+  const int gutter = 6;
+  const int count = static_cast<int>(panels.size());
+  const int cols = std::max(1, std::min(columns, count));
+  const int rows = std::max(1, (count + cols - 1) / cols);
+  Image grid(cols * size + (cols - 1) * gutter, rows * size + (rows - 1) * gutter, {120, 120, 120});
+  for (int i = 0; i < count; ++i) {
+    const CasePanel& p = panels[i];
+    const Image panel =
+        DrawWhiteboard(view, p.run->desired, {{&p.run->ink, InkColour(p.case_name)}});
+    const int x0 = (i % cols) * (size + gutter), y0 = (i / cols) * (size + gutter);
+    for (int y = 0; y < size; ++y) {
+      for (int x = 0; x < size; ++x) grid.set(x0 + x, y0 + y, panel.at(x, y));
+    }
+    DrawNumeral(grid, x0 + 20, y0 + 20, 40, p.case_name, InkColour(p.case_name));
+  }
+  return grid;
+}
+
 DrawnRun ReadDrawnRun(const std::string& path, double board_z) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open");

@@ -40,4 +40,13 @@ struct DrawnRun {
 };
 DrawnRun ReadDrawnRun(const std::string& csv_path, double board_z);
 
+// The cases side by side (the report's Fig. 11), `columns` panels a row: each case's own board
+// (its ink in its colour over the desired path), its name drawn in its top-left corner in
+// strokes (I, V, X), so that no case hides another.
+struct CasePanel {
+  std::string case_name;
+  const DrawnRun* run;
+};
+Image DrawCaseGrid(const BoardView& view, const std::vector<CasePanel>& panels, int columns = 3);
+
 }  // namespace sim

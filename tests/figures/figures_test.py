@@ -1,0 +1,132 @@
+#!/usr/bin/env python3
+"""The report's plots (tools/figures.py) on synthetic results with known answers: each figure
+shows what it claims, measured on the figure's data and on its PNG."""
+import csv
+import json
+import math
+import os
+import shutil
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
+import figures  # noqa: E402
+import matplotlib.image  # noqa: E402
+
+CENTER, RADIUS = (0.61, 0.10), 0.1
+
+
+def deviation(theta):
+    return 5e-6 * math.sin(3 * theta)  # the drawn path's radial error, m
+
+
+def write_run(results, case, torque_offset=0.3):
+    run = os.path.join(results, f"case_{case}", "rep_00")
+    os.makedirs(run, exist_ok=True)
+    names = (["t"] + [f"q_true{j}" for j in range(1, 8)] + [f"tau_ext_true{j}" for j in range(1, 8)]
+             + [f"tau_ext_hat{j}" for j in range(1, 8)]
+             + ["p_desired_x", "p_desired_y", "p_desired_z", "p_true_x", "p_true_y", "p_true_z",
+                "push_force_x", "push_force_y", "push_force_z", "error"])
+    rows = []
+    for k in range(720):
+        t = 0.01 * k
+        theta = 2 * math.pi * k / 720
+        r = RADIUS + deviation(theta)
+        push = 50.0 if 100 <= k < 150 else 0.0
+        tau = [push * 0.5 * (j == 1) for j in range(1, 8)]
+        rows.append([t] + [0.1 * j for j in range(1, 8)] + tau + [x + torque_offset * (j == 0) for j, x in enumerate(tau)]
+                    + [CENTER[0] + RADIUS * math.cos(theta), CENTER[1] + RADIUS * math.sin(theta), 0.008,
+                       CENTER[0] + r * math.cos(theta), CENTER[1] + r * math.sin(theta), 0.008,
+                       0.0, push, 0.0, abs(deviation(theta))])
+    with open(os.path.join(run, "timeseries.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(names)
+        w.writerows(rows)
+    with open(os.path.join(run, "summary.json"), "w") as f:
+        json.dump({"case": case, "circle_center_m": [CENTER[0], CENTER[1], 0.008], "circle_radius_m": RADIUS,
+                   "circle_error_rms_m": 3.5e-6, "radial_error_rms_m": 3.5e-6}, f)
+
+
+def pixels(png, colour, tolerance=0.06):
+    image = matplotlib.image.imread(png)
+    return sum(1 for row in image for p in row
+               if all(abs(p[i] - colour[i]) <= tolerance for i in range(3)))
+
+
+class Figures(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix="testbed_figures_")
+        self.out = os.path.join(self.dir, "figures")
+        os.makedirs(self.out)
+
+    def tearDown(self):
+        figures.plt.close("all")
+        shutil.rmtree(self.dir)
+
+    def test_fig12_axis_hugs_the_values_and_names_micrometres(self):
+        with open(os.path.join(self.dir, "summary.csv"), "w") as f:
+            f.write("case,circle_error_rms_m_mean,circle_error_rms_m_min,circle_error_rms_m_max\n"
+                    "I,2.8e-06,2.7e-06,2.9e-06\nIII,9.4e-06,9.0e-06,9.9e-06\n")
+        ax = figures.fig12(self.dir, self.out).axes[0]
+        low, high = ax.get_ylim()
+        self.assertGreaterEqual(low, 2.7 / 2)   # no empty decade below the smallest value
+        self.assertLessEqual(high, 29.3 * 2)   # nor above the largest (the paper's III: 29.3)
+        self.assertIn("µm", ax.get_ylabel())
+        # the min-max bars are drawn wider than the markers, hollow markers on top
+        bars = [c for c in ax.collections if c.get_linewidth()[0] >= 2.0]
+        self.assertGreaterEqual(len(bars), 3)
+
+    def test_kd_sweep_labels_every_kd_it_ran(self):
+        os.makedirs(os.path.join(self.dir, "isolated_kd"))
+        with open(os.path.join(self.dir, "isolated_kd", "sweep.csv"), "w") as f:
+            f.write("point,tasks.2.Kd,case,rep,seed,status,tracking,max_plastic_ratio\n")
+            for i, kd in enumerate((100, 200, 400, 800, 1800, 3600)):
+                for law in ("isolated_voigt_wag", "isolated_maxwell_wag"):
+                    f.write(f"point_{i:03d},{kd},{law},0,1,ok,ok,0.5\n")
+        ax = figures.kd_under_the_wag(self.dir, self.out).axes[0]
+        self.assertEqual([t.get_text() for t in ax.get_xticklabels()],
+                         ["100", "200", "400", "800", "1800", "3600"])
+
+    def test_torques_show_the_residual_beside_each_joint(self):
+        write_run(self.dir, "III")
+        figures.case_figures(self.dir, self.out, "III")
+        fig = [figures.plt.figure(n) for n in figures.plt.get_fignums()
+               if "torques" in figures.plt.figure(n).axes[0].get_title()][0]
+        residual = [ax for ax in fig.axes if ax.get_title().startswith("residual")][0]
+        self.assertAlmostEqual(max(residual.lines[0].get_ydata()), 0.3, places=9)  # the offset
+
+    def test_path_shows_the_desired_circle_over_the_pen_and_the_error_magnified(self):
+        write_run(self.dir, "I")
+        figures.case_figures(self.dir, self.out, "I")
+        fig = [figures.plt.figure(n) for n in figures.plt.get_fignums()
+               if "tip path" in figures.plt.figure(n).axes[0].get_title()][0]
+        path, magnified = fig.axes
+        pen, desired = path.lines
+        self.assertGreater(desired.get_zorder(), pen.get_zorder())
+        # x1000: the plotted radius is r + 1000 e (mm)
+        line = magnified.lines[1]
+        for x, y, k in zip(line.get_xdata()[::60], line.get_ydata()[::60], range(0, 720, 60)):
+            r = math.hypot(x - 1e3 * CENTER[0], y - 1e3 * CENTER[1])
+            self.assertAlmostEqual(r, 1e3 * (RADIUS + 1000 * deviation(2 * math.pi * k / 720)), delta=1e-6)
+        # and both lines are in the picture
+        png = os.path.join(self.out, "case_I_path.png")
+        self.assertGreater(pixels(png, (0.08, 0.08, 0.08)), 500)     # the pen's black
+        self.assertGreater(pixels(png, (0.85, 0.85, 0.85), 0.03), 200)  # the dashes on it
+
+    def test_fig11_magnified_shows_each_case_in_its_own_axes_in_micrometres(self):
+        for case in ("I", "III", "V"):
+            write_run(self.dir, case)
+        fig = figures.fig11_radial_error(self.dir, self.out)
+        self.assertEqual(len(fig.axes), 3)
+        for ax in fig.axes:
+            ys = ax.lines[0].get_ydata()
+            self.assertAlmostEqual(max(ys), 5.0, delta=0.05)  # 5 um, shown as 5
+            self.assertIn("µm", ax.get_ylabel())
+        png = os.path.join(self.out, "fig11_radial_error.png")
+        for colour in ((0.08, 0.08, 0.08), (0.12, 0.27, 0.78), (0.78, 0.12, 0.12)):
+            self.assertGreater(pixels(png, colour, 0.1), 100, colour)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -286,6 +286,48 @@ TEST(Render, RenderingTwiceGivesTheSameBytesAndNeverChangesTheSimulation) {
   EXPECT_NEAR(rendered.realtime_factor, 0.4 / rendered.wall_time_s, 1e-6);
 }
 
+// Fig. 11: each case on a board of its own, so that no case's ink hides another's
+TEST(Whiteboard, TheCasesSideBySideEachShowItsOwnInkOverTheDesiredCircle) {
+  const BoardView view;  // 0.3 m a panel at 2000 pixels a metre
+  std::vector<Eigen::Vector3d> circle;
+  for (int k = 0; k <= 720; ++k) {
+    const double a = k * M_PI / 360.0;
+    circle.emplace_back(0.61 + 0.1 * std::cos(a), 0.1 + 0.1 * std::sin(a), 0.0);
+  }
+  const std::vector<std::string> cases = {"I", "II", "III", "IV", "V", "VI"};
+  std::vector<DrawnRun> runs;
+  for (size_t c = 0; c < cases.size(); ++c) {
+    DrawnRun run{InkTrail(0.0), circle};
+    // each case draws a part of the circle of its own: case c the arc [60c, 60c + 60] degrees
+    for (int k = 120 * static_cast<int>(c); k <= 120 * static_cast<int>(c) + 120; ++k)
+      run.ink.Add(circle[k]);
+    runs.push_back(std::move(run));
+  }
+  std::vector<CasePanel> panels;
+  for (size_t c = 0; c < cases.size(); ++c) panels.push_back({cases[c], &runs[c]});
+  const Image grid = DrawCaseGrid(view, panels);
+  ASSERT_GE(grid.width, 3 * 600);
+  ASSERT_GE(grid.height, 2 * 600);
+  const int step_x = (grid.width + 6) / 3, step_y = (grid.height + 6) / 2;
+  for (size_t c = 0; c < cases.size(); ++c) {
+    const int x0 = static_cast<int>(c % 3) * step_x, y0 = static_cast<int>(c / 3) * step_y;
+    const Rgb ink = InkColour(cases[c]);
+    int inked = 0, guide = 0;
+    for (int k = 0; k < 720; k += 4) {
+      const Eigen::Vector2d p = view.Pixel(circle[k]);
+      const Rgb seen = grid.at(x0 + static_cast<int>(p.x()), y0 + static_cast<int>(p.y()));
+      const bool on_arc =
+          k >= 120 * static_cast<int>(c) + 4 && k <= 120 * static_cast<int>(c) + 116;
+      const bool is_ink = std::abs(seen.r - ink.r) < 40 && std::abs(seen.g - ink.g) < 40 &&
+                          std::abs(seen.b - ink.b) < 40;
+      if (on_arc) inked += is_ink;
+      if (!on_arc && k % 120 > 8 && k % 120 < 112) guide += seen.r < 235 && seen.r == seen.g;
+    }
+    EXPECT_GE(inked, 28) << "case " << cases[c] << ": its ink on its own arc";
+    EXPECT_GE(guide, 100) << "case " << cases[c] << ": the grey circle elsewhere";
+  }
+}
+
 TEST(Whiteboard, CaseOneInkFormsTheCircle) {
   const fs::path out = fs::temp_directory_path() / "testbed_whiteboard";
   fs::remove_all(out);

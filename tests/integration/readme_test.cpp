@@ -52,9 +52,9 @@ TEST(Readme, ItsQuickCommandsRunAsWritten) {
   for (const std::string& written : commands) {
     ASSERT_EQ(written.rfind("build/testbed ", 0), 0u) << written;
     if (written.find("--render") != std::string::npos) continue;
-    const std::string command =
-        Replace(Replace(written, "build/testbed ", std::string(TESTBED_BINARY) + " "), "/tmp/",
-                tmp.string() + "/");
+    // /tmp/ first: the binary's own path may lie under /tmp
+    const std::string command = Replace(Replace(written, "/tmp/", tmp.string() + "/"),
+                                        "build/testbed ", std::string(TESTBED_BINARY) + " ");
     const auto o = Shell("cd '" + kSource + "' && " + command + " > /dev/null");
     EXPECT_EQ(o.code, 0) << written << "\n" << o.output;
     ++ran;

@@ -201,8 +201,9 @@ int RunBatch(const BatchOptions& o) {
                             "': swept twice; a key may be swept once");
       }
     }
-    for (const std::string& set : o.overrides) {
-      if (set.rfind(o.sweep[i].key + "=", 0) == 0) {
+    for (const std::string& entry : o.overrides) {
+      const auto [origin, set] = SplitOrigin(entry);
+      if (origin == "--set" && set.rfind(o.sweep[i].key + "=", 0) == 0) {
         throw ScenarioError("--sweep '" + o.sweep[i].key +
                             "': also given by --set; a key may be set or swept, once");
       }
@@ -215,7 +216,14 @@ int RunBatch(const BatchOptions& o) {
   std::vector<Job> jobs;
   YAML::Node sweep_record(YAML::NodeType::Sequence);
   for (size_t p = 0; p < points.size(); ++p) {
-    std::vector<std::string> overrides = o.overrides;
+    // a profile's setting of a swept key gives way to the sweep, as to a --set
+    std::vector<std::string> overrides;
+    for (const std::string& entry : o.overrides) {
+      const std::string set = SplitOrigin(entry).second;
+      const bool swept = std::any_of(o.sweep.begin(), o.sweep.end(),
+                                     [&](const auto& s) { return set.rfind(s.key + "=", 0) == 0; });
+      if (!swept) overrides.push_back(entry);
+    }
     YAML::Node record;
     record["point"] = PointDirectoryName(p);
     for (size_t k = 0; k < o.sweep.size(); ++k) {
@@ -231,9 +239,9 @@ int RunBatch(const BatchOptions& o) {
         job.args = {o.executable,      "run",        fs::absolute(path).lexically_normal().string(),
                     "--out",           dir.string(), "--rep",
                     std::to_string(r), "--quiet"};
-        for (const std::string& set : overrides) {
+        for (const std::string& set : overrides) {  // checked here: the runs need no origin
           job.args.push_back("--set");
-          job.args.push_back(set);
+          job.args.push_back(SplitOrigin(set).second);
         }
         if (o.force) job.args.push_back("--force");
         job.timeseries = o.timeseries;

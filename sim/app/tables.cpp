@@ -107,7 +107,9 @@ std::string WriteBatchSummary(const std::string& out_dir) {
         first_failure = RepDirectoryName(r->rep) + ": " + r->summary.status;
       if (r->summary.ok() && !r->summary.tracked() && untracked++ == 0)
         first_untracked = RepDirectoryName(r->rep) + ": " + r->summary.tracking;
-      summaries.push_back(&r->summary);
+      // the statistics are of the runs that finished: a stopped run's figures cover only the
+      // part it ran (it is counted in `failed`)
+      if (r->summary.ok()) summaries.push_back(&r->summary);
     }
     csv += key.second + "," + std::to_string(reps.size()) + "," + std::to_string(failed) + "," +
            std::to_string(untracked);

@@ -45,6 +45,7 @@ Profile ReadProfile(const std::string& spec) {
     throw ScenarioError(file + ": expected a mapping of groups, each a mapping of key.path: value");
   }
   Profile profile;
+  profile.file = file;
   profile.name = std::filesystem::path(file).stem().string() +
                  (colon == std::string::npos ? "" : spec.substr(colon));
   std::vector<std::string> groups;
@@ -90,9 +91,9 @@ std::vector<std::string> WithProfile(const Profile& profile,
                                      const std::vector<std::string>& overrides) {
   std::set<std::string> own;
   for (const std::string& o : overrides) own.insert(KeyOf(o));
-  std::vector<std::string> out;
+  std::vector<std::string> out;  // each marked with its origin, for messages (SplitOrigin)
   for (const std::string& a : profile.assignments) {
-    if (!own.count(KeyOf(a))) out.push_back(a);
+    if (!own.count(KeyOf(a))) out.push_back("profile " + profile.file + ":\t" + a);
   }
   out.insert(out.end(), overrides.begin(), overrides.end());
   return out;

@@ -15,6 +15,7 @@ namespace sim {
 
 struct Profile {
   std::string name;                      // "realistic" or "realistic:latency,servo"
+  std::string file;                      // the file read
   std::vector<std::string> groups;       // the groups applied, in the file's order
   std::vector<std::string> assignments;  // "key.path=value", as --set takes them
 };

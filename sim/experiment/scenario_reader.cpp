@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "sim/experiment/yaml_reader.h"
@@ -287,14 +288,17 @@ Scenario ParseScenarioTree(const std::string& text, const std::string& path,
                         ": malformed YAML: " + e.msg);
   }
   if (!root.IsMap()) throw ScenarioError(path + ": expected a mapping at the top level");
-  std::vector<std::string> overridden;
+  std::vector<std::string> overridden;  // "<origin>\t<key>", for messages
+  std::set<std::string> keys;
   for (const std::string& o : overrides) {
     std::string key;
     ApplyOverride(root, path, o, &key);
-    if (std::find(overridden.begin(), overridden.end(), key) != overridden.end()) {
-      throw ScenarioError(path + ": --set '" + key + "': given twice; a key may be set once");
+    const std::string origin = SplitOrigin(o).first;
+    if (!keys.insert(key).second) {
+      throw ScenarioError(path + ": " + origin + " '" + key +
+                          "': given twice; a key may be set once");
     }
-    overridden.push_back(key);
+    overridden.push_back(origin + "\t" + key);
   }
 
   s.resolved = YAML::Node(YAML::NodeType::Map);

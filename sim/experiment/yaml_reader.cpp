@@ -73,11 +73,19 @@ bool IsIndex(const std::string& s) {
 
 }  // namespace
 
+std::pair<std::string, std::string> SplitOrigin(const std::string& assignment) {
+  const size_t tab = assignment.find('\t');
+  if (tab == std::string::npos) return {"--set", assignment};
+  return {assignment.substr(0, tab), assignment.substr(tab + 1)};
+}
+
 std::string Locate(const std::string& file, const std::string& key, int mark_line,
                    const std::vector<std::string>* overrides) {
-  for (const std::string& set : overrides ? *overrides : std::vector<std::string>{}) {
-    if (key == set) return file + ": --set '" + set + "': ";
-    if (key.rfind(set + ".", 0) == 0) return file + ": --set '" + set + "': '" + key + "': ";
+  for (const std::string& entry : overrides ? *overrides : std::vector<std::string>{}) {
+    const auto [origin, set] = SplitOrigin(entry);
+    if (key == set) return file + ": " + origin + " '" + set + "': ";
+    if (key.rfind(set + ".", 0) == 0)
+      return file + ": " + origin + " '" + set + "': '" + key + "': ";
   }
   return (mark_line >= 0 ? file + ":" + std::to_string(mark_line + 1) : file) + ": " +
          (key.empty() ? "" : "'" + key + "': ");
@@ -245,11 +253,12 @@ void MapReader::Finish() const {
   }
 }
 
-void ApplyOverride(YAML::Node root, const std::string& file, const std::string& assignment,
+void ApplyOverride(YAML::Node root, const std::string& file, const std::string& entry,
                    std::string* path_out) {
+  const auto [origin, assignment] = SplitOrigin(entry);
   const size_t eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw ScenarioError(file + ": --set '" + assignment + "': expected key.path=value");
+    throw ScenarioError(file + ": " + origin + " '" + assignment + "': expected key.path=value");
   }
   const std::string path = assignment.substr(0, eq);
   if (path_out != nullptr) *path_out = path;
@@ -257,7 +266,8 @@ void ApplyOverride(YAML::Node root, const std::string& file, const std::string& 
   try {
     value = YAML::Load(assignment.substr(eq + 1));
   } catch (const YAML::Exception& e) {
-    throw ScenarioError(file + ": --set '" + path + "': the value is not valid YAML: " + e.msg);
+    throw ScenarioError(file + ": " + origin + " '" + path +
+                        "': the value is not valid YAML: " + e.msg);
   }
   std::vector<std::string> parts;
   std::stringstream ss(path);
@@ -269,7 +279,7 @@ void ApplyOverride(YAML::Node root, const std::string& file, const std::string& 
     const bool last = i + 1 == parts.size();
     if (parent.IsSequence()) {
       if (!IsIndex(parts[i]) || std::stoul(parts[i]) >= parent.size()) {
-        throw ScenarioError(file + ": --set '" + path + "': '" + parts[i] +
+        throw ScenarioError(file + ": " + origin + " '" + path + "': '" + parts[i] +
                             "' is not an index of the list (0 to " +
                             std::to_string(parent.size() ? parent.size() - 1 : 0) + ")");
       }

@@ -83,9 +83,14 @@ class MapReader {
 };
 
 // The start of a message about `key`: "file:line: 'key': ", or "file: --set 'a.b': " when a
-// --set gave it (overrides: the paths the --set options replaced; may be null).
+// --set gave it (overrides: the paths the --set options replaced, each with its origin as
+// SplitOrigin reads it; may be null).
 std::string Locate(const std::string& file, const std::string& key, int mark_line,
                    const std::vector<std::string>* overrides);
+
+// An assignment may say where it came from: "<origin>\t<key.path=value>" (a profile's, e.g.
+// "profile realistic.yaml (latency)"); without one it is a --set. Messages name the origin.
+std::pair<std::string, std::string> SplitOrigin(const std::string& assignment);
 
 // applies "a.b.0.c=value" (value in YAML) to the tree, creating absent keys; returns the path
 void ApplyOverride(YAML::Node root, const std::string& file, const std::string& assignment,

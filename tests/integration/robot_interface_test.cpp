@@ -299,9 +299,23 @@ TEST(Profiles, RefuseWhatTheyCannotApply) {
   const std::string flat = WriteFile("profile_flat.yaml", "simulation.seed: 1\n");
   EXPECT_NE(message(flat).find("group 'simulation.seed': expected a mapping"), std::string::npos);
   // a key the scenario does not have is the scenario reader's refusal, as with --set
-  const Profile bad{"x", {"g"}, {"interface.delay=1"}};
+  const Profile bad{"x", "x.yaml", {"g"}, {"interface.delay=1"}};
   EXPECT_THROW(LoadScenario(kSource + "/scenarios/case_3.yaml", WithProfile(bad, {})),
                ScenarioError);
+  // a value out of range names the profile that gave it, not a --set
+  const std::string late =
+      WriteFile("profile_late.yaml", "latency:\n  interface.command_delay_periods: -2\n");
+  std::string refused;
+  try {
+    LoadScenario(kSource + "/scenarios/case_3.yaml", WithProfile(ReadProfile(late), {}));
+  } catch (const ScenarioError& e) {
+    refused = e.what();
+  }
+  EXPECT_NE(refused.find("case_3.yaml: profile " + late +
+                         ": 'interface.command_delay_periods': expected a whole number"),
+            std::string::npos)
+      << refused;
+  EXPECT_EQ(refused.find("--set"), std::string::npos) << refused;
 }
 
 TEST(InterfaceSettings, OutOfRangeValuesAreRefusedWithTheirKey) {

@@ -243,6 +243,36 @@ TEST(Batch, AFailedRunsRecordCarriesItsReasonInTheSummaryAndTheTable) {
   EXPECT_NE(batch.output.find("FAILED: error: "), std::string::npos) << batch.output;
 }
 
+// The table's statistics are of the runs that finished: a run stopped by a limit has figures of
+// the part it ran, which must not pull the mean
+TEST(Batch, TheTablesStatisticsLeaveOutTheRunsThatStopped) {
+  const fs::path out = Fresh("batch_stopped");
+  const std::string run =
+      kTestbed + " run " + kSource + "/scenarios/case_4.yaml --quiet --out " + out.string();
+  ASSERT_EQ(Shell(run).code, 0);
+  // repetition 1: a push twenty times the paper's, a limit is passed and the run stops
+  const Outcome stopped = Shell(run + " --rep 1 --set 'pushes.0.force_n=[0, -2000, 0]'");
+  ASSERT_EQ(stopped.code, 3) << stopped.output;
+  ASSERT_EQ(Shell(kTestbed + " summary " + out.string()).code, 0);
+  const nlohmann::json ok = testing_support::ReadJson(out / "case_IV/rep_00/summary.json");
+  std::ifstream table(out / "summary.csv");
+  std::string header, row;
+  std::getline(table, header);
+  std::getline(table, row);
+  auto cell = [&](const std::string& name) {
+    std::stringstream h(header), r(row);
+    for (std::string key, value; std::getline(h, key, ',') && std::getline(r, value, ',');) {
+      if (key == name) return value;
+    }
+    return std::string("(none)");
+  };
+  EXPECT_EQ(cell("reps"), "2");
+  EXPECT_EQ(cell("failed"), "1");
+  EXPECT_DOUBLE_EQ(std::stod(cell("circle_error_rms_m_mean")),
+                   ok["circle_error_rms_m"].get<double>());
+  EXPECT_EQ(cell("circle_error_rms_m_min"), cell("circle_error_rms_m_max"));
+}
+
 TEST(Sweep, AKeySweptTwiceOrWrittenTwiceInASweepFileIsRefused) {
   const fs::path out = Fresh("sweep_twice");
   const fs::path file = Fresh("sweep_twice_file") / "sweep.yaml";

@@ -1,5 +1,6 @@
 #include "sim/experiment/run_summary.h"
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -215,7 +216,9 @@ PushRecord ReadPush(const json& j) {
 std::vector<std::pair<std::string, double>> RunSummary::Numbers() const {
   std::vector<std::pair<std::string, double>> out;
   if (!complete) return out;
-  for (const FigureInfo& f : kFigures) out.emplace_back(f.key, figures.*f.value);
+  for (const FigureInfo& f : kFigures) {
+    if (!std::isnan(figures.*f.value)) out.emplace_back(f.key, figures.*f.value);
+  }
   out.emplace_back("duration_s", duration_s);
   out.emplace_back("board_z_m", board_z_m);
   if (circle_radius_m) out.emplace_back("circle_radius_m", *circle_radius_m);
@@ -292,7 +295,8 @@ RunSummary ReadRunSummary(const std::string& path) {
     s.seed = j.at("seed").get<uint64_t>();
     s.testbed_version = j.at("testbed_version").get<std::string>();
     s.duration_s = j.at("duration_s").get<double>();
-    for (const FigureInfo& f : kFigures) s.figures.*f.value = j.at(f.key).get<double>();
+    // a figure the file lacks (written by an older testbed) is missing, not an error
+    for (const FigureInfo& f : kFigures) s.figures.*f.value = j.value(f.key, std::nan(""));
     for (const json& p : j.at("pushes")) s.pushes.push_back(ReadPush(p));
     if (j.contains("contacts")) {
       for (const json& c : j.at("contacts")) s.contacts.push_back(ReadContact(c));

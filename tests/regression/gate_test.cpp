@@ -243,6 +243,27 @@ TEST(Batch, AFailedRunsRecordCarriesItsReasonInTheSummaryAndTheTable) {
   EXPECT_NE(batch.output.find("FAILED: error: "), std::string::npos) << batch.output;
 }
 
+// Results an older testbed wrote, without a figure added since, stay readable: the tables leave
+// the figure out, the gate passes on what it watches
+TEST(Batch, ResultsWithoutAFigureAddedSinceAreStillRead) {
+  const fs::path out = Fresh("batch_older");
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_1.yaml", 2, out)).code, 0);
+  for (const char* rep : {"rep_00", "rep_01"}) {
+    const fs::path file = out / "case_I" / rep / "summary.json";
+    nlohmann::json j = testing_support::ReadJson(file);
+    j.erase("board_lift_offs");
+    std::ofstream(file) << j.dump(2);
+  }
+  const Outcome summary = Shell(kTestbed + " summary " + out.string());
+  ASSERT_EQ(summary.code, 0) << summary.output;
+  const std::string table = Slurp(out / "summary.csv");
+  EXPECT_EQ(table.find("board_lift_offs"), std::string::npos);
+  EXPECT_NE(table.find("circle_error_rms_m_mean"), std::string::npos);
+  const Outcome check = Shell(kTestbed + " check " + out.string() + " --baseline " +
+                              BaselineOf("I", Fresh("batch_older_baseline")).string());
+  EXPECT_EQ(check.code, 0) << check.output;
+}
+
 // The table's statistics are of the runs that finished: a run stopped by a limit has figures of
 // the part it ran, which must not pull the mean
 TEST(Batch, TheTablesStatisticsLeaveOutTheRunsThatStopped) {
@@ -268,8 +289,7 @@ TEST(Batch, TheTablesStatisticsLeaveOutTheRunsThatStopped) {
   };
   EXPECT_EQ(cell("reps"), "2");
   EXPECT_EQ(cell("failed"), "1");
-  EXPECT_DOUBLE_EQ(std::stod(cell("circle_error_rms_m_mean")),
-                   ok["circle_error_rms_m"].get<double>());
+  EXPECT_EQ(std::stod(cell("circle_error_rms_m_mean")), ok["circle_error_rms_m"].get<double>());
   EXPECT_EQ(cell("circle_error_rms_m_min"), cell("circle_error_rms_m_max"));
 }
 

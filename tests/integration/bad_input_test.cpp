@@ -33,7 +33,7 @@ TEST(BadInput, EveryScenarioOfTheCorpusGetsItsMessageAndExitCodeTwo) {
     const fs::path file = e.path();
     const std::string expected = Expectation(file);
     ASSERT_FALSE(expected.empty()) << file << " has no '# expect:' line";
-    const fs::path out = fs::temp_directory_path() / ("testbed_bad_" + file.stem().string());
+    const fs::path out = testing_support::TempPath("bad_" + file.stem().string());
     fs::remove_all(out);
     const Outcome o =
         Shell(std::string(TESTBED_BINARY) + " run " + file.string() + " --out " + out.string());
@@ -61,7 +61,7 @@ TEST(BadInput, EveryCommandLineOfTheCorpusGetsItsMessageAndExitCodeTwo) {
     const size_t bar = line.find(" | ");
     ASSERT_NE(bar, std::string::npos) << line;
     const std::string args = line.substr(0, bar), expected = line.substr(bar + 3);
-    const fs::path out = fs::temp_directory_path() / "testbed_bad_cli";
+    const fs::path out = testing_support::TempPath("bad_cli");
     fs::remove_all(out);
     const bool own_out = args.find("--out") != std::string::npos;
     const Outcome o = Shell(std::string(TESTBED_BINARY) + " run " + scenario + " " + args +

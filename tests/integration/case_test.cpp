@@ -29,7 +29,7 @@ std::string Slurp(const std::string& path) {
 }
 
 TEST(CaseI, CommandLineRunWritesTheResultsAndIsBitIdenticalWhenRepeated) {
-  const std::string out = std::filesystem::temp_directory_path() / "testbed_case1";
+  const std::string out = testing_support::TempPath("case1");
   std::filesystem::remove_all(out);
   const std::string cmd = std::string(TESTBED_BINARY) + " run " + Scenario("case_1.yaml") +
                           " --out " + out + " --quiet";
@@ -58,7 +58,7 @@ TEST(CaseI, CommandLineRunWritesTheResultsAndIsBitIdenticalWhenRepeated) {
 // --no-timeseries (large sweeps): every other file, and the same figures, without the CSV
 TEST(CommandLine, NoTimeseriesWritesTheSameFiguresWithoutTheCsv) {
   namespace fs = std::filesystem;
-  const fs::path out = fs::temp_directory_path() / "testbed_no_timeseries";
+  const fs::path out = testing_support::TempPath("no_timeseries");
   fs::remove_all(out);
   const std::string run =
       std::string(TESTBED_BINARY) + " run " + Scenario("case_4.yaml") + " --quiet --out ";
@@ -80,7 +80,7 @@ TEST(CommandLine, NoTimeseriesWritesTheSameFiguresWithoutTheCsv) {
 }
 
 TEST(CommandLine, BadScenarioExitsWithTwoAndWritesNothing) {
-  const std::string out = std::filesystem::temp_directory_path() / "testbed_bad";
+  const std::string out = testing_support::TempPath("bad");
   std::filesystem::remove_all(out);
   // a circle of 1.5 m: a valid radius that the arm cannot reach (found only with the robot)
   const auto o =
@@ -231,7 +231,7 @@ TEST(FailedRuns, ASaturatedServoIsAFailedRunNotASilentClamp) {
 }
 
 TEST(FailedRuns, TheCommandLineExitsWithThreeAndKeepsTheFailedSummary) {
-  const std::string out = std::filesystem::temp_directory_path() / "testbed_failed";
+  const std::string out = testing_support::TempPath("failed");
   std::filesystem::remove_all(out);
   const std::string cmd = std::string(TESTBED_BINARY) + " run " + Case("case_1.yaml") + " --out " +
                           out +
@@ -347,7 +347,7 @@ namespace sim {
 namespace {
 
 TEST(CommandLine, NoJitterRunsThePushesAsTheFileWritesThemInEveryRepetition) {
-  const std::string out = (std::filesystem::temp_directory_path() / "testbed_no_jitter").string();
+  const std::string out = (testing_support::TempPath("no_jitter")).string();
   std::filesystem::remove_all(out);
   const std::string base =
       std::string(TESTBED_BINARY) + " run " + Scenario("case_3.yaml") + " --out " + out;
@@ -367,7 +367,7 @@ TEST(CommandLine, NoJitterRunsThePushesAsTheFileWritesThemInEveryRepetition) {
 
 TEST(CommandLine, ResultsNeverLandWhereTheyWouldReplaceOrMixWithOthers) {
   namespace fs = std::filesystem;
-  const std::string out = (fs::temp_directory_path() / "testbed_safe_out").string();
+  const std::string out = (testing_support::TempPath("safe_out")).string();
   fs::remove_all(out);
   const std::string testbed = std::string(TESTBED_BINARY);
   // no default folder: --out is required
@@ -409,8 +409,7 @@ TEST(CommandLine, TheScenarioCommandPrintsEveryValueThatRuns) {
     EXPECT_NE(o.output.find(text), std::string::npos) << text;
   }
   // and what it prints runs as it is: the same scenario
-  const std::string file =
-      (std::filesystem::temp_directory_path() / "testbed_resolved.yaml").string();
+  const std::string file = (testing_support::TempPath("resolved.yaml")).string();
   std::ofstream(file) << o.output;
   const sim::Scenario again = LoadScenario(file);
   EXPECT_EQ(again.interface.command_delay_periods, 2);
@@ -448,7 +447,7 @@ TEST(Tracking, ARunThatKeptItsLimitsButDidNotDrawItsPathSaysSo) {
 }
 
 TEST(Tracking, TheBatchCountsTheRunsThatDidNotTrack) {
-  const std::string out = (std::filesystem::temp_directory_path() / "testbed_tracking").string();
+  const std::string out = (testing_support::TempPath("tracking")).string();
   std::filesystem::remove_all(out);
   ASSERT_EQ(testing_support::Shell(std::string(TESTBED_BINARY) + " batch " +
                                    Scenario("case_5.yaml") + " --reps 2 --jobs 2 --no-timeseries " +

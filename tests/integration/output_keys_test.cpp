@@ -25,8 +25,7 @@ const std::string kSource = TESTBED_SOURCE_DIR;
 const std::string kTestbed = TESTBED_BINARY;
 
 fs::path Fresh(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("testbed_keys_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir = testing_support::TempPath("keys_" + name);
   fs::remove_all(dir);
   return dir;
 }

@@ -45,7 +45,7 @@ std::string Replace(std::string text, const std::string& from, const std::string
 TEST(Readme, ItsQuickCommandsRunAsWritten) {
   const std::vector<std::string> commands = QuickCommands();
   ASSERT_GE(commands.size(), 10u) << "README.md: no quick commands block found";
-  const fs::path tmp = fs::temp_directory_path() / ("testbed_readme_" + std::to_string(::getpid()));
+  const fs::path tmp = testing_support::TempPath("readme");
   fs::remove_all(tmp);
   fs::create_directories(tmp);
   int ran = 0;

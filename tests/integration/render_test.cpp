@@ -17,6 +17,7 @@
 #include "sim/plant/scene.h"
 #include "sim/render/renderer.h"
 #include "sim/render/whiteboard.h"
+#include "support/process.h"
 
 namespace sim {
 namespace {
@@ -88,7 +89,7 @@ TEST(Render, ThePenTipAppearsWhereTheCameraProjectsItAndTheFrameIsNotBlank) {
   options.height = 480;
   options.cameras = {"side", "overview", "top"};
   FrameRenderer renderer(f.model.get(), options, "I",
-                         (fs::temp_directory_path() / "testbed_render_unit").string());
+                         (testing_support::TempPath("render_unit")).string());
   const int tip = mj_name2id(f.model.get(), mjOBJ_BODY, "pen_tip");
   const int marker = f.model->body_geomadr[mj_name2id(f.model.get(), mjOBJ_BODY, "marker")];
   const Eigen::Vector3d p_tip(f.data->xpos + 3 * tip);
@@ -165,7 +166,7 @@ TEST(Render, APushArrowEndsAtItsPointOfApplicationFourMillimetresANewton) {
   options.width = 640;
   options.height = 480;
   FrameRenderer renderer(f.model.get(), options, "I",
-                         (fs::temp_directory_path() / "testbed_render_arrow").string());
+                         (testing_support::TempPath("render_arrow")).string());
   // a point in free space beside the arm, seen whole by the overview camera
   PushArrow push;
   push.point = Eigen::Vector3d(0.9, -0.3, 0.7);
@@ -193,7 +194,7 @@ TEST(Render, TheDesiredCircleShowsOnTheBoardAndTheOverlayNamesTheLawAndTheLevels
   options.width = 640;
   options.height = 480;
   FrameRenderer renderer(f.model.get(), options, "I",
-                         (fs::temp_directory_path() / "testbed_render_circle").string());
+                         (testing_support::TempPath("render_circle")).string());
   const Image bare = renderer.Capture(f.data.get(), "top", {}, InkTrail(0.0));
   std::vector<Eigen::Vector3d> circle;  // the circle of case I: centre (0.61, 0.1), radius 0.1 m
   for (int k = 0; k <= 360; ++k) {
@@ -250,9 +251,9 @@ std::string RunCommand(const std::string& args) {
 }
 
 TEST(Render, RenderingTwiceGivesTheSameBytesAndNeverChangesTheSimulation) {
-  const fs::path a = fs::temp_directory_path() / "testbed_render_a",
-                 b = fs::temp_directory_path() / "testbed_render_b",
-                 plain = fs::temp_directory_path() / "testbed_render_plain";
+  const fs::path a = testing_support::TempPath("render_a"),
+                 b = testing_support::TempPath("render_b"),
+                 plain = testing_support::TempPath("render_plain");
   for (const fs::path& p : {a, b, plain}) fs::remove_all(p);
   const std::string common = " --set simulation.duration_s=0.4 --set circle.duration_s=17.3";
   const std::string render = " --render --fps 10 --size 320x240 --cameras overview,board";
@@ -329,7 +330,7 @@ TEST(Whiteboard, TheCasesSideBySideEachShowItsOwnInkOverTheDesiredCircle) {
 }
 
 TEST(Whiteboard, CaseOneInkFormsTheCircle) {
-  const fs::path out = fs::temp_directory_path() / "testbed_whiteboard";
+  const fs::path out = testing_support::TempPath("whiteboard");
   fs::remove_all(out);
   ASSERT_EQ(std::system(RunCommand("--out " + out.string()).c_str()), 0);
   const Image image = ReadPng(out / "case_I/rep_00/whiteboard.png");

@@ -12,6 +12,7 @@
 #include "sim/experiment/scenario_reader.h"
 #include "sim/plant/plant_model.h"
 #include "sim/plant/simulated_robot.h"
+#include "support/process.h"
 
 namespace sim {
 namespace {
@@ -251,7 +252,7 @@ TEST(ConstantDamping, IsTheDampedInverseOf27Everywhere) {
 }
 
 std::string WriteFile(const std::string& name, const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  const std::string path = testing_support::TempPath(name).string();
   std::ofstream(path) << text;
   return path;
 }

@@ -11,6 +11,7 @@
 #include "sim/experiment/run.h"
 #include "sim/experiment/scenario_reader.h"
 #include "sim/render/whiteboard.h"
+#include "support/process.h"
 
 namespace sim {
 namespace {
@@ -54,7 +55,7 @@ TEST(OtherRobot, TheSixCasesRunOnTheIiwa7WithNoCodeChange) {
 }
 
 TEST(Lemniscate, TheMainTaskDrawsAFigureEightThroughItsStartPoint) {
-  const fs::path out = fs::temp_directory_path() / "testbed_lemniscate";
+  const fs::path out = testing_support::TempPath("lemniscate");
   fs::remove_all(out);
   const Scenario s = LoadScenario(Source("scenarios/shapes/lemniscate.yaml"));
   RunOptions options;

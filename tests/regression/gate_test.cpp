@@ -26,7 +26,7 @@ using testing_support::Shell;
 using testing_support::Slurp;
 
 fs::path Fresh(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("testbed_" + name);
+  const fs::path dir = testing_support::TempPath(name);
   fs::remove_all(dir);
   return dir;
 }
@@ -122,7 +122,7 @@ TEST(Gate, RefusesAMissingCaseOrAMalformedResultsDirectory) {
   EXPECT_EQ(summary.code, 2) << summary.output;
   fs::create_directories(Fresh("gate_empty2"));
   const Outcome empty =
-      Shell(kTestbed + " summary " + (fs::temp_directory_path() / "testbed_gate_empty2").string());
+      Shell(kTestbed + " summary " + (testing_support::TempPath("gate_empty2")).string());
   EXPECT_EQ(empty.code, 2) << empty.output;
   EXPECT_NE(empty.output.find("no runs here"), std::string::npos) << empty.output;
 
@@ -338,7 +338,7 @@ TEST(Sweep, TwoParametersGiveATidyTableOneRowPerPointAndRepetition) {
 TEST(Sweep, ASweepFileGivesTheSameGridAsTheCommandLine) {
   const fs::path out = Fresh("sweep_file");
   fs::create_directories(out.parent_path());
-  const fs::path file = fs::temp_directory_path() / "testbed_sweep.yaml";
+  const fs::path file = testing_support::TempPath("sweep.yaml");
   std::ofstream(file) << "tasks.0.gain_per_s: [20, 50]\nsimulation.seed: [3]\n";
   const Outcome run =
       Shell(Batch(kSource + "/scenarios/case_1.yaml", 1, out, "--sweep-file " + file.string()));
@@ -352,12 +352,12 @@ TEST(Sweep, ASweepFileGivesTheSameGridAsTheCommandLine) {
                                   "--sweep-file " + file.string()));
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("expected a list of values"), std::string::npos) << bad.output;
-  EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "testbed_sweep_bad" / "point_000"));
+  EXPECT_FALSE(fs::exists(testing_support::TempPath("sweep_bad") / "point_000"));
 }
 
 TEST(EmittedJobs, RunUnderGnuParallelWithTheBuiltInRunnersResults) {
   const fs::path builtin = Fresh("jobs_builtin"), external = Fresh("jobs_parallel");
-  const fs::path jobs = fs::temp_directory_path() / "testbed_jobs.txt";
+  const fs::path jobs = testing_support::TempPath("jobs.txt");
   const std::string scenarios =
       kSource + "/scenarios/case_1.yaml " + kSource + "/scenarios/case_3.yaml";
   ASSERT_EQ(Shell(Batch(scenarios, 2, builtin)).code, 0);

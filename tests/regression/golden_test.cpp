@@ -60,7 +60,7 @@ constexpr Golden kGolden[] = {
 };
 
 TEST(Golden, TheSixCasesWriteTheSameTimeSeriesAndFigures) {
-  const fs::path out = fs::temp_directory_path() / ("testbed_golden_" + std::to_string(::getpid()));
+  const fs::path out = testing_support::TempPath("golden");
   fs::remove_all(out);
   const bool print = std::getenv("GOLDEN_PRINT") != nullptr;
   for (const Golden& g : kGolden) {

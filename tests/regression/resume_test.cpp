@@ -79,8 +79,8 @@ bool NoStaging(const fs::path& dir) {
 }
 
 TEST(Resume, AKilledBatchResumedEndsWithTheUninterruptedResults) {
-  const fs::path whole = fs::temp_directory_path() / "testbed_resume_whole";
-  const fs::path killed = fs::temp_directory_path() / "testbed_resume_killed";
+  const fs::path whole = testing_support::TempPath("resume_whole");
+  const fs::path killed = testing_support::TempPath("resume_killed");
   fs::remove_all(whole);
   fs::remove_all(killed);
   ASSERT_EQ(WEXITSTATUS(Wait(StartBatch(whole))), 0);
@@ -109,7 +109,7 @@ TEST(Resume, AKilledBatchResumedEndsWithTheUninterruptedResults) {
 }
 
 TEST(Resume, SigintStopsABatchCleanlyWithTheSummaryOfWhatFinished) {
-  const fs::path out = fs::temp_directory_path() / "testbed_sigint";
+  const fs::path out = testing_support::TempPath("sigint");
   fs::remove_all(out);
   const pid_t pid = StartBatch(out);
   WaitFor(out, 1);
@@ -129,7 +129,7 @@ TEST(Resume, SigintStopsABatchCleanlyWithTheSummaryOfWhatFinished) {
 // Two batches into one results directory: the second refuses at once with a message, and the
 // first's results and tables are those of a batch that ran alone.
 TEST(Lock, ASecondBatchIntoTheSameDirectoryRefusesAndTheFirstEndsWhole) {
-  const fs::path out = fs::temp_directory_path() / "testbed_lock";
+  const fs::path out = testing_support::TempPath("lock");
   fs::remove_all(out);
   const pid_t first = StartBatch(out);
   WaitFor(out, 1);  // it is under way, holding the directory

@@ -2,13 +2,16 @@
 #pragma once
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace testing_support {
 
@@ -32,6 +35,26 @@ inline std::string Slurp(const std::filesystem::path& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// A path of this test process's own under the temporary directory, "testbed_<pid>_<name>" (the
+// name last: a file keeps its extension): two suites running at once (a build and its sanitizer
+// build, a mutant's) never share one. Removed when the process ends (each test runs in a
+// process of its own), unless TESTBED_KEEP_TEMP is set, to look at what a test wrote.
+inline std::filesystem::path TempPath(const std::string& name) {
+  struct Registry {
+    std::vector<std::filesystem::path> paths;
+    ~Registry() {
+      if (std::getenv("TESTBED_KEEP_TEMP") != nullptr) return;
+      std::error_code ec;
+      for (const auto& p : paths) std::filesystem::remove_all(p, ec);
+    }
+  };
+  static Registry registry;
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("testbed_" + std::to_string(::getpid()) + "_" + name);
+  registry.paths.push_back(path);
+  return path;
 }
 
 // a JSON file as a user's script reads it

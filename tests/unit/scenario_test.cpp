@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "sim/experiment/scenario_reader.h"
+#include "support/process.h"
 #include "test_robot.h"
 
 namespace sim {
@@ -15,7 +16,7 @@ std::string Case1() { return SourcePath("scenarios/case_1.yaml"); }
 
 // writes `text` as a scenario next to the real ones (so the model path resolves)
 std::string Write(const std::string& name, const std::string& text) {
-  const std::string dir = std::filesystem::temp_directory_path() / "testbed_scenarios";
+  const std::string dir = testing_support::TempPath("scenarios");
   std::filesystem::create_directories(dir);
   const std::string path = dir + "/" + name;
   std::ofstream(path) << text;

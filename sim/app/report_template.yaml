@@ -65,7 +65,11 @@ fig12: |
 
   ![whiteboards](figures/whiteboard_cases.png)
 
-  **Fig. 11.** What the pen drew in each case (black: case I, blue: the two-level cases II–IV, red: the three-level cases V, VI), over the desired path in thin grey, seen from above; one pixel is 0.5 mm. At this scale the drawings lie on the circle: the errors are micrometres. Each run's own drawing is `case_<c>/rep_<k>/whiteboard.png`.
+  **Fig. 11.** What the pen drew, one board per case (I–III above, IV–VI below; black: case I, blue: the two-level cases II–IV, red: the three-level cases V, VI), over the desired path in thin grey, seen from above; one pixel is 0.5 mm. At this scale the drawings lie on the circle: the errors are micrometres. Each run's own drawing is `case_<c>/rep_<k>/whiteboard.png`.
+
+  ![radial error](figures/fig11_radial_error.png)
+
+  **Fig. 11, magnified.** The drawn path's radial deviation from the circle (µm) against the angle about its centre, one axis per case (first repetition): the pushes show as excursions of tens of micrometres, the wag as a steady ripple.
 
 case_joints: |
   ## Case {case} ({tasks})
@@ -77,7 +81,7 @@ case_joints: |
 case_torques: |
   ![torques]({base}_torques.png)
 
-  **External joint torques** (Figs. 7a–10a): the momentum observer's estimate (dashed) against the true torque of the scripted pushes, J^T F (solid), for the joints a push reaches; pushes shaded.
+  **External joint torques** (Figs. 7a–10a): the momentum observer's estimate (dashed) against the true torque of the scripted pushes, J^T F (solid), for the joints a push reaches, and beside each the residual, estimate − truth (its lag shows as a swing at each push's rise and fall); pushes shaded.
 
 case_pushes: |
   **Per push** (first repetition): the peak true external joint torque, the observer's RMS error during the push against its peak, the displacement against the same run without pushes (peak, and just before the next push: the schedule leaves 1–4 s, too little to settle), the offset the law predicts, their ratio and how much the law rings (peak displacement / displacement before the next push).
@@ -89,7 +93,7 @@ case_pushes: |
 case_path: |
   ![path]({base}_path.png) ![error]({base}_error.png)
 
-  **Tip path** in the X–Y plane against the desired circle (Figs. 5b, 6b), and the **circle error** over time.
+  **Tip path** in the X–Y plane with the desired circle dashed on it (Figs. 5b, 6b), beside it the same path with its radial error magnified ×1000, and the **circle error** over time.
 
 voigt_vs_maxwell: |
   ## Voigt against Maxwell

@@ -72,7 +72,7 @@ target_include_directories(render PRIVATE ${OSMESA_INCLUDE_DIRS})
 # sim/experiment/: scenarios, rollouts, figures, the results layout
 testbed_layer(experiment
   SOURCES sim/experiment/figures.cpp sim/experiment/results.cpp sim/experiment/rollout.cpp
-    sim/experiment/output_keys.cpp sim/experiment/profile.cpp sim/experiment/run.cpp sim/experiment/run_summary.cpp
+    sim/experiment/hold_prediction.cpp sim/experiment/output_keys.cpp sim/experiment/profile.cpp sim/experiment/run.cpp sim/experiment/run_summary.cpp
     sim/experiment/scenario_reader.cpp
     sim/experiment/trace.cpp sim/experiment/yaml_reader.cpp
   LINKS PUBLIC controller plant render yaml-cpp PRIVATE nlohmann_json::nlohmann_json)

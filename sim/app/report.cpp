@@ -120,9 +120,14 @@ std::string ContactRows(const fs::path& dir) {
       const double limit = press ? c.quasi_static_limit_n : c.transient_limit_n;
       md << "| " << summary.case_name << " | " << c.kind << " | " << c.body << " | "
          << Sci(c.peak_force_n) << " N | "
-         << (press ? Sci(c.hold_end_force_n) + " N" : std::string("—")) << " | "
-         << (c.decay_time_s >= 0.0 ? Sci(c.decay_time_s) + " s" : std::string("—")) << " | "
-         << (press ? std::to_string(c.returns) : std::string("—")) << " | "
+         << (press ? Sci(c.hold_end_force_n) + " N" : std::string("—"))
+         << (c.predicted ? " / " + Sci(c.predicted->hold_end_force_n) + " N" : std::string())
+         << " | " << (c.decay_time_s >= 0.0 ? Sci(c.decay_time_s) + " s" : std::string("—"))
+         << (c.predicted && c.predicted->decay_time_s >= 0.0
+                 ? " / " + Sci(c.predicted->decay_time_s) + " s"
+                 : std::string())
+         << " | " << (press ? std::to_string(c.returns) : std::string("—"))
+         << (c.predicted ? " / " + std::to_string(c.predicted->returns) : std::string()) << " | "
          << Sci(c.impulse_after_peak_n_s) << " N·s | " << Sci(c.energy_returned_j) << " J | "
          << Sci(limit) << " N (" << (press ? "quasi-static" : "transient") << ") | "
          << summary.status << " |\n";

@@ -110,7 +110,7 @@ kd_under_the_wag: |
 contacts: |
   ## A hand on the arm
 
-  A hand (ISO/TS 15066's model of it: a 75 N/mm spring, 0.6 kg) presses the elbow to 30 N and holds it for 3 s, or strikes it at 0.25 m/s (`scenarios/human/`), under the stiff arm, Voigt and Maxwell, the pen held still. What the person feels: the peak force, the force still pushing back at the end of the hold, the time it took to fall 1/e of the way there, the impulse after the peak, the energy the robot gave back as the hand withdrew, beside the body region's limit (README, "A hand on the arm", has what the laws predict).
+  A hand (ISO/TS 15066's model of it: a 75 N/mm spring, 0.6 kg) presses the elbow to 30 N and holds it for 3 s, or strikes it at 0.25 m/s (`scenarios/human/`), under the stiff arm, Voigt and Maxwell, the pen held still. What the person feels: the peak force, the force still pushing back at the end of the hold, the time it took to fall 1/e of the way there, the impulse after the peak, the energy the robot gave back as the hand withdrew, beside the body region's limit. For a press under a law, each of the hold's figures is given as measured / as the law predicts it (the law reduced to the contact, kappa = j^T P j; README, "A hand on the arm").
 
   | run | kind | body | peak force | at the end of the hold | 1/e time | returns | impulse after the peak | energy given back | ISO/TS 15066 limit | status |
   |---|---|---|---|---|---|---|---|---|---|---|

@@ -73,6 +73,12 @@ const std::vector<KeyInfo> kContactKeys = {
     {"energy_returned_j", "J", "the robot's work on the hand while it withdraws"},
     {"quasi_static_limit_n", "N", "ISO/TS 15066's quasi-static limit for the region"},
     {"transient_limit_n", "N", "its transient limit"},
+    {"predicted_kappa_m2", "m^2",
+     "a press under a law: j^T P j as the hand starts (the touched point's motion per unit of "
+     "the law's state along j = Jc^T u)"},
+    {"predicted_decay_time_s", "s", "the law's prediction of decay_time_s (README)"},
+    {"predicted_hold_end_force_n", "N", "its prediction of hold_end_force_n"},
+    {"predicted_returns", "", "its prediction of returns"},
 };
 
 const std::vector<KeyInfo> kTimeseriesColumns = {

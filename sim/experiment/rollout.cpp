@@ -5,6 +5,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "sim/experiment/hold_prediction.h"
+
 namespace sim {
 
 PlantModel PlantModelFor(const Scenario& s, const controller::RobotModel& robot) {
@@ -72,7 +74,11 @@ InkTrail RunInk(const Scenario& s, double board_top_z, double spacing) {
 TraceSink::TraceSink(const Scenario& s, int n)
     : trace(static_cast<int>(std::lround(s.simulation.duration_s / s.simulation.control_period_s)),
             n, static_cast<int>(s.tasks.size())),
-      law_prev_(Eigen::VectorXd::Zero(n)) {}
+      law_prev_(Eigen::VectorXd::Zero(n)),
+      observer_gain_per_s_(s.controller.observer_gain_per_s),
+      duration_s_(s.simulation.duration_s) {
+  if (const controller::ComplianceParams* c = controller::FindCompliance(s.tasks)) compliance_ = *c;
+}
 
 void TraceSink::OnStep(const StepView& step) {
   const int k = step.k;
@@ -110,6 +116,14 @@ void TraceSink::OnStep(const StepView& step) {
   tr.size = k + 1;
   acceleration_limited_periods += rep.acceleration_limited;
   acceleration_overridden_periods += rep.acceleration_overridden;
+  // each hand's kappa = j^T P j as it starts, for the law's prediction of its hold
+  const Hands& hands = step.plant.hands();
+  kappa_.resize(hands.specs().size(), std::nan(""));
+  for (size_t h = 0; h < kappa_.size(); ++h) {
+    if (!std::isnan(kappa_[h]) || !hands.Started(h)) continue;
+    const Eigen::VectorXd j = hands.JointDirection(step.plant.data(), h).head(law_prev_.size());
+    kappa_[h] = j.dot(step.controller.compliance_projector() * j);
+  }
   const std::vector<PushSpec>& pushes = step.plant.pushes();
   while (next_push_end_ < pushes.size() &&
          step.measurement.t >= pushes[next_push_end_].start_s + pushes[next_push_end_].duration_s) {
@@ -123,6 +137,12 @@ void TraceSink::OnEnd(const controller::Controller& controller, const SimulatedR
     push_projectors.push_back(controller.compliance_projector());
   monitor = plant.monitor();
   contacts = plant.hands().Records();
+  for (size_t h = 0; h < contacts.size() && h < kappa_.size(); ++h) {
+    if (compliance_ && !std::isnan(kappa_[h])) {
+      contacts[h].predicted = PredictHold(plant.hands().specs()[h], kappa_[h], *compliance_,
+                                          observer_gain_per_s_, duration_s_);
+    }
+  }
 }
 
 namespace {

@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -70,12 +71,17 @@ class TraceSink : public RolloutSink {
   std::vector<Eigen::MatrixXd>
       push_projectors;  // the compliance level's projector at each push's end
   LimitMonitor monitor;
-  std::vector<ContactRecord> contacts;  // the hands' contacts, at the end
+  // the hands' contacts, at the end; a press under a compliance law with the law's prediction
+  // (hold_prediction.h), from kappa = j^T P j when the hand starts
+  std::vector<ContactRecord> contacts;
   int acceleration_limited_periods = 0, acceleration_overridden_periods = 0;
 
  private:
   Eigen::VectorXd law_prev_;
   size_t next_push_end_ = 0;
+  std::optional<controller::ComplianceParams> compliance_;
+  double observer_gain_per_s_ = 0.0, duration_s_ = 0.0;
+  std::vector<double> kappa_;  // per hand, once it has started (NaN before)
 };
 
 // Frames at the state just measured, with the ink so far and the pushes' arrows.

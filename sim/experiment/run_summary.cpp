@@ -134,6 +134,12 @@ json ContactJson(const ContactRecord& c) {
   j["energy_returned_j"] = c.energy_returned_j;
   j["quasi_static_limit_n"] = c.quasi_static_limit_n;
   j["transient_limit_n"] = c.transient_limit_n;
+  if (c.predicted) {
+    j["predicted_kappa_m2"] = c.predicted->kappa_m2;
+    j["predicted_decay_time_s"] = c.predicted->decay_time_s;
+    j["predicted_hold_end_force_n"] = c.predicted->hold_end_force_n;
+    j["predicted_returns"] = c.predicted->returns;
+  }
   return j;
 }
 
@@ -156,6 +162,11 @@ ContactRecord ReadContact(const json& j) {
         std::pair{"quasi_static_limit_n", &c.quasi_static_limit_n},
         std::pair{"transient_limit_n", &c.transient_limit_n}}) {
     *field = j.value(key, *field);
+  }
+  if (j.contains("predicted_kappa_m2")) {
+    c.predicted = PredictedHold{
+        j.at("predicted_kappa_m2").get<double>(), j.value("predicted_decay_time_s", -1.0),
+        j.value("predicted_hold_end_force_n", 0.0), j.value("predicted_returns", 0)};
   }
   return c;
 }

@@ -173,6 +173,13 @@ void Hands::Apply(mjData* d, double dt, Eigen::VectorXd& tau_ext, Eigen::Vector3
   }
 }
 
+Eigen::VectorXd Hands::JointDirection(const mjData* d, size_t k) const {
+  const Eigen::Vector3d p = Point(d, k, states_[k].local);
+  Jacobian jac(3, model_->nv);
+  mj_jac(model_, d, jac.data(), nullptr, p.data(), bodies_[k]);
+  return jac.transpose() * specs_[k].direction;
+}
+
 std::vector<Hands::View> Hands::Views() const {
   std::vector<View> views;
   for (size_t k = 0; k < specs_.size(); ++k) {

@@ -27,6 +27,7 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Dense>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,13 @@ struct HandSpec {
   void Validate() const;  // throws controller::ParameterError naming the key
 };
 
+// The compliance law's prediction of a press's hold (sim/experiment/hold_prediction.h).
+struct PredictedHold {
+  double kappa_m2 = 0.0;  // j^T P j: the touched point's motion per unit of the law's state
+  double decay_time_s = -1.0, hold_end_force_n = 0.0;
+  int returns = 0;
+};
+
 // What one contact did (summary.json `contacts`).
 struct ContactRecord {
   std::string kind, body, region;
@@ -78,6 +86,7 @@ struct ContactRecord {
   double impulse_after_peak_n_s = 0.0;
   double energy_returned_j = 0.0;  // the robot's work on the hand while it withdraws
   double quasi_static_limit_n = 0.0, transient_limit_n = 0.0;
+  std::optional<PredictedHold> predicted;  // a press under a compliance law
 };
 
 class Hands {
@@ -96,6 +105,10 @@ class Hands {
   std::vector<View> Views() const;
   std::vector<ContactRecord> Records() const;  // with the press decay times computed
   const std::vector<HandSpec>& specs() const { return specs_; }
+  // whether hand k has started (its touched point is fixed on the link), and then the contact's
+  // joint-space direction Jc^T u at the state d
+  bool Started(size_t k) const { return states_[k].phase != Phase::kWaiting; }
+  Eigen::VectorXd JointDirection(const mjData* d, size_t k) const;
 
  private:
   enum class Phase { kWaiting, kApproach, kFree, kHold, kWithdraw, kDone };

@@ -80,22 +80,11 @@ TEST(Press, TheLawsLetGoWithTheirDampingAndInertiaNotWithCdOverKd) {
   }
 }
 
-// The law's prediction of a hold (README, "A hand on the arm"): the compliance level moves the
-// joints by P dq, with P the main task's null-space projector, and dq obeys the law driven by the
-// estimate of tau_ext = j f, j = Jc^T u the contact's joint-space direction. Driven along j, dq
-// stays along j (Md, Cd, Kd the same on every joint): dq = j xi, and the touched point moves
-// along u by x = j^T P j xi = kappa xi. In xi, with the hand's spring f = max(0, k (h - kappa xi)),
-//   Voigt:   Md xi'' + Cd xi' + Kd xi = f_hat,
-//   Maxwell: Md xi'' + (Kd Md / Cd) xi' + Kd xi = f_hat + (Kd / Cd) int f_hat dt,
-// and the observer's first-order lag f_hat' = K_obs (f - f_hat): a joint-space stiffness
-// kappa k against the law. Here kappa comes from the model at the start posture (MuJoCo's
-// Jacobians of the touched point and the pen tip), the hand's path from the scenario.
-struct HoldPrediction {
-  double kappa = 0.0;  // m^2
-  ContactRecord record;
-};
-
-HoldPrediction PredictHold(const Scenario& s) {
+// The law's prediction of a hold (sim/experiment/hold_prediction.h) rests on kappa = j^T P j, the
+// touched point's motion per unit of the law's state along j = Jc^T u. Computed here on its own,
+// at the start posture, from MuJoCo's Jacobians of the touched point and the pen tip and the
+// main task's projector P = I - Jt^+ Jt.
+double KappaAtTheStart(const Scenario& s) {
   const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
   const Plant plant = BuildPlant(s, robot, SceneFor(s, robot));
   const mjModel* m = plant.scene.get();
@@ -115,50 +104,7 @@ HoldPrediction PredictHold(const Scenario& s) {
   const Eigen::MatrixXd P = Eigen::MatrixXd::Identity(robot.n, robot.n) -
                             Jt.completeOrthogonalDecomposition().pseudoInverse() * Jt;
   const Eigen::VectorXd j = jc.leftCols(robot.n).transpose() * h.direction;
-  HoldPrediction out;
-  out.kappa = j.dot(P * j);
-
-  const controller::ComplianceParams* c = controller::FindCompliance(s.tasks);
-  const double Md = c->law.Md(0), Cd = c->law.Cd(0), Kd = c->law.Kd(0);
-  const bool maxwell = c->model == controller::ViscoelasticModel::kMaxwell;
-  const double k_obs = s.controller.observer_gain_per_s, dt = 1e-5;
-  double xi = 0.0, v = 0.0, f_hat = 0.0, integral = 0.0, hand = -h.gap_m;
-  enum { kApproach, kHold, kDone } phase = kApproach;
-  double hold_start = 0.0;
-  std::vector<double> hold_f;
-  ContactRecord& r = out.record;
-  for (double t = h.start_s; phase != kDone && t < s.simulation.duration_s; t += dt) {
-    if (phase == kApproach) hand += h.speed_m_s * dt;
-    const double f = std::max(0.0, h.stiffness_n_m * (hand - out.kappa * xi));
-    f_hat += dt * k_obs * (f - f_hat);
-    integral += dt * f_hat;
-    const double damping = maxwell ? Kd * Md / Cd : Cd;
-    const double drive = f_hat + (maxwell ? Kd / Cd * integral : 0.0);
-    v += dt * (drive - damping * v - Kd * xi) / Md;
-    xi += dt * v;
-    r.peak_force_n = std::max(r.peak_force_n, f);
-    if (phase == kApproach && f >= h.force_n) {
-      phase = kHold, hold_start = t, r.hold_start_force_n = f;
-    } else if (phase == kHold) {
-      hold_f.push_back(f);
-      if (t - hold_start >= h.hold_s) phase = kDone;
-    }
-  }
-  if (hold_f.empty()) return out;
-  bool low = false;  // as the hands count them (hands.cpp)
-  for (double f : hold_f) {
-    if (f < 0.1 * h.force_n) low = true;
-    if (low && f > 0.5 * h.force_n) ++r.returns, low = false;
-  }
-  r.hold_end_force_n = hold_f.back();
-  const double target = r.hold_end_force_n + (hold_f.front() - r.hold_end_force_n) / std::exp(1.0);
-  for (size_t i = 0; i < hold_f.size(); ++i) {
-    if (hold_f[i] <= target) {
-      r.decay_time_s = i * dt;
-      break;
-    }
-  }
-  return out;
+  return j.dot(P * j);
 }
 
 TEST(Press, EachHoldFollowsTheLawsPredictionWithinTwentyPercent) {
@@ -169,11 +115,15 @@ TEST(Press, EachHoldFollowsTheLawsPredictionWithinTwentyPercent) {
          {std::pair{"belly", 10000}, std::pair{"chest", 25000}, std::pair{"hand", 75000}}) {
       const std::vector<std::string> settings = {"hands.0.stiffness_n_m=" + std::to_string(k),
                                                  std::string("hands.0.region=") + region};
-      const HoldPrediction predicted = PredictHold(LoadScenario(kHuman + file, settings));
-      const ContactRecord measured = RunHuman(file, settings).contacts.at(0);
-      const ContactRecord& p = predicted.record;
       const std::string what = std::string(file) + ", " + region;
-      ASSERT_GT(predicted.kappa, 0.0) << what;
+      const Scenario s = LoadScenario(kHuman + file, settings);
+      const ContactRecord measured = RunHuman(file, settings).contacts.at(0);
+      ASSERT_TRUE(measured.predicted.has_value()) << what;
+      const PredictedHold& p = *measured.predicted;
+      // the run's kappa, taken as the hand starts, is the start posture's
+      const double kappa = KappaAtTheStart(s);
+      ASSERT_GT(kappa, 0.01) << what;
+      EXPECT_NEAR(p.kappa_m2, kappa, 0.02 * kappa) << what;
       ASSERT_GT(p.decay_time_s, 0.0) << what;
       EXPECT_NEAR(measured.decay_time_s, p.decay_time_s, 0.2 * p.decay_time_s) << what;
       EXPECT_NEAR(measured.hold_end_force_n, p.hold_end_force_n,
@@ -182,6 +132,9 @@ TEST(Press, EachHoldFollowsTheLawsPredictionWithinTwentyPercent) {
       EXPECT_EQ(measured.returns, p.returns) << what;
     }
   }
+  // no prediction for the stiff arm (no law) or an impact
+  EXPECT_FALSE(RunHuman("press_stiff.yaml").contacts.at(0).predicted.has_value());
+  EXPECT_FALSE(RunHuman("impact_voigt.yaml").contacts.at(0).predicted.has_value());
 }
 
 TEST(Press, TheObserverSeesTheHandThroughTheTorqueSensors) {

@@ -20,6 +20,10 @@
       <geometry><cylinder radius="0.07" length="0.1575"/></geometry>
       <material name="iiwa_grey"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0.0787" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.07" length="0.1575"/></geometry>
+    </collision>
   </link>
   <joint name="iiwa_joint_1" type="revolute">
     <parent link="iiwa_link_0"/>
@@ -40,6 +44,10 @@
       <geometry><cylinder radius="0.065" length="0.2025"/></geometry>
       <material name="iiwa_grey"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0.101" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.065" length="0.2025"/></geometry>
+    </collision>
   </link>
   <joint name="iiwa_joint_2" type="revolute">
     <parent link="iiwa_link_1"/>
@@ -60,6 +68,10 @@
       <geometry><cylinder radius="0.065" length="0.2045"/></geometry>
       <material name="iiwa_orange"/>
     </visual>
+    <collision>
+      <origin xyz="0 0.102 0" rpy="1.570796326794897 0 0"/>
+      <geometry><cylinder radius="0.065" length="0.2045"/></geometry>
+    </collision>
   </link>
   <joint name="iiwa_joint_3" type="revolute">
     <parent link="iiwa_link_2"/>
@@ -80,6 +92,10 @@
       <geometry><cylinder radius="0.06" length="0.2155"/></geometry>
       <material name="iiwa_grey"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0.108" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.2155"/></geometry>
+    </collision>
   </link>
   <joint name="iiwa_joint_4" type="revolute">
     <parent link="iiwa_link_3"/>
@@ -100,6 +116,10 @@
       <geometry><cylinder radius="0.06" length="0.1845"/></geometry>
       <material name="iiwa_orange"/>
     </visual>
+    <collision>
+      <origin xyz="0 0.092 0" rpy="1.570796326794897 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.1845"/></geometry>
+    </collision>
   </link>
   <joint name="iiwa_joint_5" type="revolute">
     <parent link="iiwa_link_4"/>
@@ -120,6 +140,10 @@
       <geometry><cylinder radius="0.055" length="0.2155"/></geometry>
       <material name="iiwa_grey"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0.108" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.055" length="0.2155"/></geometry>
+    </collision>
   </link>
   <joint name="iiwa_joint_6" type="revolute">
     <parent link="iiwa_link_5"/>
@@ -140,6 +164,10 @@
       <geometry><cylinder radius="0.055" length="0.081"/></geometry>
       <material name="iiwa_orange"/>
     </visual>
+    <collision>
+      <origin xyz="0 0.040 0" rpy="1.570796326794897 0 0"/>
+      <geometry><cylinder radius="0.055" length="0.081"/></geometry>
+    </collision>
   </link>
   <joint name="iiwa_joint_7" type="revolute">
     <parent link="iiwa_link_6"/>
@@ -160,6 +188,10 @@
       <geometry><cylinder radius="0.045" length="0.045"/></geometry>
       <material name="iiwa_grey"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0.0225" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.045"/></geometry>
+    </collision>
   </link>
   <!-- Touch pneumatic media flange: 26 mm on the bare flange face (link 7, z = 0.045) -->
   <joint name="media_flange_mount" type="fixed">
@@ -178,6 +210,10 @@
       <geometry><cylinder radius="0.045" length="0.026"/></geometry>
       <material name="iiwa_grey"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0.013" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.026"/></geometry>
+    </collision>
   </link>
   <!-- 3D-printed pen holder, 80 mm long -->
   <joint name="pen_holder_mount" type="fixed">
@@ -196,6 +232,10 @@
       <geometry><cylinder radius="0.015" length="0.08"/></geometry>
       <material name="flange_black"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0.04" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.015" length="0.08"/></geometry>
+    </collision>
   </link>
   <!-- marker pen, 120 mm, its felt tip 25 mm beyond the holder -->
   <joint name="marker_mount" type="fixed">
@@ -214,6 +254,10 @@
       <geometry><cylinder radius="0.006" length="0.025"/></geometry>
       <material name="marker_blue"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0.0925" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.006" length="0.025"/></geometry>
+    </collision>
   </link>
   <!-- tool centre point: the pen tip, z along the pen (pointing out of the flange) -->
   <joint name="pen_tip_frame" type="fixed">

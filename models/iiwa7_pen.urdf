@@ -51,6 +51,10 @@
       <geometry><cylinder radius="0.065" length="0.15"/></geometry>
       <material name="iiwa_grey"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0.075" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.065" length="0.15"/></geometry>
+    </collision>
   </link>
   <joint name="iiwa_joint_1" type="revolute">
     <parent link="iiwa_link_0"/>
@@ -71,6 +75,10 @@
       <geometry><cylinder radius="0.06" length="0.19"/></geometry>
       <material name="iiwa_grey"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0.095" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.19"/></geometry>
+    </collision>
   </link>
   <joint name="iiwa_joint_2" type="revolute">
     <parent link="iiwa_link_1"/>
@@ -91,6 +99,10 @@
       <geometry><cylinder radius="0.06" length="0.21"/></geometry>
       <material name="iiwa_orange"/>
     </visual>
+    <collision>
+      <origin xyz="0 0.105 0" rpy="1.570796326794897 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.21"/></geometry>
+    </collision>
   </link>
   <joint name="iiwa_joint_3" type="revolute">
     <parent link="iiwa_link_2"/>
@@ -111,6 +123,10 @@
       <geometry><cylinder radius="0.055" length="0.19"/></geometry>
       <material name="iiwa_grey"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0.095" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.055" length="0.19"/></geometry>
+    </collision>
   </link>
   <joint name="iiwa_joint_4" type="revolute">
     <parent link="iiwa_link_3"/>
@@ -131,6 +147,10 @@
       <geometry><cylinder radius="0.055" length="0.21"/></geometry>
       <material name="iiwa_orange"/>
     </visual>
+    <collision>
+      <origin xyz="0 0.105 0" rpy="1.570796326794897 0 0"/>
+      <geometry><cylinder radius="0.055" length="0.21"/></geometry>
+    </collision>
   </link>
   <joint name="iiwa_joint_5" type="revolute">
     <parent link="iiwa_link_4"/>
@@ -151,6 +171,10 @@
       <geometry><cylinder radius="0.05" length="0.19"/></geometry>
       <material name="iiwa_grey"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0.095" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.05" length="0.19"/></geometry>
+    </collision>
   </link>
   <joint name="iiwa_joint_6" type="revolute">
     <parent link="iiwa_link_5"/>
@@ -171,6 +195,10 @@
       <geometry><cylinder radius="0.05" length="0.081"/></geometry>
       <material name="iiwa_orange"/>
     </visual>
+    <collision>
+      <origin xyz="0 0.0405 0" rpy="1.570796326794897 0 0"/>
+      <geometry><cylinder radius="0.05" length="0.081"/></geometry>
+    </collision>
   </link>
   <joint name="iiwa_joint_7" type="revolute">
     <parent link="iiwa_link_6"/>
@@ -191,6 +219,10 @@
       <geometry><cylinder radius="0.045" length="0.045"/></geometry>
       <material name="iiwa_grey"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0.0225" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.045"/></geometry>
+    </collision>
   </link>
   <!-- Touch pneumatic media flange: 26 mm on the bare flange face (link 7, z = 0.045) -->
   <joint name="media_flange_mount" type="fixed">
@@ -209,6 +241,10 @@
       <geometry><cylinder radius="0.045" length="0.026"/></geometry>
       <material name="iiwa_grey"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0.013" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.026"/></geometry>
+    </collision>
   </link>
   <!-- 3D-printed pen holder, 80 mm long -->
   <joint name="pen_holder_mount" type="fixed">
@@ -227,6 +263,10 @@
       <geometry><cylinder radius="0.015" length="0.08"/></geometry>
       <material name="flange_black"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0.04" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.015" length="0.08"/></geometry>
+    </collision>
   </link>
   <!-- marker pen, 120 mm, its felt tip 25 mm beyond the holder -->
   <joint name="marker_mount" type="fixed">
@@ -245,6 +285,10 @@
       <geometry><cylinder radius="0.006" length="0.025"/></geometry>
       <material name="marker_blue"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0.0925" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.006" length="0.025"/></geometry>
+    </collision>
   </link>
   <!-- tool centre point: the pen tip, z along the pen (pointing out of the flange) -->
   <joint name="pen_tip_frame" type="fixed">

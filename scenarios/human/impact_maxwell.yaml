@@ -49,7 +49,7 @@ tasks:   # highest priority first
     spring_sigma_deg: 10
 
 hands:   # a hand (0.6 kg, ISO/TS 15066) strikes the elbow (link 4) sideways at 0.25 m/s and bounces off
-  - {kind: impact, body: iiwa_link_4, point_m: [0, 0, 0], link_radius_m: 0.06, direction: [0, 1, 0],
+  - {kind: impact, body: iiwa_link_4, point_m: [0, 0, 0], direction: [0, 1, 0],
      start_s: 2.0,
      gap_m: 0.02, speed_m_s: 0.25, mass_kg: 0.6, region: hand,
      stiffness_n_m: 75000, quasi_static_limit_n: 140, transient_limit_n: 280}

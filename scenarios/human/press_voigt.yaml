@@ -49,7 +49,7 @@ tasks:   # highest priority first
     spring_sigma_deg: 10
 
 hands:   # a hand presses the elbow (link 4) sideways to 30 N and holds it there for 3 s
-  - {kind: press, body: iiwa_link_4, point_m: [0, 0, 0], link_radius_m: 0.06, direction: [0, 1, 0],
+  - {kind: press, body: iiwa_link_4, point_m: [0, 0, 0], direction: [0, 1, 0],
      start_s: 2.0,
      gap_m: 0.02, speed_m_s: 0.05, force_n: 30, hold_s: 3.0, region: hand,
      stiffness_n_m: 75000, quasi_static_limit_n: 140, transient_limit_n: 280}

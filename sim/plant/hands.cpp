@@ -62,6 +62,29 @@ Hands::Hands(const mjModel* m, std::vector<HandSpec> specs)
   }
 }
 
+Eigen::Vector3d Hands::TouchedPoint(const mjData* d, size_t k) const {
+  const HandSpec& h = specs_[k];
+  const int b = bodies_[k];
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(d->xmat + 9 * b);
+  const Eigen::Vector3d u = h.direction;
+  if (h.link_radius_m > 0.0) return h.point_m - h.link_radius_m * (R.transpose() * u);
+  // where the hand's line through point_m, coming along u, first meets the link's collision
+  // geometry (from a metre away: beyond any link)
+  const Eigen::Vector3d target = Eigen::Vector3d(d->xpos + 3 * b) + R * h.point_m;
+  const Eigen::Vector3d from = target - 1.0 * u;
+  double nearest = -1.0;
+  for (int g = model_->body_geomadr[b];
+       g >= 0 && g < model_->body_geomadr[b] + model_->body_geomnum[b]; ++g) {
+    if (model_->geom_group[g] != kCollisionGroup) continue;
+    const double distance =
+        mju_rayGeom(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, model_->geom_size + 3 * g,
+                    from.data(), u.data(), model_->geom_type[g]);
+    if (distance >= 0.0 && (nearest < 0.0 || distance < nearest)) nearest = distance;
+  }
+  if (nearest < 0.0) return h.point_m;  // the line misses the link: the point itself
+  return R.transpose() * (from + nearest * u - Eigen::Vector3d(d->xpos + 3 * b));
+}
+
 Eigen::Vector3d Hands::Point(const mjData* d, size_t k, const Eigen::Vector3d& local) const {
   const int b = bodies_[k];
   const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(d->xmat + 9 * b);
@@ -77,10 +100,7 @@ void Hands::Apply(mjData* d, double dt, Eigen::VectorXd& tau_ext, Eigen::Vector3
     const Eigen::Vector3d& u = h.direction;
     if (s.phase == Phase::kWaiting) {
       if (t < h.start_s) continue;
-      // the touched point: on the link's surface, short of point_m along u, fixed on the link
-      const int b = bodies_[k];
-      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(d->xmat + 9 * b);
-      s.local = h.point_m - h.link_radius_m * (R.transpose() * u);
+      s.local = TouchedPoint(d, k);
     }
     const Eigen::Vector3d p = Point(d, k, s.local);
     s.point = p;

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "sim/plant/pushes.h"
+#include "sim/plant/scene.h"
 
 namespace sim {
 
@@ -42,8 +43,10 @@ struct HandSpec {
   std::string body;                                      // the link touched (URDF link name)
   Eigen::Vector3d point_m = Eigen::Vector3d::Zero();     // the point touched, body frame
   Eigen::Vector3d direction = Eigen::Vector3d::UnitY();  // the hand's motion, world (normalized)
-  // the link's radius there: the hand touches its surface, this far short of the point along
-  // its direction (taken at the start, then fixed on the link)
+  // where the hand touches, fixed on the link from its start: 0 (the default) where its line
+  // through point_m, coming along its direction, meets the link's collision geometry (the
+  // URDF's <collision>; point_m itself if the line misses it); > 0: this far short of point_m
+  // along its direction (a link's radius given by hand)
   double link_radius_m = 0.0;
   double start_s = 2.0;
   double gap_m = 0.02;      // the hand's surface short of the point when it starts
@@ -124,6 +127,8 @@ class Hands {
     ContactRecord record;
   };
   Eigen::Vector3d Point(const mjData* d, size_t k, const Eigen::Vector3d& local) const;
+  // the point hand k touches, in the body frame, at the state d when it starts
+  Eigen::Vector3d TouchedPoint(const mjData* d, size_t k) const;
 
   const mjModel* model_;
   std::vector<HandSpec> specs_;

@@ -167,10 +167,14 @@ void WriteBody(const mjModel* m, int b, const PlantModel& plant, const ScenePara
         throw std::runtime_error(plant.urdf + ": body '" + name +
                                  "' has a geometry other than sphere, capsule, cylinder or box");
     }
+    // the URDF's visuals (MuJoCo imports them without contacts) in group 1; its collision
+    // geometry in group kCollisionGroup, not drawn, where the hands find a link's surface
+    const bool collision = m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0;
     out << pad << "  <geom type=\"" << type << "\" size=\"" << Nums(m->geom_size + 3 * g, nsize)
         << "\" pos=\"" << Nums(m->geom_pos + 3 * g, 3) << "\" quat=\""
         << Nums(m->geom_quat + 4 * g, 4) << "\" rgba=\"" << Nums(m->geom_rgba + 4 * g, 4)
-        << "\" contype=\"0\" conaffinity=\"0\" group=\"1\" mass=\"0\"/>\n";
+        << "\" contype=\"0\" conaffinity=\"0\" group=\"" << (collision ? kCollisionGroup : 1)
+        << "\" mass=\"0\"/>\n";
   }
   for (int c = b + 1; c < m->nbody; ++c) {
     if (m->body_parentid[c] == b) WriteBody(m, c, plant, params, depth + 1, out);

@@ -3,7 +3,8 @@
 //
 // The robot part is not kept by hand. MuJoCo 2.2 imports the URDF (with fusestatic off, so the
 // tool links and the pen tip stay bodies of their own, and visuals kept), and the imported
-// model's bodies, inertias, joints and visual geoms are written out as MJCF at full precision
+// model's bodies, inertias, joints, visual and collision geoms are written out as MJCF at full
+// precision
 // (MuJoCo's own mj_saveLastXML rounds to 6 digits, which would make the two models disagree by
 // 1e-6). The rotor inertias of the URDF's transmissions, which MuJoCo's URDF importer ignores,
 // become the joints' armature. Joint damping and friction are not given to MuJoCo: the emulated
@@ -19,6 +20,10 @@
 #include "sim/plant/plant_model.h"
 
 namespace sim {
+
+// the geom group of the URDF's collision geometry: not drawn (MuJoCo draws groups 0 to 2), no
+// contacts (the scene has none), the links' surfaces for the hands (hands.h)
+constexpr int kCollisionGroup = 3;
 
 struct SceneParams {
   double timestep_s = 0.0005;

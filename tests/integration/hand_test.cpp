@@ -83,7 +83,8 @@ TEST(Press, TheLawsLetGoWithTheirDampingAndInertiaNotWithCdOverKd) {
 // The law's prediction of a hold (sim/experiment/hold_prediction.h) rests on kappa = j^T P j, the
 // touched point's motion per unit of the law's state along j = Jc^T u. Computed here on its own,
 // at the start posture, from MuJoCo's Jacobians of the touched point and the pen tip and the
-// main task's projector P = I - Jt^+ Jt.
+// main task's projector P = I - Jt^+ Jt. (Where along u the point lies does not matter:
+// u^T Jc is the same for every point of the hand's line.)
 double KappaAtTheStart(const Scenario& s) {
   const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
   const Plant plant = BuildPlant(s, robot, SceneFor(s, robot));
@@ -135,6 +136,47 @@ TEST(Press, EachHoldFollowsTheLawsPredictionWithinTwentyPercent) {
   // no prediction for the stiff arm (no law) or an impact
   EXPECT_FALSE(RunHuman("press_stiff.yaml").contacts.at(0).predicted.has_value());
   EXPECT_FALSE(RunHuman("impact_voigt.yaml").contacts.at(0).predicted.has_value());
+}
+
+// The hand touches the link where its line meets the URDF's collision geometry: on link 4's
+// cylinder (radius 6 cm), as the hand-written radius put it, and the same contact follows
+TEST(Hands, TouchTheLinksSurfaceFromItsCollisionGeometry) {
+  const Scenario s = LoadScenario(kHuman + "press_voigt.yaml");
+  ASSERT_EQ(s.hands.at(0).link_radius_m, 0.0);  // the scenario leaves it to the geometry
+  const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
+  const Plant plant = BuildPlant(s, robot, SceneFor(s, robot));
+  const mjModel* m = plant.scene.get();
+  DataPtr d(mj_makeData(m));
+  for (int i = 0; i < robot.n; ++i) d->qpos[i] = s.robot.start_q(i);
+  mj_forward(m, d.get());
+  d->time = s.hands[0].start_s;
+  Hands hands(m, s.hands);
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(m->nv);
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  hands.Apply(d.get(), m->opt.timestep, tau, total);
+  const HandSpec& h = s.hands[0];
+  const Eigen::Vector3d surface = hands.Views().at(0).surface;  // gap_m short of the point
+  const Eigen::Vector3d touched = surface + h.gap_m * h.direction;
+  // link 4's collision cylinder: its axis through the geom's centre along its z
+  const int link = mj_name2id(m, mjOBJ_BODY, h.body.c_str());
+  int cylinder = -1;
+  for (int g = m->body_geomadr[link]; g < m->body_geomadr[link] + m->body_geomnum[link]; ++g) {
+    if (m->geom_group[g] == kCollisionGroup) cylinder = g;
+  }
+  ASSERT_GE(cylinder, 0) << "link 4 has no collision geometry";
+  const Eigen::Vector3d centre(d->geom_xpos + 3 * cylinder);
+  const Eigen::Vector3d axis(d->geom_xmat[9 * cylinder + 2], d->geom_xmat[9 * cylinder + 5],
+                             d->geom_xmat[9 * cylinder + 8]);
+  const Eigen::Vector3d off = touched - centre;
+  EXPECT_NEAR((off - off.dot(axis) * axis).norm(), m->geom_size[3 * cylinder], 1e-9);
+  // the hand comes from outside: the touched point is on its side of the link
+  EXPECT_LT((touched - centre).dot(h.direction), 0.0);
+  // and the run is the one the hand-written radius gave
+  const ContactRecord geometry = RunHuman("press_voigt.yaml").contacts.at(0);
+  const ContactRecord radius =
+      RunHuman("press_voigt.yaml", {"hands.0.link_radius_m=0.06"}).contacts.at(0);
+  EXPECT_NEAR(geometry.peak_force_n, radius.peak_force_n, 1e-6);
+  EXPECT_NEAR(geometry.hold_end_force_n, radius.hold_end_force_n, 1e-6);
 }
 
 TEST(Press, TheObserverSeesTheHandThroughTheTorqueSensors) {

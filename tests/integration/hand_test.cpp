@@ -85,13 +85,25 @@ TEST(Press, TheLawsLetGoWithTheirDampingAndInertiaNotWithCdOverKd) {
 // at the start posture, from MuJoCo's Jacobians of the touched point and the pen tip and the
 // main task's projector P = I - Jt^+ Jt. (Where along u the point lies does not matter:
 // u^T Jc is the same for every point of the hand's line.)
+// The scenario's scene at its start posture.
+struct StartState {
+  controller::RobotModel robot;
+  Plant plant;
+  DataPtr d;
+  explicit StartState(const Scenario& s)
+      : robot(controller::LoadUrdf(s.robot.urdf, s.robot.tool_link)),
+        plant(BuildPlant(s, robot, SceneFor(s, robot))),
+        d(mj_makeData(plant.scene.get())) {
+    for (int i = 0; i < robot.n; ++i) d->qpos[i] = s.robot.start_q(i);
+    mj_forward(plant.scene.get(), d.get());
+  }
+};
+
 double KappaAtTheStart(const Scenario& s) {
-  const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
-  const Plant plant = BuildPlant(s, robot, SceneFor(s, robot));
-  const mjModel* m = plant.scene.get();
-  DataPtr d(mj_makeData(m));
-  for (int i = 0; i < robot.n; ++i) d->qpos[i] = s.robot.start_q(i);
-  mj_forward(m, d.get());
+  const StartState start(s);
+  const controller::RobotModel& robot = start.robot;
+  const mjModel* m = start.plant.scene.get();
+  mjData* d = start.d.get();
   const HandSpec& h = s.hands.at(0);
   const int link = mj_name2id(m, mjOBJ_BODY, h.body.c_str());
   const int tip = mj_name2id(m, mjOBJ_BODY, s.robot.tool_link.c_str());
@@ -99,8 +111,8 @@ double KappaAtTheStart(const Scenario& s) {
   const Eigen::Vector3d point =
       Eigen::Vector3d(d->xpos + 3 * link) + R * h.point_m - h.link_radius_m * h.direction;
   Jacobian jc(3, m->nv), jt(3, m->nv);
-  mj_jac(m, d.get(), jc.data(), nullptr, point.data(), link);
-  mj_jac(m, d.get(), jt.data(), nullptr, d->xpos + 3 * tip, tip);
+  mj_jac(m, d, jc.data(), nullptr, point.data(), link);
+  mj_jac(m, d, jt.data(), nullptr, d->xpos + 3 * tip, tip);
   const Eigen::MatrixXd Jt = jt.leftCols(robot.n);
   const Eigen::MatrixXd P = Eigen::MatrixXd::Identity(robot.n, robot.n) -
                             Jt.completeOrthogonalDecomposition().pseudoInverse() * Jt;
@@ -143,17 +155,14 @@ TEST(Press, EachHoldFollowsTheLawsPredictionWithinTwentyPercent) {
 TEST(Hands, TouchTheLinksSurfaceFromItsCollisionGeometry) {
   const Scenario s = LoadScenario(kHuman + "press_voigt.yaml");
   ASSERT_EQ(s.hands.at(0).link_radius_m, 0.0);  // the scenario leaves it to the geometry
-  const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
-  const Plant plant = BuildPlant(s, robot, SceneFor(s, robot));
-  const mjModel* m = plant.scene.get();
-  DataPtr d(mj_makeData(m));
-  for (int i = 0; i < robot.n; ++i) d->qpos[i] = s.robot.start_q(i);
-  mj_forward(m, d.get());
+  const StartState start(s);
+  const mjModel* m = start.plant.scene.get();
+  mjData* d = start.d.get();
   d->time = s.hands[0].start_s;
   Hands hands(m, s.hands);
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(m->nv);
   Eigen::Vector3d total = Eigen::Vector3d::Zero();
-  hands.Apply(d.get(), m->opt.timestep, tau, total);
+  hands.Apply(d, m->opt.timestep, tau, total);
   const HandSpec& h = s.hands[0];
   const Eigen::Vector3d surface = hands.Views().at(0).surface;  // gap_m short of the point
   const Eigen::Vector3d touched = surface + h.gap_m * h.direction;

@@ -128,5 +128,15 @@ class Figures(unittest.TestCase):
             self.assertGreater(pixels(png, colour, 0.1), 100, colour)
 
 
+class CommandLine(unittest.TestCase):
+    def test_help_prints_the_usage_and_exits_zero(self):
+        import subprocess
+        script = os.path.join(os.path.dirname(__file__), "..", "..", "tools", "figures.py")
+        for flag in ("--help", "-h"):
+            done = subprocess.run([sys.executable, script, flag], capture_output=True, text=True)
+            self.assertEqual(done.returncode, 0, done.stderr)
+            self.assertIn("figures.py RESULTS_DIR", done.stdout)
+
+
 if __name__ == "__main__":
     unittest.main()

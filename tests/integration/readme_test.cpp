@@ -69,4 +69,15 @@ TEST(Readme, ItsQuickCommandsRunAsWritten) {
   fs::remove_all(tmp);
 }
 
+// The Slurm recipe sizes its array from the emitted job list, whatever the batch: no fixed count
+TEST(Readme, TheSlurmRecipeSizesItsArrayFromTheJobList) {
+  const std::string readme = Slurp(fs::path(kSource) / "README.md");
+  const size_t at = readme.find("# Slurm: one array task per line");
+  ASSERT_NE(at, std::string::npos);
+  const std::string recipe = readme.substr(at, readme.find("```", at) - at);
+  EXPECT_NE(recipe.find("--array=1-\"$(wc -l < jobs.txt)\""), std::string::npos) << recipe;
+  EXPECT_EQ(recipe.find("--array=1-6"), std::string::npos) << recipe;  // 1-60, a fixed batch
+  EXPECT_NE(recipe.find("${SLURM_ARRAY_TASK_ID}p"), std::string::npos) << recipe;
+}
+
 }  // namespace

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """The report's plots from a results directory (testbed report calls this).
 
-    figures.py RESULTS_DIR            the report's figures, into RESULTS_DIR/figures/
+    figures.py RESULTS_DIR [--renders RENDERS_DIR]
+                                      the report's figures, into RESULTS_DIR/figures/ (with
+                                      the rendered frames: a contact sheet per case)
     figures.py --run RUN_DIR...       the per-run figures of any runs, into RUN_DIR/figures/
 
 Reads the CSV and JSON files the testbed wrote and writes PNG and SVG figures:
@@ -21,6 +23,8 @@ Reads the CSV and JSON files the testbed wrote and writes PNG and SVG figures:
                       sweep in RESULTS_DIR/isolated_kd/sweep.csv (if present)
   hand_force          the force a hand feels over time, stiff arm against Voigt against Maxwell,
                       for the press and the impact of RESULTS_DIR/human/ (if present)
+  case_<c>_pushes     a contact sheet (the paper's Fig. 4): the first repetition's overview frame
+                      at each push's peak, from RENDERS_DIR/case_<c>/overview/ (if given)
 """
 import csv
 import json
@@ -340,6 +344,37 @@ def hand_force(results, out):
     return True
 
 
+def contact_sheet(results, renders, out, case):
+    """The overview frames at each push's peak, side by side (rep 0's frames)."""
+    frames_dir = os.path.join(renders, f"case_{case}", "overview")
+    run = os.path.join(results, f"case_{case}", "rep_00", "summary.json")
+    if not os.path.isdir(frames_dir) or not os.path.exists(run):
+        return None
+    with open(run) as f:
+        summary = json.load(f)
+    frames = sorted(n for n in os.listdir(frames_dir) if n.startswith("frame_") and n.endswith(".png"))
+    pushes = summary.get("pushes", [])
+    if not frames or not pushes or summary.get("duration_s", 0) <= 0:
+        return None
+    fps = round(len(frames) / summary["duration_s"])  # frame k shows the time k / fps
+    shown = []
+    for k, p in enumerate(pushes):
+        t = p["start_s"] + 0.5 * p["duration_s"]
+        index = min(len(frames) - 1, max(0, round(t * fps)))
+        shown.append((k + 1, index, p))
+    import matplotlib.image as mpimg
+    cols = min(3, len(shown))
+    rows = (len(shown) + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(3.4 * cols, 2.2 * rows), squeeze=False)
+    for ax in axes.flat:
+        ax.set_axis_off()
+    for ax, (k, index, p) in zip(axes.flat, shown):
+        ax.imshow(mpimg.imread(os.path.join(frames_dir, frames[index])))
+        ax.set_title(f"push {k}: t = {index / fps:.2f} s, {p['peak_force_n']:.0f} N", fontsize=8)
+    fig.suptitle(f"Case {case}: the arm at each push's peak", fontsize=8)
+    return save(fig, out, f"case_{case}_pushes")
+
+
 def main():
     if len(sys.argv) >= 2 and sys.argv[1] in ("-h", "--help"):
         print(__doc__)
@@ -353,7 +388,10 @@ def main():
             plt.close("all")
             print(f"figures of {run} in {out}")
         return
-    if len(sys.argv) != 2:
+    renders = None
+    if len(sys.argv) == 4 and sys.argv[2] == "--renders":
+        renders = sys.argv[3]
+    elif len(sys.argv) != 2:
         sys.exit(__doc__)
     results = sys.argv[1]
     out = os.path.join(results, "figures")
@@ -365,6 +403,9 @@ def main():
         plt.close("all")
     for figure in (fig11_radial_error, fig12, voigt_vs_maxwell, kd_under_the_wag, hand_force):
         figure(results, out)
+        plt.close("all")
+    for k in CASES if renders else []:
+        contact_sheet(results, renders, out, k)
         plt.close("all")
     print(f"figures for cases {', '.join(made) or 'none'} in {out}")
 

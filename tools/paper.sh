@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The main job: the paper's six cases, ten repetitions each, with statistics, frames of the first
-# repetition of each case, the isolated pushes (Voigt against Maxwell, at two and three levels, and
+# The main job: the paper's six cases, ten repetitions each, with statistics, frames and a video of
+# the first repetition of each case, the isolated pushes (Voigt against Maxwell, at two and three levels, and
 # under the wag a sweep over the laws' Kd), the robot interface ablation, figures and the report.
 #   tools/paper.sh [RESULTS_DIR [RENDERS_DIR]]      (default: results/ and renders/)
 # The job owns its folder: it replaces what an earlier main job (of any version) left there
@@ -12,7 +12,7 @@ out="${1:-results}"
 renders="${2:-renders}"
 status=0
 build/testbed batch scenarios/case_*.yaml --reps 10 --jobs "$(nproc)" --out "$out" --force \
-  --render --render-dir "$renders" || status=$?
+  --render --render-dir "$renders" --mp4 || status=$?
 build/testbed batch scenarios/isolated/*.yaml --reps 1 --jobs "$(nproc)" --out "$out/isolated" --force \
   || status=$?
 build/testbed batch scenarios/isolated/voigt_wag.yaml scenarios/isolated/maxwell_wag.yaml \

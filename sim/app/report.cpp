@@ -171,8 +171,9 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
   // the plots
   // Debian's interpreter, where python3-matplotlib is installed (not a python3 earlier on PATH)
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string command =
-      python + " '" + TESTBED_TOOLS_DIR + "/figures.py' '" + dir.string() + "'";
+  std::string command = python + " '" + TESTBED_TOOLS_DIR + "/figures.py' '" + dir.string() + "'";
+  if (!renders_dir.empty() && fs::is_directory(renders_dir))
+    command += " --renders '" + fs::absolute(renders_dir).string() + "'";
   if (std::system(command.c_str()) != 0) {
     throw std::runtime_error("the plotting step failed (" + command +
                              "); it needs python3-matplotlib, which tools/setup.sh installs");
@@ -243,6 +244,7 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
         {"case", c}, {"tasks", words.Entry("tasks", c, "")}, {"base", base}};
     md << words.Fill("case_joints", values);
     if (fs::exists(dir / (base + "_torques.png"))) md << words.Fill("case_torques", values);
+    if (fs::exists(dir / (base + "_pushes.png"))) md << words.Fill("case_sheet", values);
     std::string pushes = PushRows(dir / CaseDirectoryName(c) / RepDirectoryName(0));
     if (!pushes.empty()) {
       pushes.pop_back();

@@ -90,6 +90,11 @@ case_pushes: |
   |---|---|---|---|---|---|---|---|---|---|
   {push_table}
 
+case_sheet: |
+  ![pushes]({base}_pushes.png)
+
+  **The pushes** (the paper's Fig. 4): the first repetition's overview frame at each push's peak, the push as a red arrow ending where it acts; the video of the whole run is `case_{case}/overview.mp4` in the frames' folder.
+
 case_path: |
   ![path]({base}_path.png) ![error]({base}_error.png)
 

@@ -128,6 +128,39 @@ class Figures(unittest.TestCase):
             self.assertGreater(pixels(png, colour, 0.1), 100, colour)
 
 
+class ContactSheet(unittest.TestCase):
+    def test_shows_the_frame_at_each_pushs_peak(self):
+        import numpy
+        root = tempfile.mkdtemp(prefix="testbed_sheet_")
+        try:
+            results, renders = os.path.join(root, "results"), os.path.join(root, "renders")
+            frames = os.path.join(renders, "case_IV", "overview")
+            os.makedirs(frames)
+            # 2 s at 30 fps: frame k is grey level k / 60
+            for k in range(60):
+                image = numpy.full((9, 16, 3), k / 60.0)
+                matplotlib.image.imsave(os.path.join(frames, f"frame_{k:05d}.png"), image)
+            run = os.path.join(results, "case_IV", "rep_00")
+            os.makedirs(run)
+            pushes = [{"start_s": 0.3, "duration_s": 0.4, "peak_force_n": 100.0},
+                      {"start_s": 1.2, "duration_s": 0.2, "peak_force_n": 150.0}]
+            with open(os.path.join(run, "summary.json"), "w") as f:
+                json.dump({"duration_s": 2.0, "pushes": pushes}, f)
+            out = os.path.join(results, "figures")
+            os.makedirs(out)
+            fig = figures.contact_sheet(results, renders, out, "IV")
+            self.assertIsNotNone(fig)
+            shown = [ax.images[0].get_array() for ax in fig.axes if ax.images]
+            self.assertEqual(len(shown), 2)
+            for image, expected in zip(shown, (15, 39)):  # 0.5 s and 1.3 s at 30 fps
+                self.assertAlmostEqual(float(image[4, 8, 0]), expected / 60.0, delta=1.0 / 255)
+            self.assertTrue(os.path.exists(os.path.join(out, "case_IV_pushes.png")))
+            self.assertIsNone(figures.contact_sheet(results, renders, out, "I"))  # no frames
+        finally:
+            figures.plt.close("all")
+            shutil.rmtree(root)
+
+
 class CommandLine(unittest.TestCase):
     def test_help_prints_the_usage_and_exits_zero(self):
         import subprocess

@@ -288,6 +288,28 @@ TEST(Render, RenderingTwiceGivesTheSameBytesAndNeverChangesTheSimulation) {
 }
 
 // Fig. 11: each case on a board of its own, so that no case's ink hides another's
+// --mp4: a video of each camera beside its frames, one video frame per PNG (tools/setup.sh
+// installs ffmpeg)
+TEST(Render, Mp4AssemblesOneVideoPerCameraFromItsFrames) {
+  const fs::path dir = testing_support::TempPath("render_mp4");
+  const auto run = testing_support::Shell(
+      RunCommand("--out " + (dir / "results").string() +
+                 " --set simulation.duration_s=0.4 --render --fps 10 --size 320x240 --mp4"
+                 " --cameras overview,top --render-dir " +
+                 (dir / "renders").string()));
+  ASSERT_EQ(run.code, 0) << run.output;
+  for (const char* camera : {"overview", "top"}) {
+    const fs::path video = dir / "renders/case_I" / (std::string(camera) + ".mp4");
+    ASSERT_TRUE(fs::exists(video)) << video << "\n" << run.output;
+    const auto probe = testing_support::Shell(
+        "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+        "stream=nb_read_frames,width,height -of csv=p=0 '" +
+        video.string() + "'");
+    EXPECT_EQ(probe.code, 0) << probe.output;
+    EXPECT_EQ(probe.output, "320,240,4\n") << camera;  // 0.4 s at 10 fps
+  }
+}
+
 TEST(Whiteboard, TheCasesSideBySideEachShowItsOwnInkOverTheDesiredCircle) {
   const BoardView view;  // 0.3 m a panel at 2000 pixels a metre
   std::vector<Eigen::Vector3d> circle;

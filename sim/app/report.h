@@ -1,8 +1,9 @@
 // The report of a results directory: figures and a table of every case beside the paper.
 //
-// testbed report DIR writes DIR/summary.csv (again, from what is there), the whiteboard drawing
-// of all cases overlaid (DIR/figures/whiteboard_cases.png), the plots (tools/figures.py, with
-// python3-matplotlib), and DIR/report.md, which embeds them and says what each shows.
+// testbed report DIR writes DIR/summary.csv (again, from what is there), the whiteboards of all
+// cases side by side (DIR/figures/whiteboard_cases.png), the plots (tools/figures.py, with
+// python3-matplotlib; with the frames' folder also a contact sheet per case), and DIR/report.md,
+// which embeds them and says what each shows.
 #pragma once
 
 #include <string>

@@ -47,6 +47,23 @@ const OsMesa& LoadOsMesa() {
   return api;
 }
 
+// a polyline as line geoms of `width` pixels, `lift` metres above its points (leaving room for
+// the arrows and hands drawn after it); specular < 0: MuJoCo's default
+void AddPolyline(mjvScene& scn, const std::vector<Eigen::Vector3d>& points, double width,
+                 double lift, const float rgba[4], float emission, float specular = -1.0f) {
+  for (size_t i = 1; i < points.size() && scn.ngeom < scn.maxgeom - 16; ++i) {
+    mjvGeom* g = scn.geoms + scn.ngeom++;
+    mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, rgba);
+    const Eigen::Vector3d& a = points[i - 1];
+    const Eigen::Vector3d& b = points[i];
+    mjv_makeConnector(g, mjGEOM_LINE, width, a.x(), a.y(), a.z() + lift, b.x(), b.y(),
+                      b.z() + lift);
+    g->category = mjCAT_DECOR;
+    g->emission = emission;
+    if (specular >= 0.0f) g->specular = specular;
+  }
+}
+
 }  // namespace
 
 struct FrameRenderer::Gl {
@@ -123,35 +140,12 @@ void FrameRenderer::Draw(const mjData* d, int camera, const std::vector<PushArro
   mjvScene& scn = gl_->scene;
 
   // the desired path, a thin grey line 0.6 mm above the board (nearer, the depth buffer loses it
-  // in places from 2.5 m), under the ink
+  // in places from 2.5 m), without a highlight washing it out; the ink over it
   const float path_rgba[4] = {0.35f, 0.35f, 0.35f, 1.0f};
-  for (size_t i = 1; i < desired_.size() && scn.ngeom < scn.maxgeom - 16; ++i) {
-    mjvGeom* g = scn.geoms + scn.ngeom++;
-    mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, path_rgba);
-    const Eigen::Vector3d& a = desired_[i - 1];
-    const Eigen::Vector3d& b = desired_[i];
-    mjv_makeConnector(g, mjGEOM_LINE, 2.0, a.x(), a.y(), a.z() + 0.0006, b.x(), b.y(),
-                      b.z() + 0.0006);
-    g->category = mjCAT_DECOR;
-    g->specular = 0.0f;  // no highlight washing it out
-    g->emission = 0.1f;
-  }
-
-  // the ink: lines just above the board
+  AddPolyline(scn, desired_, 2.0, 0.0006, path_rgba, 0.1f, 0.0f);
   const Rgb c = InkColour(case_name_);
   const float ink_rgba[4] = {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, 1.0f};
-  for (const auto& stroke : ink.strokes()) {
-    for (size_t i = 1; i < stroke.size() && scn.ngeom < scn.maxgeom - 16; ++i) {
-      mjvGeom* g = scn.geoms + scn.ngeom++;
-      mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, ink_rgba);
-      const Eigen::Vector3d& a = stroke[i - 1];
-      const Eigen::Vector3d& b = stroke[i];
-      mjv_makeConnector(g, mjGEOM_LINE, 3.0, a.x(), a.y(), a.z() + 0.0012, b.x(), b.y(),
-                        b.z() + 0.0012);
-      g->category = mjCAT_DECOR;
-      g->emission = 0.4f;
-    }
-  }
+  for (const auto& stroke : ink.strokes()) AddPolyline(scn, stroke, 3.0, 0.0012, ink_rgba, 0.4f);
 
   // the pushes: arrows ending at the point of application, 4 mm per newton
   const float arrow_rgba[4] = {0.9f, 0.1f, 0.1f, 1.0f};

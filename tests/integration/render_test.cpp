@@ -82,6 +82,14 @@ Eigen::Vector2d Pinhole(const LookAt& c, int width, int height, const Eigen::Vec
           0.5 * height - f * d.dot(up) / d.dot(forward)};
 }
 
+// the renders of the measuring tests: 640 x 480
+RenderOptions Vga() {
+  RenderOptions options;
+  options.width = 640;
+  options.height = 480;
+  return options;
+}
+
 TEST(Render, ThePenTipAppearsWhereTheCameraProjectsItAndTheFrameIsNotBlank) {
   Fixture f;
   RenderOptions options;
@@ -162,11 +170,8 @@ ArrowExtent MeasureArrow(const Image& frame, const Eigen::Vector2d& tail,
 
 TEST(Render, APushArrowEndsAtItsPointOfApplicationFourMillimetresANewton) {
   Fixture f;
-  RenderOptions options;
-  options.width = 640;
-  options.height = 480;
-  FrameRenderer renderer(f.model.get(), options, "I",
-                         (testing_support::TempPath("render_arrow")).string());
+  const RenderOptions options = Vga();
+  FrameRenderer renderer(f.model.get(), options, "I", testing_support::TempPath("arrow").string());
   // a point in free space beside the arm, seen whole by the overview camera
   PushArrow push;
   push.point = Eigen::Vector3d(0.9, -0.3, 0.7);
@@ -190,11 +195,8 @@ TEST(Render, APushArrowEndsAtItsPointOfApplicationFourMillimetresANewton) {
 // the law and the levels.
 TEST(Render, TheDesiredCircleShowsOnTheBoardAndTheOverlayNamesTheLawAndTheLevels) {
   Fixture f;
-  RenderOptions options;
-  options.width = 640;
-  options.height = 480;
-  FrameRenderer renderer(f.model.get(), options, "I",
-                         (testing_support::TempPath("render_circle")).string());
+  const RenderOptions options = Vga();
+  FrameRenderer renderer(f.model.get(), options, "I", testing_support::TempPath("circle").string());
   const Image bare = renderer.Capture(f.data.get(), "top", {}, InkTrail(0.0));
   std::vector<Eigen::Vector3d> circle;  // the circle of case I: centre (0.61, 0.1), radius 0.1 m
   for (int k = 0; k <= 360; ++k) {

@@ -26,6 +26,7 @@ Plant BuildPlant(const Scenario& s, const controller::RobotModel& robot, const S
   Plant plant;
   plant.model = PlantModelFor(s, robot);
   plant.scene = CompileXml(ComposeSceneXml(plant.model, scene), s.plant.urdf);
+  if (!scene.hands.empty()) CalibrateHandContacts(plant.scene.get(), s.hands);
   plant.board_top_z = scene.board_center.z();
   if (s.interface.feedforward == Feedforward::kOwnModel) {
     plant.own = CompileXml(ComposeSceneXml(ReadPlantModel(s.robot.urdf, s.robot.tool_link), scene),
@@ -198,17 +199,13 @@ std::vector<Eigen::Vector3d> SampledPath(const controller::Trajectory& reference
   return path;
 }
 
-// how a hand is drawn: a sphere of a palm's size
-constexpr double kHandRadius = 0.04;
-
 void FrameSink::OnStep(const StepView& step) {
   ink_.Add(step.plant.tip_position());
   if (step.measurement.t + 1e-9 >= next_frame_ / fps_) {
     const controller::StepReport& rep = step.controller.report();
     std::vector<PushArrow> arrows;
     for (const AppliedForce& a : step.plant.ActivePushes()) arrows.push_back({a.point, a.force});
-    for (const Hands::View& h : step.plant.hands().Views())
-      arrows.push_back({h.surface, h.force, kHandRadius, h.direction});
+    for (const Hands::View& h : step.plant.hands().Views()) arrows.push_back({h.surface, h.force});
     const auto start = std::chrono::steady_clock::now();
     renderer_->Render(step.plant.data(), (rep.p_tip - rep.p_desired).norm(), arrows, ink_);
     render_seconds_ +=

@@ -83,6 +83,7 @@ SceneParams SceneFor(const Scenario& s, const controller::RobotModel& robot) {
   scene.timestep_s = s.simulation.physics_timestep_s;
   scene.rotor_on_link = !s.interface.elastic();  // elastic joints: the rotors are the drives'
   scene.link_damping = s.interface.joint_damping;
+  for (const HandSpec& h : s.hands) scene.hands.push_back({h.radius_m, h.body});
   // the board's surface at the tip's start; with contact, the preload above it
   scene.board_center =
       Eigen::Vector3d(center.x(), center.y(), p0.z() + (s.board.contact ? s.board.preload_m : 0.0));

@@ -241,7 +241,8 @@ HandSpec ReadHand(MapReader& r) {
   h.point_m = r.Vector3("point_m", h.point_m);
   const Eigen::Vector3d direction = r.Vector3("direction", h.direction);
   h.direction = direction.norm() > 0.0 ? Eigen::Vector3d(direction.normalized()) : direction;
-  ReadNumbers(r, {{"start_s", &h.start_s},
+  ReadNumbers(r, {{"radius_m", &h.radius_m},
+                  {"start_s", &h.start_s},
                   {"gap_m", &h.gap_m},
                   {"link_radius_m", &h.link_radius_m},
                   {"speed_m_s", &h.speed_m_s},

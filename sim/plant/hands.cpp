@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "controller/parameter_error.h"
 
@@ -14,6 +15,8 @@ void HandSpec::Validate() const {
   if (!point_m.allFinite()) throw ParameterError("point_m", "expected a list of 3 numbers");
   if (!direction.allFinite() || std::abs(direction.norm() - 1.0) > 1e-9)
     throw ParameterError("direction", "expected a direction (3 numbers, not all 0)");
+  if (!(radius_m >= 0.005 && radius_m <= 0.2))
+    throw ParameterError("radius_m", "expected a hand's radius in [0.005, 0.2] m");
   if (!(start_s >= 0.0 && start_s <= 3600.0))
     throw ParameterError("start_s", "expected a time in [0, 3600] s");
   if (!(gap_m >= 0.0 && gap_m <= 0.5)) throw ParameterError("gap_m", "expected [0, 0.5] m");
@@ -48,10 +51,83 @@ void HandSpec::Validate() const {
     throw ParameterError("quasi_static_limit_n", "expected limits > 0 N");
 }
 
+namespace {
+
+// hand k of the scene's mocap bodies (scene.h), -1: none
+int SceneHand(const mjModel* m, size_t k) {
+  const int body = mj_name2id(m, mjOBJ_BODY, HandName(k).c_str());
+  return body < 0 ? -1 : m->body_mocapid[body];
+}
+
+// the solref and solimp of a pair of hand h with link body b (the derivation in hands.h)
+void PairParameters(const mjModel* m, const HandSpec& h, int hand_body, int b, mjtNum solref[2],
+                    mjtNum solimp[5]) {
+  const double d = kHandImpedance;
+  const double w = m->body_invweight0[2 * hand_body] + m->body_invweight0[2 * b];
+  solref[0] = -h.stiffness_n_m * (1.0 - d) * w;
+  solref[1] = -h.damping_n_s_m * (1.0 - d) * w;
+  const mjtNum imp[5] = {d, d, 0.001, 0.5, 2.0};
+  for (int i = 0; i < 5; ++i) solimp[i] = imp[i];
+}
+
+// hand k's pairs: their indices in the model (MuJoCo orders a pair's geoms as it likes)
+std::vector<int> HandPairs(const mjModel* m, int hand_geom) {
+  std::vector<int> pairs;
+  for (int p = 0; p < m->npair; ++p) {
+    if (m->pair_geom1[p] == hand_geom || m->pair_geom2[p] == hand_geom) pairs.push_back(p);
+  }
+  return pairs;
+}
+
+// the link's geom of pair p of a hand
+int LinkGeom(const mjModel* m, int p, int hand_geom) {
+  return m->pair_geom1[p] == hand_geom ? m->pair_geom2[p] : m->pair_geom1[p];
+}
+
+}  // namespace
+
+void CalibrateHandContacts(mjModel* m, const std::vector<HandSpec>& hands) {
+  for (size_t k = 0; k < hands.size(); ++k) {
+    const int geom = mj_name2id(m, mjOBJ_GEOM, HandName(k).c_str());
+    if (SceneHand(m, k) < 0 || geom < 0) {
+      throw std::runtime_error("the scene has no body for hand " + std::to_string(k) +
+                               " (SceneParams::hands)");
+    }
+    for (int p : HandPairs(m, geom)) {
+      PairParameters(m, hands[k], m->geom_bodyid[geom], m->geom_bodyid[LinkGeom(m, p, geom)],
+                     m->pair_solref + mjNREF * p, m->pair_solimp + mjNIMP * p);
+    }
+  }
+}
+
 Hands::Hands(const mjModel* m, std::vector<HandSpec> specs)
     : model_(m), specs_(std::move(specs)), states_(specs_.size()), jacp_(3, m->nv) {
   for (size_t k = 0; k < specs_.size(); ++k) {
     bodies_.push_back(LinkBody(m, specs_[k].body, k));
+    const int geom = mj_name2id(m, mjOBJ_GEOM, HandName(k).c_str());
+    if (SceneHand(m, k) < 0 || geom < 0 || m->geom_type[geom] != mjGEOM_SPHERE ||
+        m->geom_size[3 * geom] != specs_[k].radius_m) {
+      throw std::runtime_error("the scene's hand " + std::to_string(k) +
+                               " is not the scenario's (SceneParams::hands)");
+    }
+    const std::vector<int> pairs = HandPairs(m, geom);
+    for (int p : pairs) {
+      mjtNum solref[2], solimp[5];
+      PairParameters(m, specs_[k], m->geom_bodyid[geom], m->geom_bodyid[LinkGeom(m, p, geom)],
+                     solref, solimp);
+      if (solref[0] != m->pair_solref[mjNREF * p] || solref[1] != m->pair_solref[mjNREF * p + 1] ||
+          solimp[0] != m->pair_solimp[mjNIMP * p]) {
+        throw std::runtime_error(
+            "hand " + std::to_string(k) +
+            ": the scene's contacts are not calibrated (CalibrateHandContacts)");
+      }
+    }
+    if (pairs.empty()) {
+      throw std::runtime_error("hand " + std::to_string(k) +
+                               ": the scene's links have no collision geometry to touch");
+    }
+    mocap_.push_back(SceneHand(m, k));
+    geoms_.push_back(geom);
     ContactRecord& r = states_[k].record;
     r.kind = specs_[k].kind == HandKind::kPress ? "press" : "impact";
     r.body = specs_[k].body;
@@ -91,31 +167,25 @@ Eigen::Vector3d Hands::Point(const mjData* d, size_t k, const Eigen::Vector3d& l
   return Eigen::Vector3d(d->xpos + 3 * b) + R * local;
 }
 
-void Hands::Apply(mjData* d, double dt, Eigen::VectorXd& tau_ext, Eigen::Vector3d& total) {
-  const double t = d->time;
+void Hands::Move(mjData* d, double dt) {
   for (size_t k = 0; k < specs_.size(); ++k) {
     const HandSpec& h = specs_[k];
     State& s = states_[k];
-    ContactRecord& r = s.record;
     const Eigen::Vector3d& u = h.direction;
-    if (s.phase == Phase::kWaiting) {
-      if (t < h.start_s) continue;
-      s.local = TouchedPoint(d, k);
-    }
-    const Eigen::Vector3d p = Point(d, k, s.local);
-    s.point = p;
     switch (s.phase) {
       case Phase::kWaiting:
-        s.origin = p - h.gap_m * u;
+        if (d->time < h.start_s) break;
+        s.local = TouchedPoint(d, k);
+        s.origin = Point(d, k, s.local) - h.gap_m * u;
         s.x = 0.0;
-        s.t_phase = t;
+        s.t_phase = d->time;
         s.phase = Phase::kApproach;
         break;
       case Phase::kApproach:
         s.x += h.speed_m_s * dt;
         break;
       case Phase::kFree:  // semi-implicit Euler of the free hand, with last step's force
-        s.v -= s.force / h.mass_kg * dt;
+        s.v -= s.on_link.dot(u) / h.mass_kg * dt;
         s.x += s.v * dt;
         break;
       case Phase::kWithdraw:
@@ -126,17 +196,46 @@ void Hands::Apply(mjData* d, double dt, Eigen::VectorXd& tau_ext, Eigen::Vector3
       case Phase::kDone:
         break;
     }
-    if (s.phase == Phase::kDone) {
-      s.force = 0.0;
-      continue;
-    }
+    // the sphere behind the hand's surface; parked below the floor before and after
+    const bool out = s.phase == Phase::kWaiting || s.phase == Phase::kDone;
+    const Eigen::Vector3d centre =
+        out ? Eigen::Vector3d(0.0, 0.0, -5.0) : Eigen::Vector3d(s.origin + (s.x - h.radius_m) * u);
+    for (int i = 0; i < 3; ++i) d->mocap_pos[3 * mocap_[k] + i] = centre(i);
+  }
+}
 
-    // the contact
-    const double delta = (s.origin + s.x * u - p).dot(u);
-    const double rate = (delta - s.delta_prev) / dt;
-    s.delta_prev = delta;
-    s.force = delta > 0.0 ? std::max(0.0, h.stiffness_n_m * delta + h.damping_n_s_m * rate) : 0.0;
+void Hands::Feel(const mjData* d, double dt, Eigen::VectorXd& tau_hands, Eigen::Vector3d& total) {
+  const double t = d->time - dt;  // the contacts are those of the step's state
+  for (size_t k = 0; k < specs_.size(); ++k) {
+    const HandSpec& h = specs_[k];
+    State& s = states_[k];
+    ContactRecord& r = s.record;
+    const Eigen::Vector3d& u = h.direction;
+    s.force = 0.0;
+    s.on_link.setZero();
+    if (s.phase == Phase::kWaiting || s.phase == Phase::kDone) continue;
+
+    // MuJoCo's contacts of the hand's sphere: the normal force f along the frame's normal (from
+    // geom1 to geom2) on geom2, the opposite on geom1
+    double delta = 0.0;
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& con = d->contact[c];
+      const bool first = con.geom1 == geoms_[k];
+      if ((!first && con.geom2 != geoms_[k]) || con.efc_address < 0) continue;
+      const double f = d->efc_force[con.efc_address];
+      delta = std::max(delta, -con.dist);
+      if (f == 0.0) continue;
+      const Eigen::Vector3d n(con.frame[0], con.frame[1], con.frame[2]);
+      const Eigen::Vector3d F = (first ? f : -f) * n;
+      mj_jac(model_, d, jacp_.data(), nullptr, con.pos,
+             model_->geom_bodyid[first ? con.geom2 : con.geom1]);
+      tau_hands.noalias() += jacp_.transpose() * F;
+      s.force += f;
+      s.on_link += F;
+    }
+    total += s.on_link;
     const double f = s.force;
+    const double along = s.on_link.dot(u);  // the force along the hand's path
     r.max_penetration_m = std::max(r.max_penetration_m, delta);
     if (f > r.peak_force_n) {
       r.peak_force_n = f;
@@ -148,7 +247,7 @@ void Hands::Apply(mjData* d, double dt, Eigen::VectorXd& tau_ext, Eigen::Vector3
     // the path's next phase
     switch (s.phase) {
       case Phase::kApproach: {
-        const bool there = h.kind == HandKind::kPress ? f >= h.force_n : delta > 0.0;
+        const bool there = h.kind == HandKind::kPress ? f >= h.force_n : f > 0.0;
         if (there) r.reached = true;
         if (there && h.kind == HandKind::kPress) {
           s.phase = Phase::kHold;
@@ -163,8 +262,8 @@ void Hands::Apply(mjData* d, double dt, Eigen::VectorXd& tau_ext, Eigen::Vector3
         break;
       }
       case Phase::kFree:
-        if (s.v < 0.0) r.energy_returned_j += f * -s.v * dt;  // thrown back
-        if (delta <= 0.0 && s.v < 0.0) {
+        if (s.v < 0.0) r.energy_returned_j += along * -s.v * dt;  // thrown back
+        if (f == 0.0 && s.v < 0.0) {
           s.phase = Phase::kWithdraw;
           s.t_phase = t;
         }
@@ -179,17 +278,11 @@ void Hands::Apply(mjData* d, double dt, Eigen::VectorXd& tau_ext, Eigen::Vector3
         }
         break;
       case Phase::kWithdraw:
-        r.energy_returned_j += f * h.speed_m_s * dt;
+        r.energy_returned_j += along * h.speed_m_s * dt;
         break;
       default:
         break;
     }
-    if (f == 0.0) continue;
-
-    // onto the link, as a push: the force at p, and its joint-space image
-    const Eigen::Vector3d F = f * u;
-    ApplyPointForce(model_, d, bodies_[k], p, F, jacp_, tau_ext);
-    total += F;
   }
 }
 
@@ -206,7 +299,7 @@ std::vector<Hands::View> Hands::Views() const {
     const State& s = states_[k];
     if (s.phase == Phase::kWaiting || s.phase == Phase::kDone) continue;
     const Eigen::Vector3d& u = specs_[k].direction;
-    views.push_back({s.origin + s.x * u, s.force * u, u});
+    views.push_back({s.origin + s.x * u, s.on_link, u});
   }
   return views;
 }

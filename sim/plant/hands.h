@@ -1,27 +1,41 @@
-// A human hand that touches the robot (a scenario's `hands:` list): a body moved along a scripted
-// path that meets a point on a link through a soft contact standing for the body region it is.
+// A human hand that touches the robot (a scenario's `hands:` list): a body of the scene moved
+// along a scripted path, which meets the links through MuJoCo's own contact, made to stand for
+// the body region it is.
 //
-// The contact is the body model of ISO/TS 15066 (Annex A): a linear spring of the region's
-// effective stiffness (the hand: 75 N/mm), here with an optional damper,
-//   f = max(0, k delta + c delta_dot),    delta = (s(t) - p(t)) . u,
-// with u the hand's direction of motion (into the link), s(t) the hand's surface on its path and
-// p(t) the touched point of the link, which the hand holds (no sliding). The link feels +f u at
-// p, the hand -f u. MuJoCo's own soft contacts are not used for it: their stiffness is set per
-// unit of the contact's effective mass, which changes with the arm's posture, so they cannot
-// stand for a body region of stated N/mm.
+// The hand is a mocap body with a sphere (`radius_m`), paired with the collision geometry (the
+// URDF's <collision>; scene.h) of the link it aims at and of every moving link not adjacent to
+// it (adjacent links overlap at their joint: a hand at the elbow would meet links 3 and 4 at once,
+// two springs for one hand), frictionless (condim 1): the scene's only contacts.
+// Its contact is the body model of ISO/TS 15066 (Annex A), a linear spring of the region's
+// effective stiffness K (the hand: 75 N/mm) with an optional damper B. MuJoCo 2.2 gives each
+// contact's normal force f, from (A + R) f = aref - a0 with A = J M^-1 J^T, a0 the gap's
+// acceleration without the contact, R = w (1 - d) / d its regularizer, w the row's
+// approximate inverse mass (efc_diagApprox: the bodies' invweight0, a constant of the model; the
+// mocap hand adds none), d the impedance (solimp, constant with dmin = dmax), and for a solref
+// (-s0, -s1) the reference aref = -(s1 / d) v - (s0 / d) r, r the contact's distance (< 0 in
+// penetration), v its rate. The gap's acceleration with the contact is a1 = a0 + A f, so
+//   f = (aref - a1) / R.
+// With s0 = K (1 - d) w and s1 = B (1 - d) w (CalibrateHandContacts), and delta = -r:
+//   f = K delta + B delta_dot - m_a a1,        m_a = d / ((1 - d) w),
+// the body model's spring and damper, less an added mass m_a that moves with the gap. With
+// d = kHandImpedance (1e-4, MuJoCo's least) m_a is 1e-4 of the link's approximate mass (the
+// elbow: 11 g). (hand_test holds MuJoCo's forces to this law.) The base, which no joint moves,
+// has no pair: its w is 0, and so would be its spring.
 //
-// The path, along u, from the hand's surface `gap_m` short of the point at `start_s`:
+// The path, along u (`direction`, into the link), from the hand's surface `gap_m` short of the
+// point where its line meets the link (or `link_radius_m` short of `point_m`), at `start_s`:
 //   press  (push and hold): approach at speed_m_s until the force reaches force_n, stay where it
 //          is for hold_s, withdraw at speed_m_s;
 //   impact: approach at speed_m_s; from the first touch the hand is a free mass (the region's
 //          effective mass, ISO/TS 15066 Table A.3: the hand 0.6 kg) that the contact stops and
 //          throws back; once it has left the link it withdraws at speed_m_s. Against a rigid,
-//          immovable link the peak force would be v sqrt(k m) (0.25 m/s: 53 N).
+//          immovable link the peak force would be v sqrt(K m) (0.25 m/s: 53 N).
 // A hand that has not reached its force (or touched) after `approach_limit_s` withdraws (the arm
-// yielded away from it); the record says so.
+// yielded away from it); the record says so. The hand's motion over a physics step is set
+// before it (Move) from the force of the step before; the force is read after it (Feel).
 //
-// Every physics step the contact force is applied (xfrc_applied, added to the pushes'), its true
-// joint-space image Jc^T f u is added to tau_ext, and the contact's figures are accumulated.
+// The contact's true joint torques, J^T F of each of MuJoCo's contacts, are kept beside the
+// torque sensors, which do not see them (simulated_robot.h).
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -40,7 +54,7 @@ enum class HandKind { kPress, kImpact };
 
 struct HandSpec {
   HandKind kind = HandKind::kPress;
-  std::string body;                                      // the link touched (URDF link name)
+  std::string body;                                      // the link aimed at (URDF link name)
   Eigen::Vector3d point_m = Eigen::Vector3d::Zero();     // the point touched, body frame
   Eigen::Vector3d direction = Eigen::Vector3d::UnitY();  // the hand's motion, world (normalized)
   // where the hand touches, fixed on the link from its start: 0 (the default) where its line
@@ -48,6 +62,7 @@ struct HandSpec {
   // URDF's <collision>; point_m itself if the line misses it); > 0: this far short of point_m
   // along its direction (a link's radius given by hand)
   double link_radius_m = 0.0;
+  double radius_m = 0.04;  // the hand's sphere (a palm's size)
   double start_s = 2.0;
   double gap_m = 0.02;      // the hand's surface short of the point when it starts
   double speed_m_s = 0.05;  // approach and withdrawal
@@ -92,16 +107,28 @@ struct ContactRecord {
   std::optional<PredictedHold> predicted;  // a press under a compliance law
 };
 
+// the impedance d of the hands' contacts: MuJoCo's least (mjMINIMP), for the least added mass
+constexpr double kHandImpedance = 1e-4;
+
+// Sets the solref and solimp of the scene's hand contact pairs (scene.h, SceneParams::
+// hands) so that each is hand k's spring and damper, as derived above. Throws
+// std::runtime_error when the scene's hands are not these.
+void CalibrateHandContacts(mjModel* m, const std::vector<HandSpec>& hands);
+
 class Hands {
  public:
-  // Throws controller::ParameterError ("<k>.body") for a body the scene does not have.
+  // Throws controller::ParameterError ("<k>.body") for a body the scene does not have, and
+  // std::runtime_error for a scene whose hands are not these or not calibrated.
   Hands(const mjModel* m, std::vector<HandSpec> specs);
 
-  // one physics step at the state d (after mj_step1): adds the contact forces to
-  // d->xfrc_applied, their Jc^T F to tau_ext and F to total, and records the contacts
-  void Apply(mjData* d, double timestep, Eigen::VectorXd& tau_ext, Eigen::Vector3d& total);
+  // before a physics step (mj_step1) at the state d: where the hands are during it
+  void Move(mjData* d, double timestep);
+  // after it (mj_step2, the contacts and their forces still those of the step's state): adds the
+  // hands' forces on the links (W) to total, their joint torques J^T F to tau_hands (the
+  // plant's true external torque), and records the contacts
+  void Feel(const mjData* d, double timestep, Eigen::VectorXd& tau_hands, Eigen::Vector3d& total);
 
-  // the hands' surfaces (W) and the force on the link (W), for frames
+  // the hands' surfaces (W) and their force on the links (W), for frames
   struct View {
     Eigen::Vector3d surface, force, direction;
   };
@@ -117,13 +144,13 @@ class Hands {
   enum class Phase { kWaiting, kApproach, kFree, kHold, kWithdraw, kDone };
   struct State {
     Phase phase = Phase::kWaiting;
-    Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // the surface at the start, W
-    double x = 0.0, t_phase = 0.0;                     // along u from origin; phase start
-    double v = 0.0;                                    // impact: the free hand's speed along u
-    double delta_prev = 0.0, force = 0.0;
-    Eigen::Vector3d point = Eigen::Vector3d::Zero();
-    Eigen::Vector3d local = Eigen::Vector3d::Zero();  // the touched point, body frame
-    std::vector<double> hold_t, hold_f;               // the force during the hold
+    Eigen::Vector3d origin = Eigen::Vector3d::Zero();   // the surface at the start, W
+    double x = 0.0, t_phase = 0.0;                      // along u from origin; phase start
+    double v = 0.0;                                     // impact: the free hand's speed along u
+    double force = 0.0;                                 // the contacts' normal forces, last step
+    Eigen::Vector3d on_link = Eigen::Vector3d::Zero();  // their sum on the links, W
+    Eigen::Vector3d local = Eigen::Vector3d::Zero();    // the touched point, body frame
+    std::vector<double> hold_t, hold_f;                 // the force during the hold
     ContactRecord record;
   };
   Eigen::Vector3d Point(const mjData* d, size_t k, const Eigen::Vector3d& local) const;
@@ -133,6 +160,7 @@ class Hands {
   const mjModel* model_;
   std::vector<HandSpec> specs_;
   std::vector<int> bodies_;
+  std::vector<int> mocap_, geoms_;  // the hands' mocap indices and spheres in the scene
   std::vector<State> states_;
   Jacobian jacp_;
 };

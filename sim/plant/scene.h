@@ -16,14 +16,19 @@
 #include <Eigen/Dense>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "sim/plant/plant_model.h"
 
 namespace sim {
 
-// the geom group of the URDF's collision geometry: not drawn (MuJoCo draws groups 0 to 2), no
-// contacts (the scene has none), the links' surfaces for the hands (hands.h)
+// the geom group of the URDF's collision geometry: not drawn (MuJoCo draws groups 0 to 2); the
+// links' surfaces, which only the hands touch (hands.h)
 constexpr int kCollisionGroup = 3;
+
+// the scene's names of hand k's body and sphere (hands.h), and of a link's collision geom
+std::string HandName(size_t k);
+std::string CollisionGeomName(const std::string& body, int index);
 
 struct SceneParams {
   double timestep_s = 0.0005;
@@ -37,6 +42,14 @@ struct SceneParams {
   // the link side of elastic joints' spring damping (N m s/rad per joint; empty: none): MuJoCo
   // integrates a joint's damping implicitly, which a wrist's small inertia needs
   Eigen::VectorXd link_damping;
+  // the hands (hands.h): one mocap body each, a sphere, in contact with the collision geometry of
+  // the link it aims at and of every moving link not adjacent to that one (adjacent links overlap
+  // at their joint); an explicit contact pair each, the scene's only contacts
+  struct Hand {
+    double radius_m = 0.04;
+    std::string link;
+  };
+  std::vector<Hand> hands;
 };
 
 struct ModelDeleter {

@@ -96,7 +96,8 @@ SimulatedRobot::SimulatedRobot(const mjModel* m, const PlantModel& plant,
       tau_ext_(Eigen::VectorXd::Zero(n_)),
       tau_joint_(Eigen::VectorXd::Zero(n_)),
       tau_motor_(Eigen::VectorXd::Zero(n_)),
-      tau_friction_(Eigen::VectorXd::Zero(n_)) {
+      tau_friction_(Eigen::VectorXd::Zero(n_)),
+      tau_hands_(Eigen::VectorXd::Zero(m->nv)) {
   if (m->nv != n_ || m->nu != n_) {
     throw std::runtime_error("the scene has " + std::to_string(m->nv) + " joints and " +
                              std::to_string(m->nu) + " motors; the plant's URDF has " +
@@ -232,10 +233,10 @@ bool SimulatedRobot::Advance(const controller::Command& received) {
         return fail("unstable", "joint " + std::to_string(i + 1) + " state is not finite");
       }
     }
-    // positions and velocities, bias forces
+    // positions and velocities (the hands where they are over the step), bias forces
+    hands_.Move(data_.get(), h);
     mj_step1(model_, data_.get());
     pushes_.Apply(data_.get(), tau_ext_, push_force_);
-    hands_.Apply(data_.get(), h, tau_ext_, push_force_);
     board_.Apply(data_.get(), tau_ext_, push_force_);
 
     // servo and drive friction (and the motors of elastic joints)
@@ -294,11 +295,17 @@ bool SimulatedRobot::Advance(const controller::Command& received) {
       }
     }
 
-    // the link-side torque sensors; the true state against the limits
+    // the hands' contacts, which MuJoCo solved in the step: external torques
+    tau_hands_.setZero();
+    hands_.Feel(data_.get(), h, tau_hands_, push_force_);
+    tau_ext_ += tau_hands_;
+
+    // the link-side torque sensors (the constraints' torques but the hands': the joint limits);
+    // the true state against the limits
     for (int i = 0; i < n_; ++i) {
       const double tau_j = elastic ? data_->qfrc_applied[i] - spring_damping_(i) * data_->qvel[i]
                                    : tau_motor_(i) + tau_friction_(i) + data_->qfrc_constraint[i] -
-                                         model_->dof_armature[i] * data_->qacc[i];
+                                         tau_hands_(i) - model_->dof_armature[i] * data_->qacc[i];
       tau_joint_(i) = (s == 0 ? 0.0 : tau_joint_(i)) + tau_j / substeps_;
       const double q = data_->qpos[i];
       // the joint's speed as the robot knows it and limits it: its motor's (elastic joints: the

@@ -149,16 +149,7 @@ void FrameRenderer::Draw(const mjData* d, int camera, const std::vector<PushArro
 
   // the pushes: arrows ending at the point of application, 4 mm per newton
   const float arrow_rgba[4] = {0.9f, 0.1f, 0.1f, 1.0f};
-  const float skin_rgba[4] = {0.93f, 0.74f, 0.6f, 1.0f};
   for (const PushArrow& p : pushes) {
-    if (p.hand_radius > 0.0 && scn.ngeom < scn.maxgeom) {  // the hand, behind its surface
-      mjvGeom* g = scn.geoms + scn.ngeom++;
-      const Eigen::Vector3d c = p.point - p.hand_radius * p.direction;
-      const mjtNum size[3] = {p.hand_radius, p.hand_radius, p.hand_radius};
-      const mjtNum pos[3] = {c.x(), c.y(), c.z()};
-      mjv_initGeom(g, mjGEOM_SPHERE, size, pos, nullptr, skin_rgba);
-      g->category = mjCAT_DECOR;
-    }
     if (scn.ngeom >= scn.maxgeom || p.force.norm() < 1e-9) continue;
     mjvGeom* g = scn.geoms + scn.ngeom++;
     mjv_initGeom(g, mjGEOM_ARROW, nullptr, nullptr, nullptr, arrow_rgba);

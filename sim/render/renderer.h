@@ -38,11 +38,7 @@ struct RenderOptions {
 
 struct PushArrow {
   Eigen::Vector3d point;  // W
-  Eigen::Vector3d force;  // N, W
-  // a hand (sim/plant/hands.h): a sphere of this radius touching `point`, moving along
-  // `direction`; 0: a scripted push, the arrow alone
-  double hand_radius = 0.0;
-  Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+  Eigen::Vector3d force;  // N, W (a hand's own sphere is the scene's: sim/plant/hands.h)
 };
 
 class FrameRenderer {

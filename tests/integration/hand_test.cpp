@@ -160,9 +160,7 @@ TEST(Hands, TouchTheLinksSurfaceFromItsCollisionGeometry) {
   mjData* d = start.d.get();
   d->time = s.hands[0].start_s;
   Hands hands(m, s.hands);
-  Eigen::VectorXd tau = Eigen::VectorXd::Zero(m->nv);
-  Eigen::Vector3d total = Eigen::Vector3d::Zero();
-  hands.Apply(d, m->opt.timestep, tau, total);
+  hands.Move(d, m->opt.timestep);
   const HandSpec& h = s.hands[0];
   const Eigen::Vector3d surface = hands.Views().at(0).surface;  // gap_m short of the point
   const Eigen::Vector3d touched = surface + h.gap_m * h.direction;
@@ -186,6 +184,55 @@ TEST(Hands, TouchTheLinksSurfaceFromItsCollisionGeometry) {
       RunHuman("press_voigt.yaml", {"hands.0.link_radius_m=0.06"}).contacts.at(0);
   EXPECT_NEAR(geometry.peak_force_n, radius.peak_force_n, 1e-6);
   EXPECT_NEAR(geometry.hold_end_force_n, radius.hold_end_force_n, 1e-6);
+}
+
+// MuJoCo's contact is the hand's spring and damper (hands.h): at every control period of a press,
+// the normal force of the last physics step against K delta + B delta_dot - m_a a1 from the
+// contact's own distance, its rate and the gap's acceleration; the hand's true joint torque is
+// MuJoCo's constraint torque (no joint is at its limit); the link is pushed along the hand's path.
+class ContactLawSink : public RolloutSink {
+ public:
+  ContactLawSink(const HandSpec& h, double w) : hand_(h), w_(w) {}
+  void OnStep(const StepView& step) override {
+    const mjModel* m = step.plant.model();
+    const mjData* d = step.plant.data();
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& con = d->contact[c];
+      const int row = con.efc_address;
+      if (row < 0 || d->efc_force[row] <= 0.0) continue;
+      ++contacts;
+      const double a1 = Eigen::Map<const Eigen::VectorXd>(d->efc_J + row * m->nv, m->nv)
+                            .dot(Eigen::Map<const Eigen::VectorXd>(d->qacc, m->nv));
+      const double d_imp = kHandImpedance, m_a = d_imp / ((1.0 - d_imp) * w_);
+      const double law =
+          hand_.stiffness_n_m * -con.dist + hand_.damping_n_s_m * -d->efc_vel[row] - m_a * a1;
+      worst_law = std::max(worst_law, std::abs(d->efc_force[row] - law) / d->efc_force[row]);
+      const Eigen::VectorXd qfrc = Eigen::Map<const Eigen::VectorXd>(d->qfrc_constraint, m->nv);
+      worst_torque =
+          std::max(worst_torque, (step.plant.tau_ext_true() - qfrc).norm() / qfrc.norm());
+      along = std::min(along, step.plant.push_force().normalized().dot(hand_.direction));
+      peak_depth = std::max(peak_depth, -con.dist);
+    }
+  }
+  HandSpec hand_;
+  double w_;
+  int contacts = 0;
+  double worst_law = 0.0, worst_torque = 0.0, along = 1.0, peak_depth = 0.0;
+};
+
+TEST(Hands, MuJoCosContactIsTheBodyModelsSpringAndDamper) {
+  const Scenario s = LoadScenario(kHuman + "press_voigt.yaml", {"hands.0.damping_n_s_m=300"});
+  const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
+  const Plant plant = BuildPlant(s, robot, SceneFor(s, robot));
+  const mjModel* m = plant.scene.get();
+  const double w = m->body_invweight0[2 * mj_name2id(m, mjOBJ_BODY, "iiwa_link_4")];
+  ContactLawSink sink(s.hands.at(0), w);
+  ASSERT_EQ(Rollout(s, robot, plant, {}, s.hands, 1, {&sink}), "ok");
+  ASSERT_GT(sink.contacts, 1000);              // the 3 s hold, and more
+  EXPECT_GT(sink.peak_depth, 30.0 / 75000.0);  // 30 N into 75 N/mm
+  EXPECT_LT(sink.worst_law, 1e-6);
+  EXPECT_LT(sink.worst_torque, 1e-9);
+  EXPECT_GT(sink.along, 0.99);
 }
 
 TEST(Press, TheObserverSeesTheHandThroughTheTorqueSensors) {

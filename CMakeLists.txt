@@ -60,6 +60,7 @@ testbed_layer(controller
 # the interface's data (controller/robot_interface.h) and ParameterError, both header-only
 testbed_layer(plant
   SOURCES sim/plant/board_contact.cpp sim/plant/hands.cpp sim/plant/plant_model.cpp sim/plant/pushes.cpp sim/plant/scene.cpp
+    sim/plant/soft_contact.cpp
     sim/plant/simulated_robot.cpp
   LINKS PUBLIC Eigen3::Eigen mujoco::mujoco PRIVATE PkgConfig::URDFDOM)
 

@@ -27,6 +27,7 @@ Plant BuildPlant(const Scenario& s, const controller::RobotModel& robot, const S
   plant.model = PlantModelFor(s, robot);
   plant.scene = CompileXml(ComposeSceneXml(plant.model, scene), s.plant.urdf);
   if (!scene.hands.empty()) CalibrateHandContacts(plant.scene.get(), s.hands);
+  if (scene.pen_tip_radius_m > 0.0) CalibrateBoardContact(plant.scene.get(), s.board);
   plant.board_top_z = scene.board_center.z();
   if (s.interface.feedforward == Feedforward::kOwnModel) {
     plant.own = CompileXml(ComposeSceneXml(ReadPlantModel(s.robot.urdf, s.robot.tool_link), scene),

@@ -327,6 +327,7 @@ Scenario ParseScenarioTree(const std::string& text, const std::string& path,
   s.board.contact = board.Get<bool>("contact", s.board.contact);
   ReadNumbers(board, {{"tip_stiffness_n_m", &s.board.tip_stiffness_n_m},
                       {"tip_damping_n_s_m", &s.board.tip_damping_n_s_m},
+                      {"tip_radius_m", &s.board.tip_radius_m},
                       {"friction", &s.board.friction},
                       {"preload_m", &s.board.preload_m},
                       {"slip_speed_m_s", &s.board.slip_speed_m_s}});

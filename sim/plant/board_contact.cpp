@@ -1,8 +1,10 @@
 #include "sim/plant/board_contact.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "controller/parameter_error.h"
+#include "sim/plant/soft_contact.h"
 
 namespace sim {
 
@@ -13,37 +15,78 @@ void BoardContactParams::Validate() const {
     throw ParameterError("tip_stiffness_n_m", "expected a stiffness in (0, 1e6] N/m");
   if (!(tip_damping_n_s_m >= 0.0 && tip_damping_n_s_m <= 1e4))
     throw ParameterError("tip_damping_n_s_m", "expected [0, 1e4] N s/m");
+  if (!(tip_radius_m >= 0.0005 && tip_radius_m <= 0.01))
+    throw ParameterError("tip_radius_m", "expected a felt tip's radius in [0.0005, 0.01] m");
   if (!(friction >= 0.0 && friction <= 2.0))
     throw ParameterError("friction", "expected a friction coefficient in [0, 2]");
+  if (friction > 0.0 && !(tip_damping_n_s_m > 0.0)) {
+    throw ParameterError("tip_damping_n_s_m",
+                         "expected > 0 with friction: MuJoCo's friction is regularized by it");
+  }
   if (!(preload_m >= 0.0 && preload_m <= 0.01))
     throw ParameterError("preload_m", "expected [0, 0.01] m: a press into the tip's spring");
   if (!(slip_speed_m_s > 0.0 && slip_speed_m_s <= 0.1))
     throw ParameterError("slip_speed_m_s", "expected (0, 0.1] m/s");
 }
 
-BoardContact::BoardContact(const mjModel* m, const BoardContactParams& params, double top_z,
-                           int tool)
-    : model_(m), params_(params), top_z_(top_z), tool_(tool), jacp_(3, m->nv), qd_(m->nv) {}
+namespace {
 
-void BoardContact::Apply(mjData* d, Eigen::VectorXd& tau_ext, Eigen::Vector3d& total) {
+// the pen-board pair, -1: none
+int PenPair(const mjModel* m) {
+  const int tip = mj_name2id(m, mjOBJ_GEOM, kPenTipGeom);
+  for (int p = 0; tip >= 0 && p < m->npair; ++p) {
+    if (m->pair_geom1[p] == tip || m->pair_geom2[p] == tip) return p;
+  }
+  return -1;
+}
+
+}  // namespace
+
+void CalibrateBoardContact(mjModel* m, const BoardContactParams& params) {
+  const int p = PenPair(m);
+  if (p < 0) throw std::runtime_error("the scene has no pen-board contact (SceneParams)");
+  SpringContactParameters(m, p, params.tip_stiffness_n_m, params.tip_damping_n_s_m,
+                          m->pair_solref + mjNREF * p, m->pair_solimp + mjNIMP * p);
+  m->pair_friction[5 * p] = m->pair_friction[5 * p + 1] = params.friction;
+  // friction's viscous slope c impratio = mu N0 / v_s (soft_contact.h)
+  m->opt.cone = mjCONE_ELLIPTIC;
+  const double preload_force = params.tip_stiffness_n_m * params.preload_m;
+  const double slope = params.friction * preload_force / params.slip_speed_m_s;
+  m->opt.impratio =
+      params.tip_damping_n_s_m > 0.0 && slope > 0.0 ? slope / params.tip_damping_n_s_m : 1.0;
+}
+
+BoardContact::BoardContact(const mjModel* m, const BoardContactParams& params, int tool)
+    : model_(m), params_(params), tool_(tool), jacp_(3, m->nv) {
+  if (!params_.contact) return;
+  const int p = PenPair(m);
+  if (p < 0 || !IsSpringContact(m, p, params.tip_stiffness_n_m, params.tip_damping_n_s_m) ||
+      m->pair_friction[5 * p] != params.friction) {
+    throw std::runtime_error(
+        "the scene's pen-board contact is missing or not calibrated (CalibrateBoardContact)");
+  }
+  geom_ = mj_name2id(m, mjOBJ_GEOM, kPenTipGeom);
+}
+
+void BoardContact::Feel(const mjData* d, Eigen::VectorXd& tau, Eigen::Vector3d& total) {
   force_.setZero();
   if (!params_.contact) return;
-  const Eigen::Vector3d tip(d->xpos + 3 * tool_);
-  const double depth = top_z_ - tip.z();
-  const double rate = (depth - depth_prev_) / model_->opt.timestep;
-  depth_prev_ = depth;
-  if (depth <= 0.0) return;
-  const double N =
-      std::max(0.0, params_.tip_stiffness_n_m * depth + params_.tip_damping_n_s_m * rate);
-  if (N == 0.0) return;
-  // the tip's velocity along the board
-  mj_jac(model_, d, jacp_.data(), nullptr, tip.data(), tool_);
-  for (int i = 0; i < model_->nv; ++i) qd_(i) = d->qvel[i];
-  Eigen::Vector3d v = jacp_ * qd_;
-  v.z() = 0.0;
-  const double slip = std::sqrt(v.squaredNorm() + params_.slip_speed_m_s * params_.slip_speed_m_s);
-  force_ = Eigen::Vector3d(0.0, 0.0, N) - params_.friction * N / slip * v;
-  ApplyPointForce(model_, d, tool_, tip, force_, jacp_, tau_ext);
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    const bool first = con.geom1 == geom_;
+    if ((!first && con.geom2 != geom_) || con.efc_address < 0) continue;
+    // the force in the contact frame (normal, two tangents) on geom2, the opposite on geom1
+    mjtNum local[6];
+    mj_contactForce(model_, d, c, local);
+    Eigen::Vector3d F = Eigen::Vector3d::Zero();
+    for (int r = 0; r < 3; ++r) {
+      F += local[r] * Eigen::Vector3d(con.frame[3 * r], con.frame[3 * r + 1], con.frame[3 * r + 2]);
+    }
+    if (first) F = -F;
+    mj_jac(model_, d, jacp_.data(), nullptr, con.pos, tool_);
+    tau.noalias() += jacp_.transpose() * F;
+    force_ += F;
+  }
   total += force_;
 }
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "controller/parameter_error.h"
+#include "sim/plant/soft_contact.h"
 
 namespace sim {
 
@@ -59,17 +60,6 @@ int SceneHand(const mjModel* m, size_t k) {
   return body < 0 ? -1 : m->body_mocapid[body];
 }
 
-// the solref and solimp of a pair of hand h with link body b (the derivation in hands.h)
-void PairParameters(const mjModel* m, const HandSpec& h, int hand_body, int b, mjtNum solref[2],
-                    mjtNum solimp[5]) {
-  const double d = kHandImpedance;
-  const double w = m->body_invweight0[2 * hand_body] + m->body_invweight0[2 * b];
-  solref[0] = -h.stiffness_n_m * (1.0 - d) * w;
-  solref[1] = -h.damping_n_s_m * (1.0 - d) * w;
-  const mjtNum imp[5] = {d, d, 0.001, 0.5, 2.0};
-  for (int i = 0; i < 5; ++i) solimp[i] = imp[i];
-}
-
 // hand k's pairs: their indices in the model (MuJoCo orders a pair's geoms as it likes)
 std::vector<int> HandPairs(const mjModel* m, int hand_geom) {
   std::vector<int> pairs;
@@ -77,11 +67,6 @@ std::vector<int> HandPairs(const mjModel* m, int hand_geom) {
     if (m->pair_geom1[p] == hand_geom || m->pair_geom2[p] == hand_geom) pairs.push_back(p);
   }
   return pairs;
-}
-
-// the link's geom of pair p of a hand
-int LinkGeom(const mjModel* m, int p, int hand_geom) {
-  return m->pair_geom1[p] == hand_geom ? m->pair_geom2[p] : m->pair_geom1[p];
 }
 
 }  // namespace
@@ -94,8 +79,8 @@ void CalibrateHandContacts(mjModel* m, const std::vector<HandSpec>& hands) {
                                " (SceneParams::hands)");
     }
     for (int p : HandPairs(m, geom)) {
-      PairParameters(m, hands[k], m->geom_bodyid[geom], m->geom_bodyid[LinkGeom(m, p, geom)],
-                     m->pair_solref + mjNREF * p, m->pair_solimp + mjNIMP * p);
+      SpringContactParameters(m, p, hands[k].stiffness_n_m, hands[k].damping_n_s_m,
+                              m->pair_solref + mjNREF * p, m->pair_solimp + mjNIMP * p);
     }
   }
 }
@@ -112,11 +97,7 @@ Hands::Hands(const mjModel* m, std::vector<HandSpec> specs)
     }
     const std::vector<int> pairs = HandPairs(m, geom);
     for (int p : pairs) {
-      mjtNum solref[2], solimp[5];
-      PairParameters(m, specs_[k], m->geom_bodyid[geom], m->geom_bodyid[LinkGeom(m, p, geom)],
-                     solref, solimp);
-      if (solref[0] != m->pair_solref[mjNREF * p] || solref[1] != m->pair_solref[mjNREF * p + 1] ||
-          solimp[0] != m->pair_solimp[mjNIMP * p]) {
+      if (!IsSpringContact(m, p, specs_[k].stiffness_n_m, specs_[k].damping_n_s_m)) {
         throw std::runtime_error(
             "hand " + std::to_string(k) +
             ": the scene's contacts are not calibrated (CalibrateHandContacts)");

@@ -7,20 +7,10 @@
 // it (adjacent links overlap at their joint: a hand at the elbow would meet links 3 and 4 at once,
 // two springs for one hand), frictionless (condim 1): the scene's only contacts.
 // Its contact is the body model of ISO/TS 15066 (Annex A), a linear spring of the region's
-// effective stiffness K (the hand: 75 N/mm) with an optional damper B. MuJoCo 2.2 gives each
-// contact's normal force f, from (A + R) f = aref - a0 with A = J M^-1 J^T, a0 the gap's
-// acceleration without the contact, R = w (1 - d) / d its regularizer, w the row's
-// approximate inverse mass (efc_diagApprox: the bodies' invweight0, a constant of the model; the
-// mocap hand adds none), d the impedance (solimp, constant with dmin = dmax), and for a solref
-// (-s0, -s1) the reference aref = -(s1 / d) v - (s0 / d) r, r the contact's distance (< 0 in
-// penetration), v its rate. The gap's acceleration with the contact is a1 = a0 + A f, so
-//   f = (aref - a1) / R.
-// With s0 = K (1 - d) w and s1 = B (1 - d) w (CalibrateHandContacts), and delta = -r:
-//   f = K delta + B delta_dot - m_a a1,        m_a = d / ((1 - d) w),
-// the body model's spring and damper, less an added mass m_a that moves with the gap. With
-// d = kHandImpedance (1e-4, MuJoCo's least) m_a is 1e-4 of the link's approximate mass (the
-// elbow: 11 g). (hand_test holds MuJoCo's forces to this law.) The base, which no joint moves,
-// has no pair: its w is 0, and so would be its spring.
+// effective stiffness K (the hand: 75 N/mm) with an optional damper B: MuJoCo's soft contact
+// calibrated so (soft_contact.h: f = K delta + B delta_dot - m_a a1, the added mass m_a 1e-4 of
+// the link's). The base, which no joint moves, has no pair: its w is 0, and so would be its
+// spring.
 //
 // The path, along u (`direction`, into the link), from the hand's surface `gap_m` short of the
 // point where its line meets the link (or `link_radius_m` short of `point_m`), at `start_s`:
@@ -107,12 +97,9 @@ struct ContactRecord {
   std::optional<PredictedHold> predicted;  // a press under a compliance law
 };
 
-// the impedance d of the hands' contacts: MuJoCo's least (mjMINIMP), for the least added mass
-constexpr double kHandImpedance = 1e-4;
-
-// Sets the solref and solimp of the scene's hand contact pairs (scene.h, SceneParams::
-// hands) so that each is hand k's spring and damper, as derived above. Throws
-// std::runtime_error when the scene's hands are not these.
+// Sets the solref and solimp of the scene's hand contact pairs (scene.h, SceneParams::hands)
+// so that each is hand k's spring and damper (soft_contact.h). Throws std::runtime_error when
+// the scene's hands are not these.
 void CalibrateHandContacts(mjModel* m, const std::vector<HandSpec>& hands);
 
 class Hands {

@@ -50,6 +50,9 @@ struct SceneParams {
     std::string link;
   };
   std::vector<Hand> hands;
+  // > 0: the pen touches the board (board_contact.h): a sphere of this radius whose lowest point
+  // is the tool's origin, paired with the board (with friction), the scene's other contact
+  double pen_tip_radius_m = 0.0;
 };
 
 struct ModelDeleter {

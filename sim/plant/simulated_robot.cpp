@@ -90,14 +90,13 @@ SimulatedRobot::SimulatedRobot(const mjModel* m, const PlantModel& plant,
       ff_(Eigen::VectorXd::Zero(plant.n())),
       pushes_(m, std::move(pushes)),
       hands_(m, std::move(hands)),
-      board_(m, settings.board, settings.board_top_z,
-             mj_name2id(m, mjOBJ_BODY, plant.tool_link.c_str())),
+      board_(m, settings.board, mj_name2id(m, mjOBJ_BODY, plant.tool_link.c_str())),
       rng_(noise_seed),
       tau_ext_(Eigen::VectorXd::Zero(n_)),
       tau_joint_(Eigen::VectorXd::Zero(n_)),
       tau_motor_(Eigen::VectorXd::Zero(n_)),
       tau_friction_(Eigen::VectorXd::Zero(n_)),
-      tau_hands_(Eigen::VectorXd::Zero(m->nv)) {
+      tau_contacts_(Eigen::VectorXd::Zero(m->nv)) {
   if (m->nv != n_ || m->nu != n_) {
     throw std::runtime_error("the scene has " + std::to_string(m->nv) + " joints and " +
                              std::to_string(m->nu) + " motors; the plant's URDF has " +
@@ -237,7 +236,6 @@ bool SimulatedRobot::Advance(const controller::Command& received) {
     hands_.Move(data_.get(), h);
     mj_step1(model_, data_.get());
     pushes_.Apply(data_.get(), tau_ext_, push_force_);
-    board_.Apply(data_.get(), tau_ext_, push_force_);
 
     // servo and drive friction (and the motors of elastic joints)
     const double remaining = t_end - data_->time;
@@ -295,17 +293,19 @@ bool SimulatedRobot::Advance(const controller::Command& received) {
       }
     }
 
-    // the hands' contacts, which MuJoCo solved in the step: external torques
-    tau_hands_.setZero();
-    hands_.Feel(data_.get(), h, tau_hands_, push_force_);
-    tau_ext_ += tau_hands_;
+    // the contacts of the hands and the pen, which MuJoCo solved in the step: external torques
+    tau_contacts_.setZero();
+    hands_.Feel(data_.get(), h, tau_contacts_, push_force_);
+    board_.Feel(data_.get(), tau_contacts_, push_force_);
+    tau_ext_ += tau_contacts_;
 
-    // the link-side torque sensors (the constraints' torques but the hands': the joint limits);
-    // the true state against the limits
+    // the link-side torque sensors (the constraints' torques but the contacts': the joint
+    // limits); the true state against the limits
     for (int i = 0; i < n_; ++i) {
-      const double tau_j = elastic ? data_->qfrc_applied[i] - spring_damping_(i) * data_->qvel[i]
-                                   : tau_motor_(i) + tau_friction_(i) + data_->qfrc_constraint[i] -
-                                         tau_hands_(i) - model_->dof_armature[i] * data_->qacc[i];
+      const double tau_j = elastic
+                               ? data_->qfrc_applied[i] - spring_damping_(i) * data_->qvel[i]
+                               : tau_motor_(i) + tau_friction_(i) + data_->qfrc_constraint[i] -
+                                     tau_contacts_(i) - model_->dof_armature[i] * data_->qacc[i];
       tau_joint_(i) = (s == 0 ? 0.0 : tau_joint_(i)) + tau_j / substeps_;
       const double q = data_->qpos[i];
       // the joint's speed as the robot knows it and limits it: its motor's (elastic joints: the

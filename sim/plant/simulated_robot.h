@@ -26,8 +26,9 @@
 // reads tau_s. The motor is integrated implicitly in each physics step (its servo is stiff), the
 // link by MuJoCo with tau_s applied.
 //
-// Scripted pushes (pushes.h) and hands (hands.h, through MuJoCo's contacts) act on the links;
-// their true joint torques are kept beside the sensors' readings, which do not include them.
+// Scripted pushes (pushes.h), hands (hands.h) and the board (board_contact.h; both through
+// MuJoCo's contacts) act on the links; their true joint torques are kept beside the sensors'
+// readings, which do not include them.
 //
 // It is built from its own description: the plant's URDF (plant_model.h) and its settings
 // (servo gains, interface, sensor noise, control period), never from the controller's model.
@@ -167,7 +168,7 @@ class SimulatedRobot {
   BoardContact board_;
   int tip_body_ = -1;
   std::mt19937_64 rng_;
-  Eigen::VectorXd tau_ext_, tau_joint_, tau_motor_, tau_friction_, tau_hands_;
+  Eigen::VectorXd tau_ext_, tau_joint_, tau_motor_, tau_friction_, tau_contacts_;
   Eigen::Vector3d push_force_ = Eigen::Vector3d::Zero();
   LimitMonitor monitor_;
   std::string failure_;

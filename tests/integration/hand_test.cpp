@@ -8,6 +8,7 @@
 #include "sim/experiment/rollout.h"
 #include "sim/experiment/run.h"
 #include "sim/experiment/scenario_reader.h"
+#include "sim/plant/soft_contact.h"
 
 namespace sim {
 namespace {
@@ -203,7 +204,7 @@ class ContactLawSink : public RolloutSink {
       ++contacts;
       const double a1 = Eigen::Map<const Eigen::VectorXd>(d->efc_J + row * m->nv, m->nv)
                             .dot(Eigen::Map<const Eigen::VectorXd>(d->qacc, m->nv));
-      const double d_imp = kHandImpedance, m_a = d_imp / ((1.0 - d_imp) * w_);
+      const double d_imp = kContactImpedance, m_a = d_imp / ((1.0 - d_imp) * w_);
       const double law =
           hand_.stiffness_n_m * -con.dist + hand_.damping_n_s_m * -d->efc_vel[row] - m_a * a1;
       worst_law = std::max(worst_law, std::abs(d->efc_force[row] - law) / d->efc_force[row]);
@@ -334,6 +335,80 @@ TEST(Board, ThePenPressesItsPreloadAndTheFrictionOpposesItsMotion) {
   EXPECT_NEAR(ratio / n, s.board.friction, 0.05 * s.board.friction);
 }
 
+// MuJoCo's pen-board contact is the tip's spring and damper and the board's regularized Coulomb
+// friction (board_contact.h, soft_contact.h): at every control period of case I with contact,
+// from the last physics step's rows (normal, two tangents), their distance, rates and the gap's
+// accelerations a1: below the cone the normal force k delta + c delta_dot - m_a a1 and the
+// friction -c impratio v_t - impratio m_a a1_t, exactly; sliding faster than the slip speed the
+// friction mu N against the motion, and the normal force within 1.5 % of the spring (the
+// elliptic cone couples them there).
+class PenLawSink : public RolloutSink {
+ public:
+  explicit PenLawSink(const BoardContactParams& b) : board_(b) {}
+  void OnStep(const StepView& step) override {
+    const mjModel* m = step.plant.model();
+    const mjData* d = step.plant.data();
+    for (int c = 0; c < d->ncon; ++c) {
+      const int row = d->contact[c].efc_address;
+      if (row < 0 || d->efc_force[row] <= 0.0) continue;
+      ++contacts;
+      const Eigen::Map<const Eigen::VectorXd> qacc(d->qacc, m->nv);
+      auto a1 = [&](int r) {
+        return Eigen::Map<const Eigen::VectorXd>(d->efc_J + r * m->nv, m->nv).dot(qacc);
+      };
+      const double d_imp = kContactImpedance;
+      const double m_a = d_imp / ((1.0 - d_imp) * d->efc_diagApprox[row]);
+      const double N = d->efc_force[row];
+      const double spring = board_.tip_stiffness_n_m * -d->contact[c].dist +
+                            board_.tip_damping_n_s_m * -d->efc_vel[row] - m_a * a1(row);
+      const Eigen::Vector2d ft(d->efc_force[row + 1], d->efc_force[row + 2]);
+      const Eigen::Vector2d vt(d->efc_vel[row + 1], d->efc_vel[row + 2]);
+      const Eigen::Vector2d at(a1(row + 1), a1(row + 2));
+      const double mu_n = board_.friction * N;
+      worst_cone = std::max(worst_cone, ft.norm() / mu_n);
+      if (vt.norm() > 3.0 * board_.slip_speed_m_s) {
+        ++sliding;
+        sliding_normal = std::max(sliding_normal, std::abs(N - spring) / N);
+        sliding_friction = std::max(sliding_friction, std::abs(ft.norm() / mu_n - 1.0));
+        opposing = std::min(opposing, -ft.normalized().dot(vt.normalized()));
+      } else if (ft.norm() < 0.99 * mu_n) {
+        ++viscous;
+        viscous_normal = std::max(viscous_normal, std::abs(N - spring) / N);
+        const double impratio = m->opt.impratio;
+        const Eigen::Vector2d law = -board_.tip_damping_n_s_m * impratio * vt - impratio * m_a * at;
+        viscous_friction = std::max(viscous_friction, (ft - law).norm() / mu_n);
+      }
+    }
+  }
+  BoardContactParams board_;
+  int contacts = 0, sliding = 0, viscous = 0;
+  double worst_cone = 0.0, sliding_normal = 0.0, sliding_friction = 0.0, opposing = 1.0;
+  double viscous_normal = 0.0, viscous_friction = 0.0;
+};
+
+TEST(Board, MuJoCosContactIsTheTipsSpringAndTheBoardsFriction) {
+  const std::string file = std::string(TESTBED_SOURCE_DIR) + "/scenarios/case_1.yaml";
+  const Scenario s = LoadScenario(file, {"board.contact=true", "simulation.duration_s=6"});
+  const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
+  const Plant plant = BuildPlant(s, robot, SceneFor(s, robot));
+  // the friction's viscous slope c impratio is mu N0 / v_s (board_contact.h)
+  EXPECT_NEAR(
+      s.board.tip_damping_n_s_m * plant.scene->opt.impratio,
+      s.board.friction * s.board.tip_stiffness_n_m * s.board.preload_m / s.board.slip_speed_m_s,
+      1e-9);
+  PenLawSink sink(s.board);
+  ASSERT_EQ(Rollout(s, robot, plant, {}, {}, 1, {&sink}), "ok");
+  ASSERT_GT(sink.contacts, 2900);  // every period
+  EXPECT_LT(sink.worst_cone, 1.0 + 1e-9);
+  ASSERT_GT(sink.viscous, 50);  // the start, slow
+  EXPECT_LT(sink.viscous_normal, 1e-9);
+  EXPECT_LT(sink.viscous_friction, 1e-6);
+  ASSERT_GT(sink.sliding, 1000);
+  EXPECT_LT(sink.sliding_normal, 0.015);
+  EXPECT_LT(sink.sliding_friction, 1e-9);
+  EXPECT_GT(sink.opposing, 0.999);
+}
+
 TEST(Board, TheInkIsWhereTheTipTouchesAndAGapIsALiftOff) {
   InkTrail ink = InkTrail::InContact(0.01, 0.0);
   Trace tr(6, 7, 1);
@@ -357,6 +432,7 @@ TEST(Board, BadSettingsAreRefusedWithTheirKey) {
   for (const auto& [setting, key] : {std::pair{"board.friction=-0.1", "friction"},
                                      std::pair{"board.tip_stiffness_n_m=0", "tip_stiffness_n_m"},
                                      std::pair{"board.preload_m=0.05", "preload_m"},
+                                     std::pair{"board.tip_damping_n_s_m=0", "tip_damping_n_s_m"},
                                      std::pair{"board.contakt=true", "contakt"}}) {
     try {
       LoadScenario(file, {setting});

@@ -57,6 +57,7 @@ testbed_add_test(regression_tests regression
   regression/gate_test.cpp
   regression/golden_test.cpp
   regression/resume_test.cpp
+  regression/slurm_test.cpp
   LIBS app)
 add_dependencies(regression_tests testbed)
 

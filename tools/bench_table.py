@@ -72,6 +72,11 @@ def main(directory):
         row("... and all but the time series (--no-timeseries)",
             "%.0f ms: the time series is %.0f %% of the run" % (rest * 1e3, 100 * (written - rest) / written),
             "<= 10 %")
+    if have(c, "BM_ClosedLoop_CaseII_Written/timeseries:2", "BM_ClosedLoop_CaseII_Written/timeseries:0"):
+        npy, rest = c["BM_ClosedLoop_CaseII_Written/timeseries:2"]["s"], c["BM_ClosedLoop_CaseII_Written/timeseries:0"]["s"]
+        row("... with the time series as timeseries.npy (--timeseries-format npy)",
+            "%.0f ms: the time series is %.1f %% of the run" % (npy * 1e3, 100 * (npy - rest) / npy),
+            "<= 5 %")
     durations = sorted((k for k in c if k.startswith("BM_ClosedLoop_Duration/")), key=lambda k: int(k.split("/")[1]))
     if durations:
         row("cost per simulated second, runs of " +

@@ -6,7 +6,8 @@
                                       the rendered frames: a contact sheet per case)
     figures.py --run RUN_DIR...       the per-run figures of any runs, into RUN_DIR/figures/
 
-Reads the CSV and JSON files the testbed wrote and writes PNG and SVG figures:
+Reads the files the testbed wrote (time series as CSV or NumPy's .npy) and writes PNG and SVG
+figures:
   case_<c>_joints     joint positions over time (the paper's Figs. 5a-10b)
   case_<c>_torques    estimated against true external joint torques, pushes shaded (Figs. 7a-10a),
                       and beside each joint the residual estimate - truth
@@ -32,6 +33,8 @@ import math
 import os
 import sys
 
+import numpy
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -45,7 +48,20 @@ PAPER = {"III": (2.81e-5, 2.734e-5, 2.93e-5), "V": (4.61e-5, 4.484e-5, 4.673e-5)
 INK = {"I": "#141414", "II": "#1e46c8", "III": "#1e46c8", "IV": "#1e46c8", "V": "#c81e1e", "VI": "#c81e1e"}
 
 
+def timeseries(run):
+    """The path of a run folder's time series, timeseries.npy or timeseries.csv (None: neither)."""
+    for name in ("timeseries.npy", "timeseries.csv"):
+        path = os.path.join(run, name)
+        if os.path.exists(path):
+            return path
+    return None
+
+
 def read_columns(path):
+    """A time series as {column: values}, from either format."""
+    if path.endswith(".npy"):
+        table = numpy.load(path)
+        return {name: table[name].astype(float).tolist() for name in table.dtype.names}
     with open(path, newline="") as f:
         reader = csv.reader(f)
         header = next(reader)
@@ -98,8 +114,8 @@ def push_windows(columns):
 
 def case_figures(results, out, case, run=None):
     run = run or os.path.join(results, f"case_{case}", "rep_00")
-    path = os.path.join(run, "timeseries.csv")
-    if not os.path.exists(path):
+    path = timeseries(run)
+    if path is None:
         return False
     c = read_columns(path)
     summary = json.load(open(os.path.join(run, "summary.json")))
@@ -193,8 +209,8 @@ def fig11_radial_error(results, out):
     runs = []
     for k in CASES:
         run = os.path.join(results, f"case_{k}", "rep_00")
-        path = os.path.join(run, "timeseries.csv")
-        if not os.path.exists(path):
+        path = timeseries(run)
+        if path is None:
             continue
         summary = json.load(open(os.path.join(run, "summary.json")))
         if "circle_radius_m" in summary:
@@ -253,8 +269,8 @@ def fig12(results, out):
 def voigt_vs_maxwell(results, out):
     runs = {}
     for law in ("voigt", "maxwell"):
-        path = os.path.join(results, "isolated", f"case_isolated_{law}", "rep_00", "timeseries.csv")
-        if os.path.exists(path):
+        path = timeseries(os.path.join(results, "isolated", f"case_isolated_{law}", "rep_00"))
+        if path is not None:
             runs[law] = read_columns(path)
     if len(runs) < 2 or "q_ref1" not in runs["voigt"]:
         return False
@@ -319,8 +335,8 @@ def hand_force(results, out):
     runs = {}
     for kind in ("press", "impact"):
         for law in ("stiff", "voigt", "maxwell"):
-            path = os.path.join(results, "human", f"case_{kind}_{law}", "rep_00", "timeseries.csv")
-            if os.path.exists(path):
+            path = timeseries(os.path.join(results, "human", f"case_{kind}_{law}", "rep_00"))
+            if path is not None:
                 runs[(kind, law)] = read_columns(path)
     if not runs:
         return False

@@ -37,8 +37,9 @@ struct Job {
   std::string label;
   fs::path dir;  // the run's directory
   int rep = 0;
-  std::string scenario;    // its resolved scenario, as the run records it
-  bool timeseries = true;  // the run writes timeseries.csv
+  std::string scenario;                              // its resolved scenario, as the run records it
+  bool timeseries = true;                            // the run writes its time series ...
+  TimeseriesFormat format = TimeseriesFormat::kCsv;  // ... in this format
 };
 
 volatile std::sig_atomic_t g_interrupted = 0;
@@ -47,7 +48,7 @@ void OnInterrupt(int) { g_interrupted = 1; }
 // a finished run: its summary is there and it ran the same resolved scenario
 bool Finished(const Job& job) {
   if (!fs::exists(job.dir / "summary.json") || !fs::exists(job.dir / "scenario.yaml")) return false;
-  if (job.timeseries && !fs::exists(job.dir / "timeseries.csv")) return false;
+  if (job.timeseries && !fs::exists(job.dir / TimeseriesFile(job.format))) return false;
   std::ifstream in(job.dir / "scenario.yaml");
   std::stringstream recorded;
   recorded << in.rdbuf();
@@ -245,7 +246,12 @@ int RunBatch(const BatchOptions& o) {
         }
         if (o.force) job.args.push_back("--force");
         job.timeseries = o.timeseries;
+        job.format = o.timeseries_format;
         if (!o.timeseries) job.args.push_back("--no-timeseries");
+        if (o.timeseries && o.timeseries_format == TimeseriesFormat::kNpy) {
+          job.args.push_back("--timeseries-format");
+          job.args.push_back("npy");
+        }
         if (!o.render_args.empty() && (r == 0 || o.render_all)) {
           job.args.push_back("--render");
           job.args.insert(job.args.end(), o.render_args.begin(), o.render_args.end());

@@ -19,6 +19,7 @@
 #include "sim/app/sweep.h"
 #include "sim/app/tables.h"
 #include "sim/experiment/scenario.h"
+#include "sim/experiment/trace.h"
 
 namespace sim {
 
@@ -34,8 +35,9 @@ struct BatchOptions {
   bool render_all = false;               // ... or for every repetition
   bool resume = false;     // skip the runs already finished with the same resolved scenario
   bool force = false;      // run even where out_dir holds runs this batch would mix with
-  bool timeseries = true;  // false: the runs write no timeseries.csv (--no-timeseries)
-  std::string executable;  // path of the testbed binary
+  bool timeseries = true;  // false: the runs write no time series (--no-timeseries)
+  TimeseriesFormat timeseries_format = TimeseriesFormat::kCsv;  // --timeseries-format
+  std::string executable;                                       // path of the testbed binary
 };
 
 // Returns the process exit code: 0 if every run is ok, 3 if some failed, 130 if SIGINT stopped

@@ -38,6 +38,10 @@
 
 namespace {
 
+sim::TimeseriesFormat TimeseriesFormatNamed(const std::string& name) {
+  return name == "npy" ? sim::TimeseriesFormat::kNpy : sim::TimeseriesFormat::kCsv;
+}
+
 std::string SelfPath(const char* argv0) {
   std::error_code ec;
   const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
@@ -70,6 +74,7 @@ int main(int argc, char** argv) {
   uint64_t seed = 0;
   int rep = 0, reps = 10, jobs = 1;
   bool quiet = false, no_timeseries = false, no_jitter = false, force = false;
+  std::string timeseries_format = "csv";
 
   CLI::App* run = app.add_subcommand("run", "run one scenario headless");
   run->add_option("scenario", scenario_path, "scenario YAML file")
@@ -90,7 +95,11 @@ int main(int argc, char** argv) {
   run->add_flag("--no-jitter", no_jitter,
                 "run the pushes exactly as the file writes them (every repetition)");
   run->add_flag("--no-timeseries", no_timeseries,
-                "write no timeseries.csv (the figures are the same)");
+                "write no time series (the figures are the same)");
+  run->add_option("--timeseries-format", timeseries_format,
+                  "csv (timeseries.csv, the default) or npy (timeseries.npy: NumPy's format, "
+                  "float32 fields named as the CSV's columns; a fraction of the time and size)")
+      ->check(CLI::IsMember({"csv", "npy"}));
   run->add_flag("--render", render, "write a PNG sequence of the run (OSMesa, headless)");
   add_render_options(run);
 
@@ -117,8 +126,11 @@ int main(int argc, char** argv) {
   batch->add_flag("--resume", resume, "keep the runs that already finished, run the others");
   batch->add_flag("--no-jitter", no_jitter,
                   "run the pushes exactly as the files write them (every repetition)");
-  batch->add_flag("--no-timeseries", no_timeseries,
-                  "the runs write no timeseries.csv (large sweeps)");
+  batch->add_flag("--no-timeseries", no_timeseries, "the runs write no time series (large sweeps)");
+  batch
+      ->add_option("--timeseries-format", timeseries_format,
+                   "the runs' time series: csv (the default) or npy (NumPy's format)")
+      ->check(CLI::IsMember({"csv", "npy"}));
   batch->add_flag("--render", render, "render the first repetition of each case");
   batch->add_flag("--render-all", render_all, "render every repetition");
   add_render_options(batch);
@@ -219,6 +231,7 @@ int main(int argc, char** argv) {
       options.render = render_options;
       options.render.enabled = render;
       options.write_timeseries = !no_timeseries;
+      options.timeseries_format = TimeseriesFormatNamed(timeseries_format);
       const sim::RunResult r = sim::RunScenario(s, options);
       if (!quiet || !r.ok() || !r.summary.tracked()) {
         std::printf("%s rep_%02d: %s%s  circle error rms %.3g m, max %.3g m  -> %s\n",
@@ -244,6 +257,7 @@ int main(int argc, char** argv) {
       options.resume = resume;
       options.force = force;
       options.timeseries = !no_timeseries;
+      options.timeseries_format = TimeseriesFormatNamed(timeseries_format);
       if (render || render_all) {
         options.render_args = render_args;
         options.render_all = render_all;

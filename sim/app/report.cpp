@@ -143,11 +143,11 @@ void DrawCases(const fs::path& dir) {
   Eigen::Vector2d center = Eigen::Vector2d::Zero();
   for (const char* c : kCases) {
     const fs::path run = dir / CaseDirectoryName(c) / RepDirectoryName(0);
-    if (!fs::exists(run / "timeseries.csv")) continue;
+    if (!HasTimeseries(run.string())) continue;
     const RunSummary summary = ReadRunSummary((run / "summary.json").string());
     if (runs.empty())
       center = Eigen::Vector2d(summary.circle_center_m.at(0), summary.circle_center_m.at(1));
-    runs.push_back(ReadDrawnRun((run / "timeseries.csv").string(), summary.board_z_m));
+    runs.push_back(ReadDrawnRun(run.string(), summary.board_z_m));
     drawn.push_back(c);
   }
   if (runs.empty()) return;

@@ -222,8 +222,9 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
     const std::string staging = BeginAtomicDirectory(result.directory);
     try {
       if (options.write_timeseries) {
-        WriteFileAtomic(staging + "/timeseries.csv", [&](std::ostream& out) {
-          run.trace.WriteCsv(out, push_free ? &push_free->trace : nullptr);
+        const TimeseriesFormat format = options.timeseries_format;
+        WriteFileAtomic(staging + "/" + TimeseriesFile(format), [&](std::ostream& out) {
+          run.trace.Write(format, out, push_free ? &push_free->trace : nullptr);
         });
       }
       // the whiteboard as the pen left it

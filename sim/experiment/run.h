@@ -12,6 +12,7 @@
 #include "controller/robot_model.h"
 #include "sim/experiment/run_summary.h"
 #include "sim/experiment/scenario.h"
+#include "sim/experiment/trace.h"
 #include "sim/plant/scene.h"
 #include "sim/render/renderer.h"
 
@@ -21,8 +22,9 @@ struct RunOptions {
   std::string out_dir = "results";  // results go to <out_dir>/case_<case>/rep_<rep>/
   int rep = 0;                      // repetition: seed = scenario seed + rep, pushes jittered
   bool write = true;                // write the run's files
-  bool write_timeseries = true;     // ... and among them timeseries.csv (sweeps may skip it)
-  RenderOptions render;             // frames of the run (off by default)
+  bool write_timeseries = true;     // ... and among them the time series (sweeps may skip it)
+  TimeseriesFormat timeseries_format = TimeseriesFormat::kCsv;  // timeseries.csv or .npy
+  RenderOptions render;  // frames of the run (off by default)
 };
 
 struct RunResult {

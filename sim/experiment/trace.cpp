@@ -4,6 +4,11 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -45,65 +50,85 @@ char* PutFloat(char* p, double value) {
 
 }  // namespace
 
-void Trace::WriteCsv(std::ostream& stream, const Trace* reference) const {
-  const bool with_reference = reference != nullptr && reference->size == size;
+const char* TimeseriesFile(TimeseriesFormat format) {
+  return format == TimeseriesFormat::kNpy ? "timeseries.npy" : "timeseries.csv";
+}
+
+std::vector<std::string> Trace::Columns(bool with_reference) const {
   const int n = static_cast<int>(q.cols());
   const int levels = static_cast<int>(scale.cols());
-
-  // header
-  std::string header = "t";
-  auto names = [&](const char* prefix, int count) {
-    for (int i = 1; i <= count; ++i) {
-      header += ',';
-      header += prefix;
-      header += std::to_string(i);
-    }
+  std::vector<std::string> names = {"t"};
+  auto numbered = [&](const char* prefix, int count) {
+    for (int i = 1; i <= count; ++i) names.push_back(prefix + std::to_string(i));
   };
-  names("q", n);
-  names("qd", n);
-  names("q_cmd", n);
-  names("qd_cmd", n);
-  names("tau", n);
-  names("tau_ext_true", n);
-  names("tau_ext_hat", n);
-  names("q_true", n);
-  header +=
-      ",p_desired_x,p_desired_y,p_desired_z,p_tip_x,p_tip_y,p_tip_z,p_true_x,p_true_y,p_true_z";
-  header += ",push_force_x,push_force_y,push_force_z,error";
-  names("scale", levels);
-  names("sigma_min", levels);
-  names("law_dq", n);
-  names("law_int", n);
-  if (with_reference) names("q_ref", n);
+  numbered("q", n);
+  numbered("qd", n);
+  numbered("q_cmd", n);
+  numbered("qd_cmd", n);
+  numbered("tau", n);
+  numbered("tau_ext_true", n);
+  numbered("tau_ext_hat", n);
+  numbered("q_true", n);
+  for (const char* name :
+       {"p_desired_x", "p_desired_y", "p_desired_z", "p_tip_x", "p_tip_y", "p_tip_z", "p_true_x",
+        "p_true_y", "p_true_z", "push_force_x", "push_force_y", "push_force_z", "error"}) {
+    names.push_back(name);
+  }
+  numbered("scale", levels);
+  numbered("sigma_min", levels);
+  numbered("law_dq", n);
+  numbered("law_int", n);
+  if (with_reference) numbered("q_ref", n);
+  return names;
+}
+
+template <class Put>
+void Trace::Row(int k, const Trace* reference, Put&& put) const {
+  auto block = [&](const Eigen::MatrixXd& m) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j) put(m(k, j));
+  };
+  put(t(k));
+  for (const Eigen::MatrixXd* m : {&q, &qd, &q_cmd, &qd_cmd, &tau, &tau_ext_true, &tau_ext_hat,
+                                   &q_true, &p_desired, &p_tip, &p_true, &push_force}) {
+    block(*m);
+  }
+  put(error(k));
+  block(scale);
+  block(sigma_min);
+  block(law_dq);
+  block(law_integral);
+  if (reference != nullptr) block(reference->q_true);
+}
+
+void Trace::Write(TimeseriesFormat format, std::ostream& out, const Trace* reference) const {
+  if (format == TimeseriesFormat::kNpy) {
+    WriteNpy(out, reference);
+  } else {
+    WriteCsv(out, reference);
+  }
+}
+
+void Trace::WriteCsv(std::ostream& stream, const Trace* reference) const {
+  if (reference != nullptr && reference->size != size) reference = nullptr;
+  const std::vector<std::string> names = Columns(reference != nullptr);
+  std::string header;
+  for (const std::string& name : names) header += (header.empty() ? "" : ",") + name;
   header += '\n';
   stream.write(header.data(), static_cast<std::streamsize>(header.size()));
 
   // rows, formatted into one reused buffer that is flushed to the stream as it fills
-  const std::array<const Eigen::MatrixXd*, 12> blocks{
-      &q,           &qd,     &q_cmd,     &qd_cmd, &tau,    &tau_ext_true,
-      &tau_ext_hat, &q_true, &p_desired, &p_tip,  &p_true, &push_force};
-  const size_t row_bound =
-      16 * (2 + 11 * static_cast<size_t>(n) + 12 + 2 * static_cast<size_t>(levels));
+  const size_t row_bound = 16 * names.size();
   std::vector<char> buffer(std::max<size_t>(size_t{1} << 20, 4 * row_bound));
   char* const begin = buffer.data();
   char* const flush_at = begin + buffer.size() - row_bound;
   char* p = begin;
-  auto put_row = [&p](const Eigen::MatrixXd& m, int k) {
-    for (Eigen::Index j = 0; j < m.cols(); ++j) {
-      *p++ = ',';
-      p = PutFloat(p, m(k, j));
-    }
-  };
   for (int k = 0; k < size; ++k) {
-    p = PutFloat(p, t(k));
-    for (const Eigen::MatrixXd* m : blocks) put_row(*m, k);
-    *p++ = ',';
-    p = PutFloat(p, error(k));
-    put_row(scale, k);
-    put_row(sigma_min, k);
-    put_row(law_dq, k);
-    put_row(law_integral, k);
-    if (with_reference) put_row(reference->q_true, k);
+    bool first = true;
+    Row(k, reference, [&](double v) {
+      if (!first) *p++ = ',';
+      first = false;
+      p = PutFloat(p, v);
+    });
     *p++ = '\n';
     if (p >= flush_at) {
       stream.write(begin, p - begin);
@@ -111,6 +136,132 @@ void Trace::WriteCsv(std::ostream& stream, const Trace* reference) const {
     }
   }
   stream.write(begin, p - begin);
+}
+
+void Trace::WriteNpy(std::ostream& stream, const Trace* reference) const {
+  if (reference != nullptr && reference->size != size) reference = nullptr;
+  const std::vector<std::string> names = Columns(reference != nullptr);
+  // NumPy's format 1.0: magic, version, the header's length (2 bytes, little-endian), the header
+  // (a Python dict literal, padded with spaces and a newline to a multiple of 64 bytes), data
+  std::string header = "{'descr': [";
+  for (const std::string& name : names) header += "('" + name + "', '<f4'), ";
+  header += "], 'fortran_order': False, 'shape': (" + std::to_string(size) + ",), }";
+  const size_t preamble = 10;
+  header.append(63 - (preamble + header.size()) % 64, ' ');
+  header += '\n';
+  std::string start = "\x93NUMPY";
+  start += '\x01';
+  start += '\x00';
+  start += static_cast<char>(header.size() & 0xff);
+  start += static_cast<char>((header.size() >> 8) & 0xff);
+  stream.write(start.data(), static_cast<std::streamsize>(start.size()));
+  stream.write(header.data(), static_cast<std::streamsize>(header.size()));
+
+  // rows of float32 (this machine's are little-endian, as the header says: static_assert below)
+  static_assert(sizeof(float) == 4);
+  std::vector<float> rows;
+  rows.reserve(static_cast<size_t>(size) * names.size());
+  for (int k = 0; k < size; ++k) {
+    Row(k, reference, [&](double v) { rows.push_back(static_cast<float>(v)); });
+  }
+  stream.write(reinterpret_cast<const char*>(rows.data()),
+               static_cast<std::streamsize>(rows.size() * sizeof(float)));
+}
+
+Eigen::VectorXd TimeseriesTable::Column(const std::string& name) const {
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) throw std::runtime_error(path + ": no column " + name);
+  return values.col(it - names.begin());
+}
+
+namespace {
+
+TimeseriesTable ReadNpy(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  TimeseriesTable table;
+  table.path = path;
+  char start[10];
+  auto bad = [&](const std::string& what) {
+    return std::runtime_error(path + ": not a time series in NumPy's format: " + what);
+  };
+  if (!in.read(start, 10) || std::string(start, 6) != "\x93NUMPY" || start[6] != 1)
+    throw bad("expected format 1.0");
+  const size_t length = static_cast<unsigned char>(start[8]) |
+                        (static_cast<size_t>(static_cast<unsigned char>(start[9])) << 8);
+  std::string header(length, '\0');
+  if (!in.read(header.data(), static_cast<std::streamsize>(length))) throw bad("a short header");
+  // the fields, each "('<name>', '<f4')"
+  for (size_t at = header.find("('"); at != std::string::npos; at = header.find("('", at)) {
+    const size_t end = header.find("', '<f4')", at);
+    if (end == std::string::npos) throw bad("expected float32 fields");
+    table.names.push_back(header.substr(at + 2, end - at - 2));
+    at = end;
+  }
+  const size_t shape = header.find("'shape': (");
+  if (table.names.empty() || shape == std::string::npos) throw bad("no fields or no shape");
+  const long rows = std::strtol(header.c_str() + shape + 10, nullptr, 10);
+  std::vector<float> data(static_cast<size_t>(rows) * table.names.size());
+  if (!in.read(reinterpret_cast<char*>(data.data()),
+               static_cast<std::streamsize>(data.size() * sizeof(float)))) {
+    throw bad("fewer rows than its shape");
+  }
+  table.values.resize(rows, static_cast<Eigen::Index>(table.names.size()));
+  for (long k = 0; k < rows; ++k) {
+    for (size_t j = 0; j < table.names.size(); ++j)
+      table.values(k, static_cast<Eigen::Index>(j)) = data[k * table.names.size() + j];
+  }
+  return table;
+}
+
+TimeseriesTable ReadCsv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  TimeseriesTable table;
+  table.path = path;
+  std::string header;
+  std::getline(in, header);
+  std::stringstream hs(header);
+  for (std::string name; std::getline(hs, name, ',');) table.names.push_back(name);
+  std::vector<double> data;
+  for (std::string line; std::getline(in, line);) {
+    const char* p = line.c_str();
+    for (size_t j = 0; j < table.names.size(); ++j) {
+      char* end = nullptr;
+      data.push_back(std::strtod(p, &end));
+      if (end == p) throw std::runtime_error(path + ": a malformed row");
+      p = *end == ',' ? end + 1 : end;
+    }
+  }
+  const Eigen::Index cols = static_cast<Eigen::Index>(table.names.size());
+  table.values = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+      data.data(), static_cast<Eigen::Index>(data.size()) / cols, cols);
+  return table;
+}
+
+}  // namespace
+
+bool HasTimeseries(const std::string& run_dir) {
+  return std::filesystem::exists(std::filesystem::path(run_dir) / "timeseries.npy") ||
+         std::filesystem::exists(std::filesystem::path(run_dir) / "timeseries.csv");
+}
+
+TimeseriesTable ReadTimeseries(const std::string& run_dir) {
+  const std::filesystem::path dir(run_dir);
+  if (std::filesystem::exists(dir / "timeseries.npy"))
+    return ReadNpy((dir / "timeseries.npy").string());
+  if (std::filesystem::exists(dir / "timeseries.csv"))
+    return ReadCsv((dir / "timeseries.csv").string());
+  throw std::runtime_error(run_dir + ": no timeseries.npy or timeseries.csv");
+}
+
+DrawnRun ReadDrawnRun(const std::string& run_dir, double board_z) {
+  const TimeseriesTable table = ReadTimeseries(run_dir);
+  auto xyz = [&](const std::string& prefix) {
+    Eigen::MatrixXd m(table.values.rows(), 3);
+    m << table.Column(prefix + "_x"), table.Column(prefix + "_y"), table.Column(prefix + "_z");
+    return m;
+  };
+  return MakeDrawnRun(xyz("p_true"), xyz("p_desired"), board_z);
 }
 
 }  // namespace sim

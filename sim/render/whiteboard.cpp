@@ -94,35 +94,11 @@ Image DrawCaseGrid(const BoardView& view, const std::vector<CasePanel>& panels, 
   return grid;
 }
 
-DrawnRun ReadDrawnRun(const std::string& path, double board_z) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
-  std::string header;
-  std::getline(in, header);
-  std::vector<std::string> names;
-  std::stringstream hs(header);
-  for (std::string name; std::getline(hs, name, ',');) names.push_back(name);
-  auto column = [&](const std::string& name) {
-    const auto it = std::find(names.begin(), names.end(), name);
-    if (it == names.end()) throw std::runtime_error(path + ": no column " + name);
-    return static_cast<size_t>(it - names.begin());
-  };
-  const size_t ix = column("p_true_x"), iy = column("p_true_y"), iz = column("p_true_z");
-  const size_t dx = column("p_desired_x"), dy = column("p_desired_y"), dz = column("p_desired_z");
+DrawnRun MakeDrawnRun(const Eigen::MatrixXd& p_true, const Eigen::MatrixXd& p_desired,
+                      double board_z) {
   DrawnRun run{InkTrail(board_z), {}};
-  std::vector<double> row(names.size());
-  std::vector<Eigen::Vector3d> desired;
-  for (std::string line; std::getline(in, line);) {
-    std::stringstream ls(line);
-    std::string cell;
-    for (size_t i = 0; i < names.size() && std::getline(ls, cell, ','); ++i)
-      row[i] = std::strtod(cell.c_str(), nullptr);
-    run.ink.Add(Eigen::Vector3d(row[ix], row[iy], row[iz]));
-    desired.emplace_back(row[dx], row[dy], row[dz]);
-  }
-  Eigen::MatrixXd rows(desired.size(), 3);
-  for (size_t k = 0; k < desired.size(); ++k) rows.row(k) = desired[k].transpose();
-  run.desired = DesiredPath(rows);
+  for (Eigen::Index k = 0; k < p_true.rows(); ++k) run.ink.Add(p_true.row(k).transpose());
+  run.desired = DesiredPath(p_desired);
   return run;
 }
 

@@ -32,13 +32,14 @@ Image DrawWhiteboard(const BoardView& view, const std::vector<Eigen::Vector3d>& 
 // The desired path from a trace's rows of p_desired (size x 3), a point every 0.5 mm.
 std::vector<Eigen::Vector3d> DesiredPath(const Eigen::MatrixXd& p_desired);
 
-// What a run's time series holds for a drawing: the ink (p_true_x/y/z, the board at z) and the
-// desired path (p_desired_x/y/z).
+// What a run's time series holds for a drawing: the ink (p_true, the board at z) and the desired
+// path (p_desired), each size x 3 (sim/experiment/trace.h reads them from a run's files).
 struct DrawnRun {
   InkTrail ink;
   std::vector<Eigen::Vector3d> desired;
 };
-DrawnRun ReadDrawnRun(const std::string& csv_path, double board_z);
+DrawnRun MakeDrawnRun(const Eigen::MatrixXd& p_true, const Eigen::MatrixXd& p_desired,
+                      double board_z);
 
 // The cases side by side (the report's Fig. 11), `columns` panels a row: each case's own board
 // (its ink in its colour over the desired path), its name drawn in its top-left corner in

@@ -291,12 +291,15 @@ void BM_BareMjStep_CaseII(benchmark::State& state) {
 BENCHMARK(BM_BareMjStep_CaseII)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 // the same run writing its results (timeseries.csv, summary.json, whiteboard.png, scenario.yaml),
-// and (argument 0) all but timeseries.csv, as --no-timeseries: the difference is the time series
+// (argument 0) all but the time series, as --no-timeseries: the difference is the time series;
+// (argument 2) with it as timeseries.npy (--timeseries-format npy)
 void BM_ClosedLoop_CaseII_Written(benchmark::State& state) {
   const sim::Scenario s = sim::LoadScenario(kSource + "/scenarios/case_2.yaml");
   sim::RunOptions o;
   o.out_dir = bench::Scratch("written").string();
   o.write_timeseries = state.range(0) != 0;
+  o.timeseries_format =
+      state.range(0) == 2 ? sim::TimeseriesFormat::kNpy : sim::TimeseriesFormat::kCsv;
   for (auto _ : state) {
     const sim::RunResult r = sim::RunScenario(s, o);
     benchmark::DoNotOptimize(r.summary.figures.circle_error_rms_m);
@@ -306,6 +309,7 @@ BENCHMARK(BM_ClosedLoop_CaseII_Written)
     ->ArgName("timeseries")
     ->Arg(1)
     ->Arg(0)
+    ->Arg(2)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(5);
 

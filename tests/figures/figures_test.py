@@ -13,6 +13,7 @@ import unittest
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
 import figures  # noqa: E402
 import matplotlib.image  # noqa: E402
+import numpy  # noqa: E402
 
 CENTER, RADIUS = (0.61, 0.10), 0.1
 
@@ -21,7 +22,7 @@ def deviation(theta):
     return 5e-6 * math.sin(3 * theta)  # the drawn path's radial error, m
 
 
-def write_run(results, case, torque_offset=0.3):
+def write_run(results, case, torque_offset=0.3, npy=False):
     run = os.path.join(results, f"case_{case}", "rep_00")
     os.makedirs(run, exist_ok=True)
     names = (["t"] + [f"q_true{j}" for j in range(1, 8)] + [f"tau_ext_true{j}" for j in range(1, 8)]
@@ -39,10 +40,14 @@ def write_run(results, case, torque_offset=0.3):
                     + [CENTER[0] + RADIUS * math.cos(theta), CENTER[1] + RADIUS * math.sin(theta), 0.008,
                        CENTER[0] + r * math.cos(theta), CENTER[1] + r * math.sin(theta), 0.008,
                        0.0, push, 0.0, abs(deviation(theta))])
-    with open(os.path.join(run, "timeseries.csv"), "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(names)
-        w.writerows(rows)
+    if npy:  # as the testbed writes it: float32 fields named as the CSV's columns
+        table = numpy.array([tuple(r) for r in rows], dtype=[(n, "<f4") for n in names])
+        numpy.save(os.path.join(run, "timeseries.npy"), table)
+    else:
+        with open(os.path.join(run, "timeseries.csv"), "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(names)
+            w.writerows(rows)
     with open(os.path.join(run, "summary.json"), "w") as f:
         json.dump({"case": case, "circle_center_m": [CENTER[0], CENTER[1], 0.008], "circle_radius_m": RADIUS,
                    "circle_error_rms_m": 3.5e-6, "radial_error_rms_m": 3.5e-6}, f)
@@ -87,6 +92,19 @@ class Figures(unittest.TestCase):
         ax = figures.kd_under_the_wag(self.dir, self.out).axes[0]
         self.assertEqual([t.get_text() for t in ax.get_xticklabels()],
                          ["100", "200", "400", "800", "1800", "3600"])
+
+    def test_a_runs_time_series_reads_the_same_from_npy_as_from_csv(self):
+        write_run(os.path.join(self.dir, "csv"), "I")
+        write_run(os.path.join(self.dir, "npy"), "I", npy=True)
+        run = os.path.join("case_I", "rep_00")
+        from_csv = figures.read_columns(figures.timeseries(os.path.join(self.dir, "csv", run)))
+        from_npy = figures.read_columns(figures.timeseries(os.path.join(self.dir, "npy", run)))
+        self.assertTrue(figures.timeseries(os.path.join(self.dir, "npy", run)).endswith(".npy"))
+        self.assertEqual(list(from_csv), list(from_npy))
+        single = {name: [float(numpy.float32(x)) for x in values] for name, values in from_csv.items()}
+        self.assertEqual(single, from_npy)  # the values, to single precision
+        self.assertTrue(figures.case_figures(os.path.join(self.dir, "npy"), self.out, "I"))
+        self.assertIsNone(figures.timeseries(self.dir))
 
     def test_torques_show_the_residual_beside_each_joint(self):
         write_run(self.dir, "III")

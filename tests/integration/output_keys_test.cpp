@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "sim/experiment/run_summary.h"
+#include "sim/experiment/trace.h"
 #include "support/process.h"
 
 namespace sim {
@@ -140,6 +141,49 @@ std::string ReadmeBlock(const std::string& name) {
     block = block.substr(8, block.size() - 12);
   }
   return block;
+}
+
+// timeseries.npy (--timeseries-format npy): NumPy's format 1.0, the CSV's columns as float32
+// fields with the CSV's values; numpy reads it; the report's readers and a resumed batch take it.
+TEST(Timeseries, TheNpyFileHoldsTheCsvsColumnsAndValues) {
+  const fs::path csv = Fresh("ts_csv"), npy = Fresh("ts_npy");
+  const std::string batch =
+      kTestbed + " batch " + kSource + "/scenarios/case_4.yaml --reps 1 --jobs 1 --out ";
+  ASSERT_EQ(Shell(batch + csv.string()).code, 0);
+  const auto ran = Shell(batch + npy.string() + " --timeseries-format npy");
+  ASSERT_EQ(ran.code, 0) << ran.output;
+  const fs::path run = "case_IV/rep_00";
+  ASSERT_TRUE(fs::exists(npy / run / "timeseries.npy"));
+  EXPECT_FALSE(fs::exists(npy / run / "timeseries.csv"));
+  const TimeseriesTable a = ReadTimeseries((csv / run).string());
+  const TimeseriesTable b = ReadTimeseries((npy / run).string());
+  EXPECT_EQ(a.names, ExpandColumns(kTimeseriesColumns, 7, 2));  // with q_ref
+  EXPECT_EQ(a.names, b.names);
+  ASSERT_EQ(a.values.rows(), b.values.rows());
+  ASSERT_GT(a.values.rows(), 8000);
+  EXPECT_TRUE((a.values.cast<float>().array() == b.values.cast<float>().array()).all());
+  // the format: the header padded to 64 bytes, then rows x columns float32
+  const std::string bytes = Slurp(npy / run / "timeseries.npy");
+  const size_t header = static_cast<unsigned char>(bytes[8]) +
+                        256 * static_cast<size_t>(static_cast<unsigned char>(bytes[9]));
+  EXPECT_EQ((10 + header) % 64, 0u);
+  EXPECT_EQ(bytes[10 + header - 1], '\n');
+  EXPECT_EQ(bytes.size(), 10 + header + 4 * a.values.size());
+  // numpy reads it, fields named as the CSV's header
+  const auto numpy = Shell("/usr/bin/python3 -c \"import numpy; t = numpy.load('" +
+                           (npy / run / "timeseries.npy").string() +
+                           "'); print(','.join(t.dtype.names), t.shape[0])\"");
+  ASSERT_EQ(numpy.code, 0) << numpy.output;
+  std::string names;
+  for (const std::string& n : a.names) names += (names.empty() ? "" : ",") + n;
+  EXPECT_EQ(numpy.output, names + " " + std::to_string(a.values.rows()) + "\n");
+  // a resumed batch finds the run finished; the report draws from it
+  const auto before = fs::last_write_time(npy / run / "summary.json");
+  ASSERT_EQ(Shell(batch + npy.string() + " --timeseries-format npy --resume").code, 0);
+  EXPECT_EQ(fs::last_write_time(npy / run / "summary.json"), before);
+  ASSERT_EQ(Shell(kTestbed + " report " + npy.string()).code, 0);
+  EXPECT_TRUE(fs::exists(npy / "figures" / "case_IV_path.png"));
+  EXPECT_TRUE(fs::exists(npy / "figures" / "whiteboard_cases.png"));
 }
 
 TEST(Readme, ItsFormatAndKeySectionsAreWhatTheTestbedPrints) {

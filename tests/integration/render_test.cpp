@@ -386,7 +386,7 @@ TEST(Whiteboard, CaseOneInkFormsTheCircle) {
 
   // the ink in the order it was laid: it starts at the pen's start point (0.61, 0) m and goes
   // round counter-clockwise seen from above (a positive signed area), once
-  const DrawnRun drawn = ReadDrawnRun((out / "case_I/rep_00/timeseries.csv").string(), 0.008);
+  const DrawnRun drawn = ReadDrawnRun((out / "case_I/rep_00").string(), 0.008);
   ASSERT_FALSE(drawn.ink.strokes().empty());
   std::vector<Eigen::Vector3d> laid;
   for (const auto& stroke : drawn.ink.strokes())

@@ -67,8 +67,7 @@ TEST(Lemniscate, TheMainTaskDrawsAFigureEightThroughItsStartPoint) {
   EXPECT_FALSE(r.summary.circle_radius_m.has_value());
 
   // the ink, read back from the time series: a figure eight 0.2 m by 0.1 m about the start point
-  const DrawnRun drawn =
-      ReadDrawnRun((fs::path(r.directory) / "timeseries.csv").string(), r.summary.board_z_m);
+  const DrawnRun drawn = ReadDrawnRun(r.directory, r.summary.board_z_m);
   const Eigen::Vector2d p0(r.summary.circle_center_m[0], r.summary.circle_center_m[1]);
   double x_min = 1e9, x_max = -1e9, y_min = 1e9, y_max = -1e9;
   int near_middle = 0, left_above = 0, left_below = 0, right_above = 0, right_below = 0;

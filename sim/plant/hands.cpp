@@ -103,9 +103,16 @@ Hands::Hands(const mjModel* m, std::vector<HandSpec> specs)
             ": the scene's contacts are not calibrated (CalibrateHandContacts)");
       }
     }
-    if (pairs.empty()) {
-      throw std::runtime_error("hand " + std::to_string(k) +
-                               ": the scene's links have no collision geometry to touch");
+    bool aimed = false;  // a pair with the link the hand aims at
+    for (int p : pairs) {
+      const int link = m->pair_geom1[p] == geom ? m->pair_geom2[p] : m->pair_geom1[p];
+      aimed = aimed || m->geom_bodyid[link] == bodies_.back();
+    }
+    if (!aimed) {
+      throw ParameterError(std::to_string(k) + ".body",
+                           "'" + specs_[k].body +
+                               "' has no collision geometry that a joint moves (the URDF's "
+                               "<collision>): a hand cannot press it");
     }
     mocap_.push_back(SceneHand(m, k));
     geoms_.push_back(geom);

@@ -29,10 +29,12 @@ void PushSpec::Validate() const {
 
 int LinkBody(const mjModel* m, const std::string& name, size_t k) {
   const int id = mj_name2id(m, mjOBJ_BODY, name.c_str());
-  if (id <= 0) {
+  if (id <= 0 || m->body_mocapid[id] >= 0) {  // (a mocap body is a hand, not a link)
     std::string links;
-    for (int b = 1; b < m->nbody; ++b)
-      links += (links.empty() ? "" : ", ") + std::string(mj_id2name(m, mjOBJ_BODY, b));
+    for (int b = 1; b < m->nbody; ++b) {
+      if (m->body_mocapid[b] < 0)
+        links += (links.empty() ? "" : ", ") + std::string(mj_id2name(m, mjOBJ_BODY, b));
+    }
     throw ParameterError(std::to_string(k) + ".body",
                          "'" + name + "' is not a link of the robot; links: " + links);
   }

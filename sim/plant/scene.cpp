@@ -341,6 +341,8 @@ std::string ComposeSceneXml(const PlantModel& plant, const SceneParams& params) 
   }
   out << "  </worldbody>\n";
   if (pairs > 0 || pen) {
+    // (their solref and solimp are set once the model is compiled: as written here, MuJoCo's
+    // defaults, not the contacts the testbed simulates)
     out << "  <contact>\n";
     // the pen on the board: friction and stiffness set by board_contact.h (CalibrateBoardContact)
     if (pen) {

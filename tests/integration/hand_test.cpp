@@ -286,6 +286,11 @@ TEST(Hands, BadInputIsRefusedWithItsKey) {
   EXPECT_NE(message("hands.0.body=iiwa_link_9").find("'hands.0.body'"), std::string::npos);
   EXPECT_NE(message("hands.0.body=iiwa_link_9").find("not a link of the robot"), std::string::npos);
   EXPECT_NE(message("hands.0.force_n=5000").find("force_n"), std::string::npos);
+  // a hand is not a link; the base moves with no joint: nothing a hand could press
+  EXPECT_NE(message("hands.0.body=hand_0").find("not a link of the robot"), std::string::npos);
+  EXPECT_NE(message("hands.0.body=iiwa_link_0").find("'hands.0.body'"), std::string::npos);
+  EXPECT_NE(message("hands.0.body=iiwa_link_0").find("no collision geometry that a joint moves"),
+            std::string::npos);
   // a press deeper than the hand: 900 N into 10 N/mm is 90 mm of tissue
   EXPECT_NE(
       message("hands.0.force_n=900", "hands.0.stiffness_n_m=10000").find("of the hand's tissue"),

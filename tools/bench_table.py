@@ -37,16 +37,17 @@ def main(directory):
     b = medians(os.path.join(directory, "batch.json"))
     rows = []
 
-    def row(what, figure, budget=""):
-        rows.append((what, figure, budget))
+    def row(what, figure, budget="", met=None):
+        rows.append((what, figure, budget, "" if met is None else ("met" if met else "**not met**")))
 
     def have(d, *names):
         return all(n in d for n in names)
 
     if have(c, "BM_ControllerStep_CaseVI", "BM_KdlPeerStep"):
         ours, kdl = c["BM_ControllerStep_CaseVI"]["s"], c["BM_KdlPeerStep"]["s"]
-        row("controller step, case VI's stack", "%.2f us" % (ours * 1e6), "<= 5 us")
-        row("the same work in orocos KDL", "%.2f us: ours %.1fx faster" % (kdl * 1e6, kdl / ours), ">= 2x")
+        row("controller step, case VI's stack", "%.2f us" % (ours * 1e6), "<= 1.5 us", ours <= 1.5e-6)
+        row("the same work in orocos KDL", "%.2f us: ours %.1fx faster" % (kdl * 1e6, kdl / ours), ">= 8x",
+            kdl / ours >= 8)
     parts = ["BM_Part_FkJacobian", "BM_Part_MassCoriolisGravity", "BM_Part_OneDlsLevel", "BM_Part_Observer"]
     if have(c, *parts):
         row("parts: FK + Jacobian / M, C^T qd, g / one DLS level / observer",
@@ -76,7 +77,7 @@ def main(directory):
         npy, rest = c["BM_ClosedLoop_CaseII_Written/timeseries:2"]["s"], c["BM_ClosedLoop_CaseII_Written/timeseries:0"]["s"]
         row("... with the time series as timeseries.npy (--timeseries-format npy)",
             "%.0f ms: the time series is %.1f %% of the run" % (npy * 1e3, 100 * (npy - rest) / npy),
-            "<= 5 %")
+            "<= 5 %", (npy - rest) / npy <= 0.05)
     durations = sorted((k for k in c if k.startswith("BM_ClosedLoop_Duration/")), key=lambda k: int(k.split("/")[1]))
     if durations:
         row("cost per simulated second, runs of " +
@@ -101,19 +102,28 @@ def main(directory):
     if have(b, "BM_BatchSixCasesTenReps/jobs:1/timeseries:1", "BM_BatchSixCasesTenReps/jobs:2/timeseries:1"):
         one, two = b["BM_BatchSixCasesTenReps/jobs:1/timeseries:1"], b["BM_BatchSixCasesTenReps/jobs:2/timeseries:1"]
         row("batch, six cases x ten repetitions: --jobs 1 / --jobs 2",
-            "%.1f s / %.1f s: speed-up %.2fx" % (one["s"], two["s"], one["s"] / two["s"]), ">= 1.8x")
+            "%.1f s / %.1f s: speed-up %.2fx" % (one["s"], two["s"], one["s"] / two["s"]), ">= 1.8x",
+            one["s"] / two["s"] >= 1.8)
+        row("the same batch, --jobs 2, with its push-free references", "%.1f s" % two["s"], "<= 8 s",
+            two["s"] <= 8.0)
     if have(b, "BM_BatchSixCasesTenReps/jobs:2/timeseries:1", "BM_BatchSixCasesTenReps/jobs:2/timeseries:0"):
         two, bare = b["BM_BatchSixCasesTenReps/jobs:2/timeseries:1"]["s"], b["BM_BatchSixCasesTenReps/jobs:2/timeseries:0"]["s"]
         row("the same batch (--jobs 2) with --no-timeseries", "%.1f s: the 60 time series are %.0f %% of "
             "the batch" % (bare, 100 * (two - bare) / two), "<= 10 %")
+    if have(b, "BM_BatchSixCasesTenReps/jobs:2/timeseries:2", "BM_BatchSixCasesTenReps/jobs:2/timeseries:0"):
+        npy, bare = b["BM_BatchSixCasesTenReps/jobs:2/timeseries:2"]["s"], b["BM_BatchSixCasesTenReps/jobs:2/timeseries:0"]["s"]
+        row("the same batch (--jobs 2) with --timeseries-format npy", "%.1f s: the 60 time series are %.0f %% of "
+            "the batch" % (npy, 100 * (npy - bare) / npy), "<= 8 s", npy <= 8.0)
     if have(b, "BM_OneRunCaseVI", "BM_BatchPeakMemory"):
         single, batch = b["BM_OneRunCaseVI"]["peak_pss_MB"], b["BM_BatchPeakMemory"]["peak_pss_MB"]
         row("peak memory (proportional set size): one run of case VI / a batch with --jobs 2, all "
             "its processes", "%.0f MB / %.0f MB: %.2fx" % (single, batch, batch / single), "<= 100 MB / <= 2x")
 
-    print("\n| what | measured (median) | budget |\n|---|---|---|")
-    for what, figure, budget in rows:
-        print("| %s | %s | %s |" % (what, figure, budget))
+    print("\n| what | measured (median) | budget | |\n|---|---|---|---|")
+    for what, figure, budget, met in rows:
+        print("| %s | %s | %s | %s |" % (what, figure, budget, met))
+    print("\n(not benchmarked here: tools/paper.sh on a fresh clone, budget <= 2 min after the build; "
+          ".ci/run on a fresh clone, budget <= 8 min: the README's Performance section gives them as measured)")
 
 
 if __name__ == "__main__":

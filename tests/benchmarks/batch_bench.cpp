@@ -1,7 +1,8 @@
 // Batch benchmarks (Google Benchmark): the testbed binary as a user runs it, timed by the wall
 // clock:
 //   - the six cases x ten repetitions without rendering, with --jobs 1 and --jobs 2, and with
-//     --jobs 2 and --no-timeseries (the share of the time series in the batch);
+//     --jobs 2 and --no-timeseries (the share of the time series in the batch) or with the time
+//     series as timeseries.npy;
 //   - the peak memory of a batch with --jobs 2 and of one run of case VI without rendering: the
 //     proportional set size of the whole process tree (the batch and the runs it spawns),
 //     sampled every 20 ms from /proc.
@@ -111,26 +112,32 @@ std::vector<std::string> SixCases() {
   return files;
 }
 
-std::vector<std::string> BatchArgs(int reps, int jobs, const fs::path& out,
-                                   bool timeseries = true) {
+// timeseries: 0 none, 1 CSV, 2 NumPy's .npy
+std::vector<std::string> BatchArgs(int reps, int jobs, const fs::path& out, int timeseries = 1) {
   std::vector<std::string> args{"batch"};
   for (const std::string& f : SixCases()) args.push_back(f);
   for (const std::string& a : {std::string("--reps"), std::to_string(reps), std::string("--jobs"),
                                std::to_string(jobs), std::string("--out"), out.string()}) {
     args.push_back(a);
   }
-  if (!timeseries) args.push_back("--no-timeseries");
+  if (timeseries == 0) args.push_back("--no-timeseries");
+  if (timeseries == 2) {
+    args.push_back("--timeseries-format");
+    args.push_back("npy");
+  }
   return args;
 }
 
 // wall time of the six cases x ten repetitions (60 runs), --jobs 1 or 2, and with --jobs 2 and
-// --no-timeseries (timeseries 0): what writing the 60 time series costs the batch
+// --no-timeseries (timeseries 0): what writing the 60 time series costs the batch, or with them
+// as timeseries.npy (2)
 void BM_BatchSixCasesTenReps(benchmark::State& state) {
   for (auto _ : state) {
     state.PauseTiming();
     const fs::path out = bench::Scratch("batch");
     state.ResumeTiming();
-    if (Run(BatchArgs(10, static_cast<int>(state.range(0)), out, state.range(1) != 0), false)
+    if (Run(BatchArgs(10, static_cast<int>(state.range(0)), out, static_cast<int>(state.range(1))),
+            false)
             .exit_code != 0) {
       state.SkipWithError("the batch failed");
     }
@@ -142,6 +149,7 @@ BENCHMARK(BM_BatchSixCasesTenReps)
     ->Args({1, 1})
     ->Args({2, 1})
     ->Args({2, 0})
+    ->Args({2, 2})
     ->Unit(benchmark::kSecond)
     ->UseRealTime()
     ->Iterations(1);

@@ -183,7 +183,7 @@ std::string OutputKeysMarkdown() {
   out << "\nEach of `contacts`:\n\n";
   Table(out, kContactKeys);
   out << "\n`timeseries.csv`, one row per control period (`<j>`: one column per joint, `<l>`: "
-         "per task level):\n\n";
+         "per task level; with `--timeseries-format npy`, the fields of `timeseries.npy`):\n\n";
   Table(out, kTimeseriesColumns);
   out << "\n`summary.csv`, one row per case (and sweep point):\n\n";
   Table(out, kSummaryCsvColumns);

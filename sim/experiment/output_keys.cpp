@@ -109,6 +109,10 @@ const std::vector<KeyInfo> kTimeseriesColumns = {
     {"law_dq<j>", "rad", "the compliance law's displacement state dq (0 without a law)"},
     {"law_int<j>", "N m s", "Maxwell's int tau_ext_hat dt (0 otherwise)"},
     {"q_ref<j>", "rad", "the push-free run's true joint position (runs with pushes or hands)"},
+    {"hand_force<h>", "N",
+     "hand h's normal force (MuJoCo's contact) at the period's last physics step (runs with "
+     "hands)"},
+    {"hand_depth<h>", "m", "hand h's deepest penetration into the link, the same step"},
 };
 
 const std::vector<KeyInfo> kSummaryCsvColumns = {
@@ -135,13 +139,16 @@ const std::vector<KeyInfo> kSweepCsvColumns = {
     {"<figure>", "as the figure", "each number of summary.json"},
 };
 
-std::vector<std::string> ExpandColumns(const std::vector<KeyInfo>& table, int n, int levels) {
+std::vector<std::string> ExpandColumns(const std::vector<KeyInfo>& table, int n, int levels,
+                                       int hands) {
   std::vector<std::string> out;
   for (const KeyInfo& k : table) {
     const std::string key = k.key;
-    const size_t joint = key.find("<j>"), level = key.find("<l>");
-    const size_t at = joint != std::string::npos ? joint : level;
-    const int count = joint != std::string::npos ? n : levels;
+    const size_t joint = key.find("<j>"), level = key.find("<l>"), hand = key.find("<h>");
+    const size_t at = joint != std::string::npos   ? joint
+                      : level != std::string::npos ? level
+                                                   : hand;
+    const int count = joint != std::string::npos ? n : level != std::string::npos ? levels : hands;
     if (at == std::string::npos) {
       out.push_back(key);
     } else {
@@ -183,7 +190,8 @@ std::string OutputKeysMarkdown() {
   out << "\nEach of `contacts`:\n\n";
   Table(out, kContactKeys);
   out << "\n`timeseries.csv`, one row per control period (`<j>`: one column per joint, `<l>`: "
-         "per task level; with `--timeseries-format npy`, the fields of `timeseries.npy`):\n\n";
+         "per task level, `<h>`: per hand; with `--timeseries-format npy`, the fields of "
+         "`timeseries.npy`):\n\n";
   Table(out, kTimeseriesColumns);
   out << "\n`summary.csv`, one row per case (and sweep point):\n\n";
   Table(out, kSummaryCsvColumns);

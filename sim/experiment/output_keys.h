@@ -20,14 +20,16 @@ extern const std::vector<KeyInfo> kSummaryKeys;
 // each entry of summary.json's `pushes`, and of `contacts` (the hands, sim/plant/hands.h)
 extern const std::vector<KeyInfo> kPushKeys;
 extern const std::vector<KeyInfo> kContactKeys;
-// timeseries.csv's columns in their order (q_ref<j> only in a run with pushes or hands)
+// timeseries.csv's columns in their order (q_ref<j> only in a run with pushes or hands,
+// hand_force<h> and hand_depth<h> only in a run with hands)
 extern const std::vector<KeyInfo> kTimeseriesColumns;
 // summary.csv's and sweep.csv's columns; "<figure>" stands for each number of summary.json
 extern const std::vector<KeyInfo> kSummaryCsvColumns;
 extern const std::vector<KeyInfo> kSweepCsvColumns;
 
 // a pattern's columns for n joints and `levels` task levels ("q<j>" -> q1..qn)
-std::vector<std::string> ExpandColumns(const std::vector<KeyInfo>& table, int n, int levels);
+std::vector<std::string> ExpandColumns(const std::vector<KeyInfo>& table, int n, int levels,
+                                       int hands = 0);
 
 // every table above and kFigures, as Markdown
 std::string OutputKeysMarkdown();

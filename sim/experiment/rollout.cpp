@@ -75,7 +75,7 @@ InkTrail RunInk(const Scenario& s, double board_top_z, double spacing) {
 
 TraceSink::TraceSink(const Scenario& s, int n)
     : trace(static_cast<int>(std::lround(s.simulation.duration_s / s.simulation.control_period_s)),
-            n, static_cast<int>(s.tasks.size())),
+            n, static_cast<int>(s.tasks.size()), static_cast<int>(s.hands.size())),
       law_prev_(Eigen::VectorXd::Zero(n)),
       observer_gain_per_s_(s.controller.observer_gain_per_s),
       duration_s_(s.simulation.duration_s) {
@@ -115,6 +115,11 @@ void TraceSink::OnStep(const StepView& step) {
   law_prev_ = rep.compliance_displacement;
   tr.law_dq.row(k) = rep.compliance_displacement;
   tr.law_integral.row(k) = rep.compliance_integral;
+  for (Eigen::Index h = 0; h < tr.hand_force.cols(); ++h) {
+    const bool there = static_cast<size_t>(h) < step.plant.hands().specs().size();
+    tr.hand_force(k, h) = there ? step.plant.hands().Force(h) : 0.0;
+    tr.hand_depth(k, h) = there ? step.plant.hands().Depth(h) : 0.0;
+  }
   tr.size = k + 1;
   acceleration_limited_periods += rep.acceleration_limited;
   acceleration_overridden_periods += rep.acceleration_overridden;

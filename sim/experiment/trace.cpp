@@ -14,7 +14,7 @@
 
 namespace sim {
 
-Trace::Trace(int samples, int n, int levels)
+Trace::Trace(int samples, int n, int levels, int hands)
     : t(samples),
       q(samples, n),
       qd(samples, n),
@@ -33,7 +33,9 @@ Trace::Trace(int samples, int n, int levels)
       error(samples),
       law_motion(samples, n),
       law_dq(samples, n),
-      law_integral(samples, n) {}
+      law_integral(samples, n),
+      hand_force(samples, hands),
+      hand_depth(samples, hands) {}
 
 namespace {
 
@@ -79,6 +81,8 @@ std::vector<std::string> Trace::Columns(bool with_reference) const {
   numbered("law_dq", n);
   numbered("law_int", n);
   if (with_reference) numbered("q_ref", n);
+  numbered("hand_force", static_cast<int>(hand_force.cols()));
+  numbered("hand_depth", static_cast<int>(hand_depth.cols()));
   return names;
 }
 
@@ -98,6 +102,8 @@ void Trace::Row(int k, const Trace* reference, Put&& put) const {
   block(law_dq);
   block(law_integral);
   if (reference != nullptr) block(reference->q_true);
+  block(hand_force);
+  block(hand_depth);
 }
 
 void Trace::Write(TimeseriesFormat format, std::ostream& out, const Trace* reference) const {

@@ -20,7 +20,7 @@ const char* TimeseriesFile(TimeseriesFormat format);
 
 // One row per control period, preallocated for the whole run.
 struct Trace {
-  Trace(int samples, int n, int levels);
+  Trace(int samples, int n, int levels, int hands = 0);
 
   int size = 0;  // rows filled
   Eigen::VectorXd t;
@@ -32,10 +32,14 @@ struct Trace {
   Eigen::MatrixXd law_motion;  // size x n
   // the compliance law's state: its displacement dq (rad) and, for Maxwell, int tau_ext dt (N m s)
   Eigen::MatrixXd law_dq, law_integral;  // size x n (zero without a compliance level)
+  // each hand's contact at the period's last physics step (sim/plant/hands.h): MuJoCo's normal
+  // force, N, and the deepest penetration, m
+  Eigen::MatrixXd hand_force, hand_depth;  // size x hands (no columns without hands)
 
   // the time series, header first, every value to single precision (7 significant digits,
   // the shortest text that reads back to the same float); with a reference (the same run
-  // without pushes) also its joint positions q_ref1..n, for the displacement q_true - q_ref
+  // without pushes) also its joint positions q_ref1..n, for the displacement q_true - q_ref;
+  // with hands, last, hand_force1.. and hand_depth1..
   void WriteCsv(std::ostream& out, const Trace* reference = nullptr) const;
   // the same columns and the same single-precision values as NumPy's .npy
   void WriteNpy(std::ostream& out, const Trace* reference = nullptr) const;

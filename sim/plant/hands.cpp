@@ -200,6 +200,7 @@ void Hands::Feel(const mjData* d, double dt, Eigen::VectorXd& tau_hands, Eigen::
     ContactRecord& r = s.record;
     const Eigen::Vector3d& u = h.direction;
     s.force = 0.0;
+    s.depth = 0.0;
     s.on_link.setZero();
     if (s.phase == Phase::kWaiting || s.phase == Phase::kDone) continue;
 
@@ -222,6 +223,7 @@ void Hands::Feel(const mjData* d, double dt, Eigen::VectorXd& tau_hands, Eigen::
       s.on_link += F;
     }
     total += s.on_link;
+    s.depth = delta;
     const double f = s.force;
     const double along = s.on_link.dot(u);  // the force along the hand's path
     r.max_penetration_m = std::max(r.max_penetration_m, delta);

@@ -121,6 +121,9 @@ class Hands {
   };
   std::vector<View> Views() const;
   std::vector<ContactRecord> Records() const;  // with the press decay times computed
+  // hand k's contact at the last physics step: MuJoCo's normal force (N), deepest penetration (m)
+  double Force(size_t k) const { return states_[k].force; }
+  double Depth(size_t k) const { return states_[k].depth; }
   const std::vector<HandSpec>& specs() const { return specs_; }
   // whether hand k has started (its touched point is fixed on the link), and then the contact's
   // joint-space direction Jc^T u at the state d
@@ -135,6 +138,7 @@ class Hands {
     double x = 0.0, t_phase = 0.0;                      // along u from origin; phase start
     double v = 0.0;                                     // impact: the free hand's speed along u
     double force = 0.0;                                 // the contacts' normal forces, last step
+    double depth = 0.0;                                 // their deepest penetration, last step
     Eigen::Vector3d on_link = Eigen::Vector3d::Zero();  // their sum on the links, W
     Eigen::Vector3d local = Eigen::Vector3d::Zero();    // the touched point, body frame
     std::vector<double> hold_t, hold_f;                 // the force during the hold

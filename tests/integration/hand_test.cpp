@@ -5,10 +5,12 @@
 #include <cmath>
 
 #include "sim/experiment/figures.h"
+#include "sim/experiment/output_keys.h"
 #include "sim/experiment/rollout.h"
 #include "sim/experiment/run.h"
 #include "sim/experiment/scenario_reader.h"
 #include "sim/plant/soft_contact.h"
+#include "support/process.h"
 
 namespace sim {
 namespace {
@@ -234,6 +236,30 @@ TEST(Hands, MuJoCosContactIsTheBodyModelsSpringAndDamper) {
   EXPECT_LT(sink.worst_law, 1e-6);
   EXPECT_LT(sink.worst_torque, 1e-9);
   EXPECT_GT(sink.along, 0.99);
+}
+
+// The time series carries each hand's force and depth (hand_force1, hand_depth1), period by
+// period: the spring's k delta, and no more than the peak its record took over every step.
+TEST(Hands, TheTimeSeriesRecordsEachHandsForceAndDepth) {
+  const Scenario s = LoadScenario(kHuman + "press_voigt.yaml");
+  RunOptions o;
+  o.out_dir = testing_support::TempPath("hand_series").string();
+  const RunResult r = RunScenario(s, o);
+  ASSERT_TRUE(r.ok()) << r.status;
+  const TimeseriesTable table = ReadTimeseries(r.directory);
+  EXPECT_EQ(table.names, ExpandColumns(kTimeseriesColumns, 7, 2, 1));
+  const Eigen::VectorXd force = table.Column("hand_force1"), depth = table.Column("hand_depth1");
+  const double k = s.hands.at(0).stiffness_n_m;
+  int touching = 0;
+  for (Eigen::Index i = 0; i < force.size(); ++i) {
+    if (force(i) <= 0.0) continue;
+    ++touching;
+    // (less the added mass m_a a1: 11 g at the arm's accelerations, below 2 mN)
+    EXPECT_NEAR(force(i), k * depth(i), 1e-3 * force(i) + 2e-3) << "period " << i;
+  }
+  EXPECT_GT(touching, 1000);  // the 3 s hold
+  EXPECT_LE(force.maxCoeff(), r.summary.contacts.at(0).peak_force_n * (1.0 + 1e-6));
+  EXPECT_GE(force.maxCoeff(), 0.9 * r.summary.contacts.at(0).peak_force_n);
 }
 
 TEST(Press, TheObserverSeesTheHandThroughTheTorqueSensors) {

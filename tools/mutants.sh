@@ -48,7 +48,7 @@ PY
     failed=""
     for labels in "-L unit" "-LE unit"; do
       # shellcheck disable=SC2086
-      if ! out=$(ctest --test-dir "$work/build" $labels -j"$(nproc)" --stop-on-failure --timeout 600 2>&1); then
+      if ! out=$(ctest --test-dir "$work/build" $labels -j"$(nproc)" --stop-on-failure --timeout 600 2>&1 </dev/null); then
         failed=$(echo "$out" | grep -m1 -E '\*\*\*Failed|\*\*\*Exception|Timeout' | sed -E 's/^ *[0-9]+\/[0-9]+ Test +#[0-9]+: //; s/ \.+.*//')
         break
       fi

@@ -38,7 +38,7 @@ TEST(Slurm, TheReadmesRecipeRunsAnEmittedJobListWithTheBuiltInRunnersResults) {
   for (const fs::path& p : {cluster, work, builtin, external}) fs::remove_all(p);
   fs::create_directories(work);
 
-  const auto started = Shell(kCluster + " start " + cluster.string());
+  const auto started = Shell(kCluster + " start " + cluster.string() + " </dev/null");
   struct Stop {
     fs::path dir;
     ~Stop() { Shell(kCluster + " stop " + dir.string()); }
@@ -55,7 +55,7 @@ TEST(Slurm, TheReadmesRecipeRunsAnEmittedJobListWithTheBuiltInRunnersResults) {
   ASSERT_EQ(emitted.code, 0) << emitted.output;
   std::ofstream(work / "recipe.sh") << recipe;
   const auto submitted = Shell("cd '" + work.string() + "' && . '" + (cluster / "env").string() +
-                               "' && bash recipe.sh");
+                               "' && bash recipe.sh </dev/null");
   ASSERT_EQ(submitted.code, 0) << submitted.output;
   EXPECT_NE(submitted.output.find("Submitted batch job"), std::string::npos) << submitted.output;
   ASSERT_EQ(Shell(kTestbed + " summary " + external.string()).code, 0);

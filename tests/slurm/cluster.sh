@@ -29,8 +29,10 @@ start)
   port=$((20000 + ($$ % 2000) * 2))
   head -c 1024 /dev/urandom > "$dir/munge.key"
   chmod 400 "$dir/munge.key"
+  # (the daemons read nothing: their standard input is not the caller's)
   munged --force --key-file="$dir/munge.key" --socket="$dir/munge.socket" \
-    --pid-file="$dir/munged.pid" --log-file="$dir/log/munged.log" --seed-file="$dir/munge.seed"
+    --pid-file="$dir/munged.pid" --log-file="$dir/log/munged.log" --seed-file="$dir/munge.seed" \
+    </dev/null
   cat > "$dir/slurm.conf" <<CONF
 ClusterName=testbed
 SlurmctldHost=$host
@@ -62,8 +64,8 @@ PartitionName=testbed Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
   echo "export SLURM_CONF=$dir/slurm.conf" > "$dir/env"
   export SLURM_CONF="$dir/slurm.conf"
-  slurmctld -f "$SLURM_CONF"
-  slurmd -f "$SLURM_CONF"
+  slurmctld -f "$SLURM_CONF" </dev/null
+  slurmd -f "$SLURM_CONF" </dev/null
   for _ in $(seq 300); do
     if sinfo -h -o %t 2>/dev/null | grep -q idle; then exit 0; fi
     sleep 0.2

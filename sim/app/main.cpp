@@ -283,9 +283,7 @@ int main(int argc, char** argv) {
     if (*scene) {
       const sim::Scenario s = sim::LoadScenario(scenario_path, overrides);
       const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
-      const std::string xml =
-          sim::ComposeSceneXml(sim::PlantModelFor(s, robot), sim::SceneFor(s, robot));
-      sim::CompileXml(xml, s.plant.urdf);
+      const std::string xml = sim::SceneXml(s, robot);
       if (scene_out.empty()) {
         std::cout << xml;
       } else {

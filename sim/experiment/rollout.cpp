@@ -22,12 +22,16 @@ PlantModel PlantModelFor(const Scenario& s, const controller::RobotModel& robot)
   return plant;
 }
 
+void CalibrateContacts(const Scenario& s, const SceneParams& scene, mjModel* m) {
+  if (!scene.hands.empty()) CalibrateHandContacts(m, s.hands);
+  if (scene.pen_tip_radius_m > 0.0) CalibrateBoardContact(m, s.board);
+}
+
 Plant BuildPlant(const Scenario& s, const controller::RobotModel& robot, const SceneParams& scene) {
   Plant plant;
   plant.model = PlantModelFor(s, robot);
   plant.scene = CompileXml(ComposeSceneXml(plant.model, scene), s.plant.urdf);
-  if (!scene.hands.empty()) CalibrateHandContacts(plant.scene.get(), s.hands);
-  if (scene.pen_tip_radius_m > 0.0) CalibrateBoardContact(plant.scene.get(), s.board);
+  CalibrateContacts(s, scene, plant.scene.get());
   plant.board_top_z = scene.board_center.z();
   if (s.interface.feedforward == Feedforward::kOwnModel) {
     plant.own = CompileXml(ComposeSceneXml(ReadPlantModel(s.robot.urdf, s.robot.tool_link), scene),

@@ -49,6 +49,8 @@ struct Plant {
 PlantModel PlantModelFor(const Scenario& s, const controller::RobotModel& robot);
 // `scene`: SceneFor(s, robot) (run.h), perhaps with a larger offscreen buffer
 Plant BuildPlant(const Scenario& s, const controller::RobotModel& robot, const SceneParams& scene);
+// the scene's contacts made the hands' and the pen's springs (soft_contact.h), as BuildPlant does
+void CalibrateContacts(const Scenario& s, const SceneParams& scene, mjModel* m);
 
 // Runs until the scenario's duration or the first failure; returns the status ("ok", or why the
 // plant had to stop). Throws controller::ParameterError for a push on a body the scene lacks.

@@ -91,6 +91,14 @@ SceneParams SceneFor(const Scenario& s, const controller::RobotModel& robot) {
   return scene;
 }
 
+std::string SceneXml(const Scenario& s, const controller::RobotModel& robot) {
+  const SceneParams scene = SceneFor(s, robot);
+  const std::string xml = ComposeSceneXml(PlantModelFor(s, robot), scene);
+  const ModelPtr m = CompileXml(xml, s.plant.urdf);
+  CalibrateContacts(s, scene, m.get());
+  return WithContactParameters(xml, m.get());
+}
+
 RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
 

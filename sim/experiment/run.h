@@ -37,6 +37,8 @@ struct RunResult {
 // The scene a run of `s` simulates: its physics step, and the whiteboard under the reference at
 // the pen tip's start height.
 SceneParams SceneFor(const Scenario& s, const controller::RobotModel& robot);
+// the plant's scene as MJCF text, its contacts as a run calibrates them (`testbed scene`)
+std::string SceneXml(const Scenario& s, const controller::RobotModel& robot);
 
 // Pushes of repetition `rep`: start times, magnitudes and directions jittered from the seed.
 std::vector<PushSpec> JitteredPushes(const Scenario& s, uint64_t seed);

@@ -225,7 +225,41 @@ std::string Camera(const std::string& name, const Eigen::Vector3d& pos,
          Vec(x) + " " + Vec(y) + "\" fovy=\"" + Num(fovy) + "\"/>\n";
 }
 
+// the comment above the contact pairs, before and after WithContactParameters
+const char* kUncalibratedPairs =
+    "    <!-- solref, solimp and friction: MuJoCo's defaults here; the testbed sets them once the "
+    "model is compiled (soft_contact.h) -->\n";
+const char* kCalibratedPairs =
+    "    <!-- solref, solimp and friction as the testbed sets them (soft_contact.h) -->\n";
+
 }  // namespace
+
+std::string WithContactParameters(std::string xml, const mjModel* m) {
+  auto replace = [&xml](const std::string& from, const std::string& to) {
+    const size_t at = xml.find(from);
+    if (at == std::string::npos) throw std::runtime_error("the scene has no " + from);
+    xml.replace(at, from.size(), to);
+  };
+  for (int p = 0; p < m->npair; ++p) {
+    const std::string a = mj_id2name(m, mjOBJ_GEOM, m->pair_geom1[p]);
+    const std::string b = mj_id2name(m, mjOBJ_GEOM, m->pair_geom2[p]);
+    std::string pair = "<pair geom1=\"" + a + "\" geom2=\"" + b + "\"";
+    if (xml.find(pair) == std::string::npos) pair = "<pair geom1=\"" + b + "\" geom2=\"" + a + "\"";
+    const size_t at = xml.find(pair);
+    const size_t end = at == std::string::npos ? at : xml.find("/>", at);
+    if (end == std::string::npos)
+      throw std::runtime_error("the scene has no pair of " + a + ", " + b);
+    xml.insert(end, " solref=\"" + Nums(m->pair_solref + mjNREF * p, mjNREF) + "\" solimp=\"" +
+                        Nums(m->pair_solimp + mjNIMP * p, mjNIMP) + "\" friction=\"" +
+                        Nums(m->pair_friction + 5 * p, 5) + "\"");
+  }
+  if (m->npair > 0) replace(kUncalibratedPairs, kCalibratedPairs);
+  if (m->opt.cone == mjCONE_ELLIPTIC) {
+    replace("integrator=\"Euler\">",
+            "integrator=\"Euler\" cone=\"elliptic\" impratio=\"" + Num(m->opt.impratio) + "\">");
+  }
+  return xml;
+}
 
 std::string HandName(size_t k) { return "hand_" + std::to_string(k); }
 
@@ -341,9 +375,7 @@ std::string ComposeSceneXml(const PlantModel& plant, const SceneParams& params) 
   }
   out << "  </worldbody>\n";
   if (pairs > 0 || pen) {
-    // (their solref and solimp are set once the model is compiled: as written here, MuJoCo's
-    // defaults, not the contacts the testbed simulates)
-    out << "  <contact>\n";
+    out << "  <contact>\n" << kUncalibratedPairs;
     // the pen on the board: friction and stiffness set by board_contact.h (CalibrateBoardContact)
     if (pen) {
       out << "    <pair geom1=\"" << kPenTipGeom << "\" geom2=\"" << kBoardGeom

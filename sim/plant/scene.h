@@ -67,6 +67,11 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 // Generates the scene's MJCF text. Throws std::runtime_error with MuJoCo's words and the file.
 std::string ComposeSceneXml(const PlantModel& plant, const SceneParams& params);
 
+// The scene's text with the contact pairs' solref, solimp and friction, and the option's cone
+// and impratio, of the compiled and calibrated model m (hands.h, board_contact.h): the scene as
+// the testbed simulates it.
+std::string WithContactParameters(std::string xml, const mjModel* m);
+
 // Compiles MJCF text. A MuJoCo error or warning is an exception naming `source`.
 ModelPtr CompileXml(const std::string& xml, const std::string& source);
 

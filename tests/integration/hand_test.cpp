@@ -262,6 +262,28 @@ TEST(Hands, TheTimeSeriesRecordsEachHandsForceAndDepth) {
   EXPECT_GE(force.maxCoeff(), 0.9 * r.summary.contacts.at(0).peak_force_n);
 }
 
+// `testbed scene` writes the scene as the runs simulate it: its pairs' solref, solimp and
+// friction and the option's cone and impratio are the calibrated model's, digit for digit.
+TEST(Hands, TheWrittenSceneIsTheCalibratedOne) {
+  const Scenario s = LoadScenario(kHuman + "press_voigt.yaml", {"board.contact=true"});
+  const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
+  const Plant plant = BuildPlant(s, robot, SceneFor(s, robot));
+  const ModelPtr written = CompileXml(SceneXml(s, robot), "written");
+  const mjModel* a = plant.scene.get();
+  const mjModel* b = written.get();
+  ASSERT_EQ(a->npair, b->npair);
+  ASSERT_GT(a->npair, 2);  // the pen's and the hand's
+  for (int p = 0; p < a->npair; ++p) {
+    for (int i = 0; i < mjNREF; ++i)
+      EXPECT_EQ(a->pair_solref[mjNREF * p + i], b->pair_solref[mjNREF * p + i]);
+    for (int i = 0; i < mjNIMP; ++i)
+      EXPECT_EQ(a->pair_solimp[mjNIMP * p + i], b->pair_solimp[mjNIMP * p + i]);
+    for (int i = 0; i < 5; ++i) EXPECT_EQ(a->pair_friction[5 * p + i], b->pair_friction[5 * p + i]);
+  }
+  EXPECT_EQ(b->opt.cone, mjCONE_ELLIPTIC);
+  EXPECT_EQ(a->opt.impratio, b->opt.impratio);
+}
+
 TEST(Press, TheObserverSeesTheHandThroughTheTorqueSensors) {
   const Scenario s = LoadScenario(kHuman + "press_stiff.yaml");
   const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);

@@ -34,10 +34,8 @@ namespace {
 // the pen-board pair, -1: none
 int PenPair(const mjModel* m) {
   const int tip = mj_name2id(m, mjOBJ_GEOM, kPenTipGeom);
-  for (int p = 0; tip >= 0 && p < m->npair; ++p) {
-    if (m->pair_geom1[p] == tip || m->pair_geom2[p] == tip) return p;
-  }
-  return -1;
+  const std::vector<int> pairs = tip >= 0 ? PairsOf(m, tip) : std::vector<int>();
+  return pairs.empty() ? -1 : pairs.front();
 }
 
 }  // namespace
@@ -73,16 +71,8 @@ void BoardContact::Feel(const mjData* d, Eigen::VectorXd& tau, Eigen::Vector3d& 
   if (!params_.contact) return;
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
-    const bool first = con.geom1 == geom_;
-    if ((!first && con.geom2 != geom_) || con.efc_address < 0) continue;
-    // the force in the contact frame (normal, two tangents) on geom2, the opposite on geom1
-    mjtNum local[6];
-    mj_contactForce(model_, d, c, local);
-    Eigen::Vector3d F = Eigen::Vector3d::Zero();
-    for (int r = 0; r < 3; ++r) {
-      F += local[r] * Eigen::Vector3d(con.frame[3 * r], con.frame[3 * r + 1], con.frame[3 * r + 2]);
-    }
-    if (first) F = -F;
+    if ((con.geom1 != geom_ && con.geom2 != geom_) || con.efc_address < 0) continue;
+    const Eigen::Vector3d F = ContactForceOn(model_, d, c, geom_);  // on the pen
     mj_jac(model_, d, jacp_.data(), nullptr, con.pos, tool_);
     tau.noalias() += jacp_.transpose() * F;
     force_ += F;

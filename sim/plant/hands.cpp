@@ -60,15 +60,6 @@ int SceneHand(const mjModel* m, size_t k) {
   return body < 0 ? -1 : m->body_mocapid[body];
 }
 
-// hand k's pairs: their indices in the model (MuJoCo orders a pair's geoms as it likes)
-std::vector<int> HandPairs(const mjModel* m, int hand_geom) {
-  std::vector<int> pairs;
-  for (int p = 0; p < m->npair; ++p) {
-    if (m->pair_geom1[p] == hand_geom || m->pair_geom2[p] == hand_geom) pairs.push_back(p);
-  }
-  return pairs;
-}
-
 }  // namespace
 
 void CalibrateHandContacts(mjModel* m, const std::vector<HandSpec>& hands) {
@@ -78,7 +69,7 @@ void CalibrateHandContacts(mjModel* m, const std::vector<HandSpec>& hands) {
       throw std::runtime_error("the scene has no body for hand " + std::to_string(k) +
                                " (SceneParams::hands)");
     }
-    for (int p : HandPairs(m, geom)) {
+    for (int p : PairsOf(m, geom)) {
       SpringContactParameters(m, p, hands[k].stiffness_n_m, hands[k].damping_n_s_m,
                               m->pair_solref + mjNREF * p, m->pair_solimp + mjNIMP * p);
     }
@@ -95,7 +86,7 @@ Hands::Hands(const mjModel* m, std::vector<HandSpec> specs)
       throw std::runtime_error("the scene's hand " + std::to_string(k) +
                                " is not the scenario's (SceneParams::hands)");
     }
-    const std::vector<int> pairs = HandPairs(m, geom);
+    const std::vector<int> pairs = PairsOf(m, geom);
     for (int p : pairs) {
       if (!IsSpringContact(m, p, specs_[k].stiffness_n_m, specs_[k].damping_n_s_m)) {
         throw std::runtime_error(
@@ -105,8 +96,7 @@ Hands::Hands(const mjModel* m, std::vector<HandSpec> specs)
     }
     bool aimed = false;  // a pair with the link the hand aims at
     for (int p : pairs) {
-      const int link = m->pair_geom1[p] == geom ? m->pair_geom2[p] : m->pair_geom1[p];
-      aimed = aimed || m->geom_bodyid[link] == bodies_.back();
+      aimed = aimed || m->geom_bodyid[OtherGeom(m, p, geom)] == bodies_.back();
     }
     if (!aimed) {
       throw ParameterError(std::to_string(k) + ".body",
@@ -186,8 +176,8 @@ void Hands::Move(mjData* d, double dt) {
     }
     // the sphere behind the hand's surface; parked below the floor before and after
     const bool out = s.phase == Phase::kWaiting || s.phase == Phase::kDone;
-    const Eigen::Vector3d centre =
-        out ? Eigen::Vector3d(0.0, 0.0, -5.0) : Eigen::Vector3d(s.origin + (s.x - h.radius_m) * u);
+    const Eigen::Vector3d centre = out ? Eigen::Vector3d(0.0, 0.0, kHandParkingZ)
+                                       : Eigen::Vector3d(s.origin + (s.x - h.radius_m) * u);
     for (int i = 0; i < 3; ++i) d->mocap_pos[3 * mocap_[k] + i] = centre(i);
   }
 }
@@ -204,20 +194,18 @@ void Hands::Feel(const mjData* d, double dt, Eigen::VectorXd& tau_hands, Eigen::
     s.on_link.setZero();
     if (s.phase == Phase::kWaiting || s.phase == Phase::kDone) continue;
 
-    // MuJoCo's contacts of the hand's sphere: the normal force f along the frame's normal (from
-    // geom1 to geom2) on geom2, the opposite on geom1
+    // MuJoCo's contacts of the hand's sphere: their normal forces f, and their forces on the links
     double delta = 0.0;
     for (int c = 0; c < d->ncon; ++c) {
       const mjContact& con = d->contact[c];
-      const bool first = con.geom1 == geoms_[k];
-      if ((!first && con.geom2 != geoms_[k]) || con.efc_address < 0) continue;
+      const int hand = geoms_[k];
+      if ((con.geom1 != hand && con.geom2 != hand) || con.efc_address < 0) continue;
       const double f = d->efc_force[con.efc_address];
       delta = std::max(delta, -con.dist);
       if (f == 0.0) continue;
-      const Eigen::Vector3d n(con.frame[0], con.frame[1], con.frame[2]);
-      const Eigen::Vector3d F = (first ? f : -f) * n;
+      const Eigen::Vector3d F = -ContactForceOn(model_, d, c, hand);
       mj_jac(model_, d, jacp_.data(), nullptr, con.pos,
-             model_->geom_bodyid[first ? con.geom2 : con.geom1]);
+             model_->geom_bodyid[con.geom1 == hand ? con.geom2 : con.geom1]);
       tau_hands.noalias() += jacp_.transpose() * F;
       s.force += f;
       s.on_link += F;

@@ -367,7 +367,8 @@ std::string ComposeSceneXml(const PlantModel& plant, const SceneParams& params) 
   // start; each touches the links through frictionless (condim 1) pairs, whose stiffness hands.h
   // sets once the model is compiled (CalibrateHandContacts)
   for (size_t k = 0; k < hands; ++k) {
-    out << "    <body name=\"" << HandName(k) << "\" mocap=\"true\" pos=\"0 0 -5\">\n"
+    out << "    <body name=\"" << HandName(k) << "\" mocap=\"true\" pos=\"0 0 "
+        << Num(kHandParkingZ) << "\">\n"
         << "      <geom name=\"" << HandName(k) << "\" type=\"sphere\" size=\""
         << Num(params.hands[k].radius_m)
         << "\" rgba=\"0.93 0.76 0.64 0.85\" contype=\"0\" conaffinity=\"0\" group=\"1\"/>\n"

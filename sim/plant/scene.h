@@ -26,6 +26,9 @@ namespace sim {
 // links' surfaces, which only the hands touch (hands.h)
 constexpr int kCollisionGroup = 3;
 
+// where a hand's body waits before it starts and after it is done: below the floor, out of view
+constexpr double kHandParkingZ = -5.0;
+
 // the scene's names of hand k's body and sphere (hands.h), and of a link's collision geom
 std::string HandName(size_t k);
 std::string CollisionGeomName(const std::string& body, int index);

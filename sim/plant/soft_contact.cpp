@@ -1,5 +1,7 @@
 #include "sim/plant/soft_contact.h"
 
+#include <algorithm>
+
 namespace sim {
 namespace {
 
@@ -30,6 +32,29 @@ bool IsSpringContact(const mjModel* m, int p, double k, double c) {
     if (m->pair_solimp[mjNIMP * p + i] != solimp[i]) return false;
   }
   return true;
+}
+
+std::vector<int> PairsOf(const mjModel* m, int g) {
+  std::vector<int> pairs;
+  for (int p = 0; p < m->npair; ++p) {
+    if (m->pair_geom1[p] == g || m->pair_geom2[p] == g) pairs.push_back(p);
+  }
+  return pairs;
+}
+
+int OtherGeom(const mjModel* m, int p, int g) {
+  return m->pair_geom1[p] == g ? m->pair_geom2[p] : m->pair_geom1[p];
+}
+
+Eigen::Vector3d ContactForceOn(const mjModel* m, const mjData* d, int c, int g) {
+  const mjContact& con = d->contact[c];
+  mjtNum local[6];
+  mj_contactForce(m, d, c, local);
+  Eigen::Vector3d F = Eigen::Vector3d::Zero();
+  for (int r = 0; r < std::min(con.dim, 3); ++r) {
+    F += local[r] * Eigen::Vector3d(con.frame[3 * r], con.frame[3 * r + 1], con.frame[3 * r + 2]);
+  }
+  return con.geom2 == g ? F : Eigen::Vector3d(-F);
 }
 
 double ContactAddedMass(const mjModel* m, int p) {

@@ -21,6 +21,9 @@
 
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Dense>
+#include <vector>
+
 namespace sim {
 
 constexpr double kContactImpedance = 1e-4;  // mjMINIMP: the least added mass
@@ -35,5 +38,14 @@ bool IsSpringContact(const mjModel* m, int p, double k, double c);
 
 // the added mass m_a of pair p's contact, kg
 double ContactAddedMass(const mjModel* m, int p);
+
+// the contact pairs geom g is one of (MuJoCo orders a pair's two geoms as it likes), and the
+// other geom of pair p
+std::vector<int> PairsOf(const mjModel* m, int g);
+int OtherGeom(const mjModel* m, int p, int g);
+
+// the force (W) that contact c of d exerts on the side of geom g, one of its two geoms: MuJoCo's
+// force in the contact frame (normal, then the tangents) acts on geom2, its opposite on geom1
+Eigen::Vector3d ContactForceOn(const mjModel* m, const mjData* d, int c, int g);
 
 }  // namespace sim

@@ -56,7 +56,6 @@ Controller::Controller(const RobotModel& model, double period_s, const Controlle
       solver_(model.n, Dimensions(tasks), params.dls),
       box_(std::max(1, tasks.empty() ? 1 : TaskDimension(tasks[0])), model.n, params.dls),
       task_params_(tasks),
-      M_(model.n, model.n),
       momentum_(model.n),
       coriolis_T_qd_(model.n),
       gravity_(model.n),
@@ -97,9 +96,7 @@ Controller::~Controller() = default;
 void Controller::ComputeDynamics(const Measurement& m) {
   ForwardKinematics(model_, data_, m.q);
   ForwardVelocities(model_, data_, m.qd);
-  MassMatrix(model_, data_, M_);
-  momentum_.noalias() = M_ * m.qd;
-  CoriolisTransposeTimesVelocity(model_, data_, coriolis_T_qd_);
+  MomentumAndCoriolis(model_, data_, momentum_, coriolis_T_qd_);
   Gravity(model_, data_, gravity_);
 }
 

@@ -95,7 +95,6 @@ class Controller {
   std::vector<TaskParams> task_params_;
   const ComplianceTask* compliance_ = nullptr;
   std::vector<LevelInput> inputs_;
-  Eigen::MatrixXd M_;
   Eigen::VectorXd momentum_, coriolis_T_qd_, gravity_, lower_, upper_, vmax_, qd_prev_;
   Command command_;
   StepReport report_;

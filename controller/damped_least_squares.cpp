@@ -19,8 +19,27 @@ void DlsParams::Validate() const {
   if (!(rank_tolerance > 0.0)) throw ParameterError("rank_tolerance", "expected a number > 0");
 }
 
+namespace {
+
+// lambda^2 from the smallest singular value (the rule in the header)
+double Damping(double sigma_min, const DlsParams& params) {
+  double lambda2 = params.lambda * params.lambda;
+  if (sigma_min < params.epsilon && params.epsilon > 0.0) {
+    const double ratio = sigma_min / params.epsilon;
+    lambda2 += (1.0 - ratio * ratio) * params.lambda_max * params.lambda_max;
+  }
+  return lambda2;
+}
+
+}  // namespace
+
 DampedPseudoInverse::DampedPseudoInverse(int rows)
-    : JJt_(rows, rows), UD_(rows, rows), W_(rows, rows), inverse_(rows), eigen_(rows) {
+    : JJt_(rows, rows),
+      UD_(rows, rows),
+      W_(rows, rows),
+      inverse_(rows),
+      eigen_(rows),
+      cholesky_(rows) {
   // a first decomposition sets the solver's state, so copies of this object are well defined
   eigen_.compute(Eigen::MatrixXd::Identity(rows, rows));
 }
@@ -29,28 +48,61 @@ DlsInfo DampedPseudoInverse::Compute(const Eigen::Ref<const Eigen::MatrixXd>& J,
                                      const DlsParams& params, Eigen::Ref<Eigen::MatrixXd> J_star) {
   // singular values of J from the eigenvalues of J J^T
   JJt_.noalias() = J * J.transpose();
-  eigen_.compute(JJt_);
-  const auto& sigma2 = eigen_.eigenvalues();  // ascending
   DlsInfo info;
-  info.sigma_min = std::sqrt(std::max(0.0, sigma2(0)));
-
-  // damping from the smallest singular value
-  double lambda2 = params.lambda * params.lambda;
-  if (info.sigma_min < params.epsilon && params.epsilon > 0.0) {
-    const double ratio = info.sigma_min / params.epsilon;
-    lambda2 += (1.0 - ratio * ratio) * params.lambda_max * params.lambda_max;
+  if (JJt_.rows() == 1) {
+    // one row: J J^T is its own eigenvalue, with eigenvector 1
+    const double s2 = std::max(0.0, JJt_(0, 0));
+    info.sigma_min = std::sqrt(s2);
+    const double lambda2 = Damping(info.sigma_min, params);
+    info.lambda = std::sqrt(lambda2);
+    const double inverse =
+        (lambda2 == 0.0 && s2 < params.rank_tolerance) ? 0.0 : 1.0 / (s2 + lambda2);
+    J_star.noalias() = J.transpose() * inverse;
+    return info;
   }
+  const double s2_min = std::max(0.0, SmallestEigenvalue(JJt_));
+  info.sigma_min = std::sqrt(s2_min);
+  const double lambda2 = Damping(info.sigma_min, params);
   info.lambda = std::sqrt(lambda2);
 
-  // J* = J^T U diag(1 / (sigma^2 + lambda^2)) U^T
+  if (lambda2 > 0.0 || s2_min >= params.rank_tolerance) {
+    // full rank or damped: J* = J^T (J J^T + lambda^2 I)^-1, by Cholesky
+    JJt_.diagonal().array() += lambda2;
+    cholesky_.compute(JJt_);
+    W_.setIdentity();
+    cholesky_.solveInPlace(W_);
+    J_star.noalias() = J.transpose() * W_;
+    return info;
+  }
+
+  // truncated: J* = J^T U diag(1 / sigma^2, 0 where sigma^2 is below the tolerance) U^T
+  eigen_.compute(JJt_);
+  const auto& sigma2 = eigen_.eigenvalues();  // ascending
   for (int i = 0; i < sigma2.size(); ++i) {
     const double s2 = std::max(0.0, sigma2(i));
-    inverse_(i) = (lambda2 == 0.0 && s2 < params.rank_tolerance) ? 0.0 : 1.0 / (s2 + lambda2);
+    inverse_(i) = s2 < params.rank_tolerance ? 0.0 : 1.0 / s2;
   }
   UD_ = eigen_.eigenvectors() * inverse_.asDiagonal();
   W_.noalias() = UD_ * eigen_.eigenvectors().transpose();
   J_star.noalias() = J.transpose() * W_;
   return info;
+}
+
+double DampedPseudoInverse::SmallestEigenvalue(const Eigen::MatrixXd& A) {
+  // closed forms for 2 x 2 (det / the larger eigenvalue, which nothing cancels in) and 3 x 3
+  // (Eigen's computeDirect: absolute error of order 1e-16 of the largest), the iterative solver
+  // beyond
+  if (A.rows() == 2) {
+    const double a = A(0, 0), b = A(0, 1), d = A(1, 1);
+    const double largest = 0.5 * (a + d + std::hypot(a - d, 2.0 * b));
+    return largest > 0.0 ? (a * d - b * b) / largest : 0.0;
+  }
+  if (A.rows() == 3) {
+    direct3_.computeDirect(Eigen::Matrix3d(A), Eigen::EigenvaluesOnly);
+    return direct3_.eigenvalues()(0);
+  }
+  eigen_.compute(A, Eigen::EigenvaluesOnly);
+  return eigen_.eigenvalues()(0);
 }
 
 }  // namespace controller

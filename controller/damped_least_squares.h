@@ -9,8 +9,9 @@
 // lambda^2 everywhere. With lambda_max = 0 the singular directions (sigma^2 below rank_tolerance)
 // are dropped instead: the truncated pseudo-inverse.
 //
-// Computed from the eigen-decomposition of J J^T (m x m, m the task dimension), in storage
-// allocated at construction: Compute() does not allocate.
+// sigma_min from the eigenvalues of J J^T (m x m, m the task dimension: closed form up to 3 x 3),
+// then J* by a Cholesky factorization of J J^T + lambda^2 I; the truncated pseudo-inverse from the
+// eigen-decomposition. In storage allocated at construction: Compute() does not allocate.
 #pragma once
 
 #include <Eigen/Dense>
@@ -40,9 +41,13 @@ class DampedPseudoInverse {
                   Eigen::Ref<Eigen::MatrixXd> J_star);
 
  private:
+  double SmallestEigenvalue(const Eigen::MatrixXd& A);
+
   Eigen::MatrixXd JJt_, UD_, W_;
   Eigen::VectorXd inverse_;
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen_;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> direct3_;
+  Eigen::LLT<Eigen::MatrixXd> cholesky_;
 };
 
 }  // namespace controller

@@ -26,8 +26,13 @@ void VelocityBox(const RobotModel& model, const Eigen::VectorXd& vmax, double ma
     double up = std::min(vmax(j), (q_max - q_cmd(j)) / dt);
     double down = std::max(-vmax(j), (q_min - q_cmd(j)) / dt);
     if (braking) {
-      up = std::min(up, BrakingSpeed(acceleration(j), q_max - q_cmd(j), dt));
-      down = std::max(down, -BrakingSpeed(acceleration(j), q_cmd(j) - q_min, dt));
+      // braking matters only within the distance to stop from full speed: D <= (u + 1)(u / 2 + 1)
+      // in units of a dt^2, u = vmax / (a dt), bounds it (BrakingSpeed grows with the distance)
+      const double a = acceleration(j), unit = a * dt * dt, u = vmax(j) / (a * dt);
+      const double reach = (u + 1.0) * (0.5 * u + 1.0) * unit;
+      if (!(q_max - q_cmd(j) > reach)) up = std::min(up, BrakingSpeed(a, q_max - q_cmd(j), dt));
+      if (!(q_cmd(j) - q_min > reach))
+        down = std::max(down, -BrakingSpeed(a, q_cmd(j) - q_min, dt));
     }
     upper(j) = std::max(0.0, up);
     lower(j) = std::min(0.0, down);

@@ -1,5 +1,7 @@
 #include "controller/rigid_body.h"
 
+#include <cmath>
+
 namespace controller {
 namespace {
 
@@ -17,6 +19,22 @@ Vector6 CrossForce(const Vector6& v, const Vector6& f) {
   out.head<3>() = v.head<3>().cross(f.head<3>()) + v.tail<3>().cross(f.tail<3>());
   out.tail<3>() = v.head<3>().cross(f.tail<3>());
   return out;
+}
+
+// R Rot(axis, angle): about a coordinate axis (as URDFs mostly give them) two columns mix;
+// about any other, Rodrigues' rotation
+Eigen::Matrix3d RotatedAbout(const Eigen::Matrix3d& R, const Eigen::Vector3d& axis, double angle) {
+  for (int k = 0; k < 3; ++k) {
+    const int a = (k + 1) % 3, b = (k + 2) % 3;  // the plane the rotation turns
+    if (axis(a) != 0.0 || axis(b) != 0.0 || std::abs(axis(k)) != 1.0) continue;
+    const double s = axis(k) * std::sin(angle), c = std::cos(angle);
+    Eigen::Matrix3d out;
+    out.col(k) = R.col(k);
+    out.col(a) = c * R.col(a) + s * R.col(b);
+    out.col(b) = c * R.col(b) - s * R.col(a);
+    return out;
+  }
+  return R * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
 }
 
 }  // namespace
@@ -51,7 +69,7 @@ void ForwardKinematics(const RobotModel& model, RobotData& data, const Eigen::Ve
   for (int i = 1; i <= model.n; ++i) {
     const Eigen::Vector3d& axis = model.axis[i - 1];
     Eigen::Isometry3d X_joint = model.X_parent_joint[i - 1];
-    X_joint.linear() = X_joint.linear() * Eigen::AngleAxisd(q(i - 1), axis).toRotationMatrix();
+    X_joint.linear() = RotatedAbout(X_joint.linear(), axis, q(i - 1));
     data.X_WB[i] = data.X_WB[i - 1] * X_joint;
     const Eigen::Vector3d a = data.X_WB[i].linear() * axis;
     const Eigen::Vector3d p = data.X_WB[i].translation();
@@ -125,10 +143,14 @@ void MassMatrix(const RobotModel& model, const RobotData& data, Eigen::Ref<Eigen
 }
 
 void Gravity(const RobotModel& model, const RobotData& data, Eigen::Ref<Eigen::VectorXd> g) {
-  // a static arm in gravity is a fixed base accelerating upwards: tau_k = S_k^T Ic_k [0; -g]
-  Vector6 a0;
-  a0 << 0.0, 0.0, 0.0, -model.gravity;
-  for (int k = 1; k <= model.n; ++k) g(k - 1) = data.S.col(k - 1).dot(data.Ic_W[k] * a0);
+  // a static arm in gravity is a fixed base accelerating upwards: tau_k = S_k^T Ic_k [0; -g],
+  // with Ic [0; a] = [h x a; m a]
+  const Eigen::Vector3d a0 = -model.gravity;
+  for (int k = 1; k <= model.n; ++k) {
+    const SpatialInertia& I = data.Ic_W[k];
+    g(k - 1) =
+        data.S.col(k - 1).head<3>().dot(I.h.cross(a0)) + data.S.col(k - 1).tail<3>().dot(I.m * a0);
+  }
 }
 
 void InverseDynamics(const RobotModel& model, RobotData& data, const Eigen::VectorXd& qd,
@@ -150,13 +172,15 @@ void InverseDynamics(const RobotModel& model, RobotData& data, const Eigen::Vect
   }
 }
 
-void CoriolisTransposeTimesVelocity(const RobotModel& model, RobotData& data,
-                                    Eigen::Ref<Eigen::VectorXd> out) {
-  // H_k = sum_{i>=k} I_i V_i, accumulated tip to root
+void MomentumAndCoriolis(const RobotModel& model, RobotData& data, Eigen::Ref<Eigen::VectorXd> p,
+                         Eigen::Ref<Eigen::VectorXd> coriolis_T_qd) {
+  // H_k = sum_{i>=k} I_i V_i, accumulated tip to root: p_k = S_k^T H_k,
+  // (C^T qd)_k = -S_k^T (V_k x* H_k)
   Vector6 H = Vector6::Zero();
   for (int k = model.n; k >= 1; --k) {
     H += data.I_W[k] * data.V[k];
-    out(k - 1) = -data.S.col(k - 1).dot(CrossForce(data.V[k], H));
+    p(k - 1) = data.S.col(k - 1).dot(H);
+    coriolis_T_qd(k - 1) = -data.S.col(k - 1).dot(CrossForce(data.V[k], H));
   }
 }
 

@@ -80,10 +80,11 @@ void InverseDynamics(const RobotModel& model, RobotData& data, const Eigen::Vect
                      const Eigen::VectorXd& qdd, bool with_gravity,
                      Eigen::Ref<Eigen::VectorXd> tau);
 
-// C(q, qd)^T qd for the Christoffel-consistent C (dM/dt = C + C^T), which equals the gradient of
-// the kinetic energy dT/dq: (C^T qd)_k = -S_k^T (V_k x* sum_{i>=k} I_i V_i). Needs
-// ForwardVelocities. This is the term the momentum observer (13) needs.
-void CoriolisTransposeTimesVelocity(const RobotModel& model, RobotData& data,
-                                    Eigen::Ref<Eigen::VectorXd> out);
+// The generalized momentum p = M(q) qd and C(q, qd)^T qd, in one pass tip to root (needs
+// ForwardVelocities): with H_k = sum_{i>=k} I_i V_i, p_k = S_k^T H_k, and for the
+// Christoffel-consistent C (dM/dt = C + C^T) C^T qd is the gradient of the kinetic energy dT/dq,
+// (C^T qd)_k = -S_k^T (V_k x* H_k). These are the terms the momentum observer (13) needs.
+void MomentumAndCoriolis(const RobotModel& model, RobotData& data, Eigen::Ref<Eigen::VectorXd> p,
+                         Eigen::Ref<Eigen::VectorXd> coriolis_T_qd);
 
 }  // namespace controller

@@ -29,7 +29,7 @@ TaskPrioritySolver::TaskPrioritySolver(int n, const std::vector<int>& dims, cons
     inverses_.emplace_back(rows);
     Jbar_.emplace_back(rows, n);
     Jstar_.emplace_back(n, rows);
-    residual_.emplace_back(rows);
+    residual_.emplace_back(m == 0 ? n : m);  // a joint-space level's xd - qd has n rows
   }
 }
 
@@ -54,18 +54,26 @@ void TaskPrioritySolver::Solve(const std::vector<LevelInput>& levels, const Eige
     if (i + 1 == dims_.size()) P_last_ = P_;
     if (dims_[i] == 0) {
       // joint-space level: Jbar = P, Jbar^+ = P
-      delta_.noalias() = P_ * level.xd;
-      delta_.noalias() -= P_ * qd;
+      residual_[i] = level.xd - qd;
+      delta_.noalias() = P_ * residual_[i];
       report.dls = DlsInfo{};
       P_.setZero();
     } else {
-      // Jbar = J P, delta = Jbar* (xd - J qd), P -= Jbar* Jbar
-      Jbar_[i].noalias() = level.J * P_;
+      // Jbar = J P (J itself under the first level's P = I), delta = Jbar* (xd - J qd),
+      // P -= Jbar* Jbar
+      if (i == 0) {
+        Jbar_[i] = level.J;
+      } else {
+        Jbar_[i].noalias() = level.J * P_;
+      }
       report.dls = inverses_[i].Compute(Jbar_[i], dls_, Jstar_[i]);
       residual_[i] = level.xd;
       residual_[i].noalias() -= level.J * qd;
       delta_.noalias() = Jstar_[i] * residual_[i];
-      P_.noalias() -= Jstar_[i] * Jbar_[i];
+      // as rank-one updates, column by column (Eigen's small dynamic product is slower)
+      for (Eigen::Index k = 0; k < Jbar_[i].rows(); ++k) {
+        for (Eigen::Index j = 0; j < n_; ++j) P_.col(j) -= Jbar_[i](k, j) * Jstar_[i].col(k);
+      }
     }
     report.scale = FeasibleScale(qd, delta_, lower, upper);
     report.saturated = false;

@@ -103,18 +103,13 @@ const ComplianceParams* FindCompliance(const std::vector<TaskParams>& tasks) {
 // --- tip position and pose ---
 
 TipTask::TipTask(const RobotModel& model, const TipPositionParams& params)
-    : model_(model),
-      pose_(false),
-      gain_(params.gain_per_s),
-      orientation_gain_(0.0),
-      J6_(6, model.n) {}
+    : model_(model), pose_(false), gain_(params.gain_per_s), orientation_gain_(0.0) {}
 
 TipTask::TipTask(const RobotModel& model, const TipPoseParams& params)
     : model_(model),
       pose_(true),
       gain_(params.gain_per_s),
-      orientation_gain_(params.orientation_gain_per_s),
-      J6_(6, model.n) {}
+      orientation_gain_(params.orientation_gain_per_s) {}
 
 void TipTask::Reset(const Eigen::VectorXd&, const RobotData& data, const Trajectory& reference) {
   reference_ = &reference;
@@ -126,8 +121,7 @@ void TipTask::Update(const TaskInput& in, LevelInput& out) {
   reference_->Evaluate(in.t, &p_d, &v_d);
   const Eigen::Isometry3d X = FramePose(in.data, model_.tool);
   if (!pose_) {
-    FrameJacobian(model_, in.data, model_.tool, J6_);
-    out.J = J6_.topRows<3>();
+    PointJacobian(model_, in.data, model_.tool.body, X.translation(), out.J);
     out.xd = v_d + gain_ * (p_d - X.translation());
     return;
   }
@@ -154,8 +148,9 @@ void JointTrackingTask::Update(const TaskInput& in, LevelInput& out) {
     da = params_.amplitude_rad * 30.0 * u * u * (1.0 - u) * (1.0 - u) / params_.fade_in_s;
   }
   const double w = params_.omega_rad_per_s;
-  const double q_d = offset_ + a * std::sin(w * t);
-  const double qd_d = a * w * std::cos(w * t) + da * std::sin(w * t);
+  const double sine = std::sin(w * t), cosine = std::cos(w * t);
+  const double q_d = offset_ + a * sine;
+  const double qd_d = a * w * cosine + da * sine;
   out.J.setZero();
   out.J(0, params_.joint) = 1.0;
   out.xd(0) = qd_d + params_.gain_per_s * (q_d - in.q(params_.joint));

@@ -104,7 +104,6 @@ class TipTask final : public Task {
   double gain_, orientation_gain_;
   const Trajectory* reference_ = nullptr;
   Eigen::Matrix3d R_d_ = Eigen::Matrix3d::Identity();  // pose: the start orientation, held
-  Eigen::MatrixXd J6_;
 };
 
 class JointTrackingTask final : public Task {

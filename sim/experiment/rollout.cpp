@@ -159,7 +159,7 @@ void TraceSink::OnEnd(const controller::Controller& controller, const SimulatedR
 namespace {
 
 // a per-joint value as one number when every joint has it, else the list
-std::string Values(const Eigen::VectorXd& v) {
+std::string ValuesText(const Eigen::VectorXd& v) {
   std::ostringstream out;
   out << std::setprecision(4);
   if (v.size() > 0 && (v.array() == v(0)).all()) {
@@ -191,8 +191,8 @@ std::vector<std::pair<std::string, std::string>> FrameCaption(const Scenario& s)
     levels += (levels.empty() ? "" : " > ") + std::visit(LevelName{}, task);
   }
   if (const controller::ComplianceParams* c = controller::FindCompliance(s.tasks)) {
-    law = std::visit(LevelName{}, controller::TaskParams(*c)) + ": Md " + Values(c->law.Md) +
-          ", Cd " + Values(c->law.Cd) + ", Kd " + Values(c->law.Kd);
+    law = std::visit(LevelName{}, controller::TaskParams(*c)) + ": Md " + ValuesText(c->law.Md) +
+          ", Cd " + ValuesText(c->law.Cd) + ", Kd " + ValuesText(c->law.Kd);
   }
   return {{"law", law}, {"levels", levels}};
 }

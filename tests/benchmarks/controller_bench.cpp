@@ -81,15 +81,13 @@ BENCHMARK(BM_Part_FkJacobian);
 void BM_Part_MassCoriolisGravity(benchmark::State& state) {
   const auto& m = Robot();
   controller::RobotData d(m);
-  Eigen::MatrixXd M(m.n, m.n);
-  Eigen::VectorXd ct(m.n), g(m.n), qd = Eigen::VectorXd::Constant(m.n, 0.3);
+  Eigen::VectorXd p(m.n), ct(m.n), g(m.n), qd = Eigen::VectorXd::Constant(m.n, 0.3);
   controller::ForwardKinematics(m, d, CaseSix().robot.start_q);
   for (auto _ : state) {
     controller::ForwardVelocities(m, d, qd);
-    controller::MassMatrix(m, d, M);
-    controller::CoriolisTransposeTimesVelocity(m, d, ct);
+    controller::MomentumAndCoriolis(m, d, p, ct);
     controller::Gravity(m, d, g);
-    benchmark::DoNotOptimize(M.data());
+    benchmark::DoNotOptimize(p.data());
   }
 }
 BENCHMARK(BM_Part_MassCoriolisGravity);

@@ -49,14 +49,19 @@ struct Golden {
 // The realistic robot interface (its settings default to the ideal robot) left the time series
 // identical; summary.json gained figures: law_final_displacement_rad, the estimate's range in the
 // pushes, the response delay, the displacements' directions against the torques, and the hands'
-// and the board's contact figures (0 without them), and the tracking verdict ("ok").
+// and the board's contact figures (0 without them), and the tracking verdict ("ok"). The faster
+// controller step (sigma_min in closed form and J* by Cholesky, the momentum from the pass of
+// C^T qd, rotations about coordinate axes, the projector by rank-one updates) changed values at
+// rounding only: compared file by file with the version before, at most 0.15 % of the time
+// series' values differ, by about one unit in the last place of their single precision, and
+// every figure of summary.json agrees to 5e-11 (relative).
 constexpr Golden kGolden[] = {
-    {"case_1.yaml", "I", 0xdacee7326c1dbe50ULL, 0xaa4123ecedbd3e50ULL},
-    {"case_2.yaml", "II", 0x61f0e18d9e7cc14aULL, 0x333b4435eb9c98e1ULL},
-    {"case_3.yaml", "III", 0xae79ef60e46dd714ULL, 0x4452a5db06d65e7eULL},
-    {"case_4.yaml", "IV", 0x6fe3204d48c82a59ULL, 0x7938f204cc0620ecULL},
-    {"case_5.yaml", "V", 0x33592da877d26da9ULL, 0x1ab38132bb3d5307ULL},
-    {"case_6.yaml", "VI", 0xdb77d0bbc75310f0ULL, 0xfd28db34fa78eaf0ULL},
+    {"case_1.yaml", "I", 0x5771cca160a15b28ULL, 0x99bc90e3a492eb12ULL},
+    {"case_2.yaml", "II", 0x88375bd0d9ae7195ULL, 0xdbcbaec9dcdca824ULL},
+    {"case_3.yaml", "III", 0x2c585bd6e2e54a95ULL, 0x3afe7352d5b64d08ULL},
+    {"case_4.yaml", "IV", 0xea2679aed017ae55ULL, 0x8dc2eb90ac0c477bULL},
+    {"case_5.yaml", "V", 0xf917deef0505dcfcULL, 0x28f4d77c56a8ed7fULL},
+    {"case_6.yaml", "VI", 0x828fa1335f9a7f88ULL, 0xcc03ceebea15c32eULL},
 };
 
 TEST(Golden, TheSixCasesWriteTheSameTimeSeriesAndFigures) {

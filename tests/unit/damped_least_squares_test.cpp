@@ -35,6 +35,59 @@ TEST(DampedLeastSquares, FarFromSingularIsThePseudoInverseWithItsFourProperties)
   }
 }
 
+// Every task dimension (the one-row, the 2 x 2 and 3 x 3 closed forms, the iterative solver
+// beyond), far from a singularity, near one (damped) and at one (truncated), against the SVD:
+// J* = V diag(sigma / (sigma^2 + lambda^2)) U^T, lambda from the smallest singular value
+TEST(DampedLeastSquares, EveryTaskDimensionMatchesTheSvdsDampedInverse) {
+  const DlsParams params{0.04, 0.04, 1e-12};
+  for (int m = 1; m <= 6; ++m) {
+    for (unsigned seed = 0; seed < 10; ++seed) {
+      for (double shrink : {1.0, 0.3, 0.0}) {  // the last row's own direction scaled
+        Eigen::MatrixXd J = RandomMatrix(m, 7, 100 * m + seed);
+        // make the last row nearly (or exactly) a combination of the others
+        const Eigen::RowVectorXd own = J.row(m - 1);
+        J.row(m - 1) = (m > 1 ? Eigen::RowVectorXd(0.5 * J.row(0)) : Eigen::RowVectorXd::Zero(7)) +
+                       shrink * (seed % 2 ? 0.05 : 1.0) * own;
+        Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+        const Eigen::VectorXd sigma = svd.singularValues();
+        const double sigma_min = sigma(m - 1);
+        double lambda2 = 0.0;
+        if (sigma_min < params.epsilon) {
+          const double r = sigma_min / params.epsilon;
+          lambda2 = (1.0 - r * r) * params.lambda_max * params.lambda_max;
+        }
+        Eigen::MatrixXd reference = Eigen::MatrixXd::Zero(7, m);
+        for (int i = 0; i < m; ++i) {
+          if (sigma(i) * sigma(i) + lambda2 > 0.0)
+            reference += sigma(i) / (sigma(i) * sigma(i) + lambda2) * svd.matrixV().col(i) *
+                         svd.matrixU().col(i).transpose();
+        }
+        DampedPseudoInverse dls(m);
+        Eigen::MatrixXd Jd(7, m);
+        const DlsInfo info = dls.Compute(J, params, Jd);
+        const std::string where = std::to_string(m) + " rows, seed " + std::to_string(seed) +
+                                  ", shrink " + std::to_string(shrink);
+        // sigma^2 from the eigenvalues of J J^T: to rounding of the largest
+        EXPECT_NEAR(info.sigma_min * info.sigma_min, sigma_min * sigma_min,
+                    1e-14 * sigma(0) * sigma(0))
+            << where;
+        EXPECT_NEAR(info.lambda * info.lambda, lambda2, 1e-12) << where;
+        EXPECT_LT((Jd - reference).norm(), 1e-10 * (1.0 + reference.norm())) << where;
+      }
+    }
+  }
+  // and the truncated inverse (no damping) of an exactly rank-deficient J: its pseudo-inverse
+  for (int m = 2; m <= 6; ++m) {
+    Eigen::MatrixXd J = RandomMatrix(m, 7, 7 * m);
+    J.row(m - 1) = 0.5 * J.row(0) - 0.25 * J.row(m - 2);
+    DampedPseudoInverse dls(m);
+    Eigen::MatrixXd Jd(7, m);
+    dls.Compute(J, DlsParams{0.0, 0.0, 1e-12}, Jd);
+    const Eigen::MatrixXd reference = J.completeOrthogonalDecomposition().pseudoInverse();
+    EXPECT_LT((Jd - reference).norm(), 1e-9 * reference.norm()) << m << " rows";
+  }
+}
+
 TEST(DampedLeastSquares, KnownJacobianHasClosedFormDampedInverse) {
   // J = diag(2, s) padded with a zero column: J* = diag(2/(4 + l^2), s/(s^2 + l^2))^T
   const double s = 0.01, eps = 0.1, lambda_max = 0.2;

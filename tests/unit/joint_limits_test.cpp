@@ -7,6 +7,8 @@
 #include <cmath>
 #include <random>
 
+#include "test_robot.h"
+
 namespace controller {
 namespace {
 
@@ -55,6 +57,41 @@ TEST(BrakingSpeed, TendsToTheContinuousCurveAndWholeStepsAreExact) {
   EXPECT_EQ(BrakingSpeed(a, 0.0, dt), 0.0);
   EXPECT_EQ(BrakingSpeed(a, -1.0, dt), 0.0);                        // past the end: stop
   EXPECT_NEAR(BrakingSpeed(INFINITY, 0.01, dt), 0.01 / dt, 1e-12);  // no limit: the range alone
+}
+
+// The box leaves the braking curve out far from the range's ends (where it cannot bind): the same
+// box as with the curve applied at every joint and distance
+TEST(VelocityBox, FarFromTheEndsItIsTheBoxWithTheBrakingCurveEverywhere) {
+  const RobotModel& m = testing_support::Iiwa();
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double dt = 0.002, margin = 0.01;
+  Eigen::VectorXd lower(m.n), upper(m.n), q(m.n), vmax(m.n), a(m.n);
+  int braked = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    for (int j = 0; j < m.n; ++j) {
+      const JointLimits& lim = m.limits[j];
+      // near an end more often than not, and now and then past it
+      const double s = trial % 3 == 0 ? unit(rng) : std::pow(unit(rng), 6.0);
+      q(j) = unit(rng) < 0.5 ? lim.lower + margin + (lim.upper - lim.lower) * s - 0.01
+                             : lim.upper - margin - (lim.upper - lim.lower) * s + 0.01;
+      vmax(j) = (0.05 + unit(rng)) * lim.velocity;
+      a(j) = trial % 50 == 0 ? INFINITY : 0.5 + 30.0 * unit(rng);
+    }
+    VelocityBox(m, vmax, margin, a, q, dt, lower, upper);
+    for (int j = 0; j < m.n; ++j) {
+      const JointLimits& lim = m.limits[j];
+      const double q_max = lim.upper - margin, q_min = lim.lower + margin;
+      const double up =
+          std::min({vmax(j), (q_max - q(j)) / dt, BrakingSpeed(a(j), q_max - q(j), dt)});
+      const double down =
+          std::max({-vmax(j), (q_min - q(j)) / dt, -BrakingSpeed(a(j), q(j) - q_min, dt)});
+      EXPECT_EQ(upper(j), std::max(0.0, up)) << "joint " << j << ", trial " << trial;
+      EXPECT_EQ(lower(j), std::min(0.0, down)) << "joint " << j << ", trial " << trial;
+      braked += BrakingSpeed(a(j), q_max - q(j), dt) < std::min(vmax(j), (q_max - q(j)) / dt);
+    }
+  }
+  EXPECT_GT(braked, 300);  // the curve bound often: the comparison means something
 }
 
 }  // namespace

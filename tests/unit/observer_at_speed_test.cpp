@@ -72,10 +72,10 @@ TEST(MomentumObserver, OnTheSevenJointArmAtSpeedItFollowsTheTrueTorqueWithItsLag
     }
     // the observer with the sampled state and the torque that acted over the period
     arm.Dynamics(q, qd);
-    CoriolisTransposeTimesVelocity(arm.m, arm.data, cTqd);
+    MomentumAndCoriolis(arm.m, arm.data, p, cTqd);
     Gravity(arm.m, arm.data, g);
     largest_coriolis = std::max(largest_coriolis, cTqd.cwiseAbs().maxCoeff());
-    observer.Update(dt, arm.M * qd, motor, cTqd, g);
+    observer.Update(dt, p, motor, cTqd, g);
     const double t = k * dt;
     const Eigen::VectorXd& r = observer.residual();
     if (t < t_push) before = std::max(before, r.cwiseAbs().maxCoeff());

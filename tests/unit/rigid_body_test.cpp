@@ -22,6 +22,28 @@ TEST(RigidBody, StraightUpPostureHasTheDatasheetFlangeHeight) {
   EXPECT_NEAR(tip.z(), 1.306 + 0.026 + 0.105, 1e-12);
 }
 
+// Joint axes along a coordinate axis (either sign) and skewed ones give the poses of the rotation
+// about them: the chain composed again here with Eigen's angle-axis rotation
+TEST(RigidBody, EveryJointAxisDirectionGivesTheRotationAboutIt) {
+  RobotModel m = Iiwa();
+  const Eigen::Vector3d skew = Eigen::Vector3d(0.3, -0.5, 0.8).normalized();
+  const std::vector<Eigen::Vector3d> axes{
+      Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitZ(), skew,
+      Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ()};
+  m.axis = axes;
+  RobotData d(m);
+  std::mt19937_64 rng(21);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd q = RandomConfiguration(m, rng);
+    ForwardKinematics(m, d, q);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    for (int i = 0; i < m.n; ++i) {
+      X = X * m.X_parent_joint[i] * Eigen::AngleAxisd(q(i), axes[i]);
+      EXPECT_LT((d.X_WB[i + 1].matrix() - X.matrix()).norm(), 1e-12) << "body " << i + 1;
+    }
+  }
+}
+
 TEST(RigidBody, JacobianMatchesFiniteDifferencesOfTheTipPose) {
   const RobotModel& m = Iiwa();
   RobotData d(m);
@@ -102,7 +124,7 @@ TEST(RigidBody, CoriolisTransposeEqualsMdotQdMinusCQd) {
   RobotData d(m);
   std::mt19937_64 rng(13);
   Eigen::MatrixXd Mp(m.n, m.n), Mm(m.n, m.n);
-  Eigen::VectorXd Cqd(m.n), CTqd(m.n);
+  Eigen::VectorXd Cqd(m.n), CTqd(m.n), p(m.n);
   for (int trial = 0; trial < 20; ++trial) {
     const Eigen::VectorXd q = RandomConfiguration(m, rng);
     const Eigen::VectorXd qd = RandomVector(m.n, 2.0, rng);
@@ -115,9 +137,13 @@ TEST(RigidBody, CoriolisTransposeEqualsMdotQdMinusCQd) {
     ForwardKinematics(m, d, q);
     ForwardVelocities(m, d, qd);
     InverseDynamics(m, d, qd, Eigen::VectorXd::Zero(m.n), false, Cqd);
-    CoriolisTransposeTimesVelocity(m, d, CTqd);
+    MomentumAndCoriolis(m, d, p, CTqd);
     EXPECT_LT((CTqd - (Mdot * qd - Cqd)).norm(), 1e-6 * (1.0 + CTqd.norm()));
     EXPECT_GT(CTqd.norm(), 1e-3);  // not trivially zero
+    // and the momentum of the same pass is M qd
+    Eigen::MatrixXd M(m.n, m.n);
+    MassMatrix(m, d, M);
+    EXPECT_LT((p - M * qd).norm(), 1e-12 * (1.0 + p.norm()));
   }
 }
 

@@ -17,7 +17,9 @@ if(TESTBED_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(TESTBED_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 and line tables only (-g1): half the build time of -O2 -g, the reports keep their
+  # functions, files and lines
+  add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -45,6 +47,9 @@ function(testbed_layer name)
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} ${ARG_LINKS})
   target_compile_options(${name} PRIVATE ${TESTBED_WARNINGS})
+  # a layer's sources compiled together (in batches of 8): each parses Eigen and its other headers
+  # and instantiates their templates once, not once a file
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON)
 endfunction()
 
 # controller/: the controller core, a pure library: Eigen and urdfdom only, never MuJoCo

@@ -40,8 +40,10 @@ DampedPseudoInverse::DampedPseudoInverse(int rows)
       inverse_(rows),
       eigen_(rows),
       cholesky_(rows) {
-  // a first decomposition sets the solver's state, so copies of this object are well defined
+  // a first decomposition sets each solver's state, so copies of this object are well defined
   eigen_.compute(Eigen::MatrixXd::Identity(rows, rows));
+  direct3_.computeDirect(Eigen::Matrix3d::Identity(), Eigen::EigenvaluesOnly);
+  cholesky_.compute(Eigen::MatrixXd::Identity(rows, rows));
 }
 
 DlsInfo DampedPseudoInverse::Compute(const Eigen::Ref<const Eigen::MatrixXd>& J,

@@ -252,6 +252,8 @@ std::string RunCommand(const std::string& args) {
   return std::string(TESTBED_BINARY) + " run " + kSource + "/scenarios/case_1.yaml --quiet " + args;
 }
 
+// (the second time with one rasterizer thread, as a batch renders runs side by side: OSMesa's
+// llvmpipe splits a frame into tiles among its threads, the pixels do not depend on how many)
 TEST(Render, RenderingTwiceGivesTheSameBytesAndNeverChangesTheSimulation) {
   const fs::path a = testing_support::TempPath("render_a"),
                  b = testing_support::TempPath("render_b"),
@@ -263,8 +265,9 @@ TEST(Render, RenderingTwiceGivesTheSameBytesAndNeverChangesTheSimulation) {
                                    " --render-dir " + (a / "renders").string())
                             .c_str()),
             0);
-  ASSERT_EQ(std::system(RunCommand("--out " + (b / "results").string() + common + render +
-                                   " --render-dir " + (b / "renders").string())
+  ASSERT_EQ(std::system(("LP_NUM_THREADS=1 " +
+                         RunCommand("--out " + (b / "results").string() + common + render +
+                                    " --render-dir " + (b / "renders").string()))
                             .c_str()),
             0);
   ASSERT_EQ(std::system(RunCommand("--out " + (plain / "results").string() + common).c_str()), 0);

@@ -105,7 +105,7 @@ void Controller::Reset(const Measurement& first) {
   ComputeDynamics(first);
   observer_.Reset(momentum_);
   reference_ = MakeReference(reference_params_, FramePose(data_, model_.tool).translation());
-  for (auto& task : tasks_) task->Reset(first.q, data_, *reference_);
+  for (auto& task : tasks_) task->Reset(first.q, data_);
   command_.q = first.q;
   command_.qd.setZero();
 }
@@ -119,7 +119,8 @@ const Command& Controller::Step(const Measurement& m) {
   observer_.Update(dt, momentum_, m.tau, coriolis_T_qd_, gravity_);
 
   // every level's Jacobian and task velocity
-  const TaskInput in{t, dt, m.q, data_, observer_.residual()};
+  reference_->Evaluate(t, &report_.p_desired, &v_desired_);
+  const TaskInput in{t, dt, m.q, data_, observer_.residual(), report_.p_desired, v_desired_};
   for (size_t i = 0; i < tasks_.size(); ++i) tasks_[i]->Update(in, inputs_[i]);
 
   // the box: speed limits, the range, and braking before the range ends (joint_limits.h)
@@ -148,8 +149,6 @@ const Command& Controller::Step(const Measurement& m) {
 
   // report
   report_.p_tip = FramePose(data_, model_.tool).translation();
-  Eigen::Vector3d v_d;
-  reference_->Evaluate(t, &report_.p_desired, &v_d);
   report_.tau_ext_hat = observer_.residual();
   for (size_t i = 0; i < tasks_.size(); ++i) report_.levels[i] = solver_.reports()[i];
   if (compliance_ != nullptr) {

@@ -91,6 +91,7 @@ class Controller {
   TaskPrioritySolver solver_;
   MainTaskBoxProjection box_;
   std::unique_ptr<Trajectory> reference_;
+  Eigen::Vector3d v_desired_ = Eigen::Vector3d::Zero();  // the reference's velocity this step
   std::vector<std::unique_ptr<Task>> tasks_;
   std::vector<TaskParams> task_params_;
   const ComplianceTask* compliance_ = nullptr;

@@ -68,7 +68,7 @@ void TaskPrioritySolver::Solve(const std::vector<LevelInput>& levels, const Eige
       }
       report.dls = inverses_[i].Compute(Jbar_[i], dls_, Jstar_[i]);
       residual_[i] = level.xd;
-      residual_[i].noalias() -= level.J * qd;
+      if (i > 0) residual_[i].noalias() -= level.J * qd;  // qd is 0 before the first level
       delta_.noalias() = Jstar_[i] * residual_[i];
       // as rank-one updates, column by column (Eigen's small dynamic product is slower)
       for (Eigen::Index k = 0; k < Jbar_[i].rows(); ++k) {

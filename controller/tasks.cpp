@@ -111,14 +111,12 @@ TipTask::TipTask(const RobotModel& model, const TipPoseParams& params)
       gain_(params.gain_per_s),
       orientation_gain_(params.orientation_gain_per_s) {}
 
-void TipTask::Reset(const Eigen::VectorXd&, const RobotData& data, const Trajectory& reference) {
-  reference_ = &reference;
+void TipTask::Reset(const Eigen::VectorXd&, const RobotData& data) {
   R_d_ = FramePose(data, model_.tool).linear();
 }
 
 void TipTask::Update(const TaskInput& in, LevelInput& out) {
-  Eigen::Vector3d p_d, v_d;
-  reference_->Evaluate(in.t, &p_d, &v_d);
+  const Eigen::Vector3d &p_d = in.p_desired, &v_d = in.v_desired;
   const Eigen::Isometry3d X = FramePose(in.data, model_.tool);
   if (!pose_) {
     PointJacobian(model_, in.data, model_.tool.body, X.translation(), out.J);
@@ -134,7 +132,7 @@ void TipTask::Update(const TaskInput& in, LevelInput& out) {
 
 // --- joint tracking ---
 
-void JointTrackingTask::Reset(const Eigen::VectorXd& q0, const RobotData&, const Trajectory&) {
+void JointTrackingTask::Reset(const Eigen::VectorXd& q0, const RobotData&) {
   offset_ = params_.offset_rad ? *params_.offset_rad : q0(params_.joint);
 }
 

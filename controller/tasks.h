@@ -77,15 +77,15 @@ struct TaskInput {
   const Eigen::VectorXd& q;
   const RobotData& data;
   const Eigen::VectorXd& tau_ext_hat;
+  const Eigen::Vector3d &p_desired, &v_desired;  // the reference at t, evaluated once a step
 };
 
 // Builds the Jacobian and the task velocity of one level.
 class Task {
  public:
   virtual ~Task() = default;
-  // at the start: the measured posture, its kinematics and the reference built from them
-  virtual void Reset(const Eigen::VectorXd& q0, const RobotData& data,
-                     const Trajectory& reference) = 0;
+  // at the start: the measured posture and its kinematics
+  virtual void Reset(const Eigen::VectorXd& q0, const RobotData& data) = 0;
   virtual void Update(const TaskInput& in, LevelInput& out) = 0;
 };
 
@@ -94,23 +94,20 @@ class TipTask final : public Task {
  public:
   TipTask(const RobotModel& model, const TipPositionParams& params);
   TipTask(const RobotModel& model, const TipPoseParams& params);
-  void Reset(const Eigen::VectorXd& q0, const RobotData& data,
-             const Trajectory& reference) override;
+  void Reset(const Eigen::VectorXd& q0, const RobotData& data) override;
   void Update(const TaskInput& in, LevelInput& out) override;
 
  private:
   const RobotModel& model_;
   bool pose_;
   double gain_, orientation_gain_;
-  const Trajectory* reference_ = nullptr;
   Eigen::Matrix3d R_d_ = Eigen::Matrix3d::Identity();  // pose: the start orientation, held
 };
 
 class JointTrackingTask final : public Task {
  public:
   explicit JointTrackingTask(const JointTrackingParams& params) : params_(params) {}
-  void Reset(const Eigen::VectorXd& q0, const RobotData& data,
-             const Trajectory& reference) override;
+  void Reset(const Eigen::VectorXd& q0, const RobotData& data) override;
   void Update(const TaskInput& in, LevelInput& out) override;
 
  private:
@@ -121,7 +118,7 @@ class JointTrackingTask final : public Task {
 class ComplianceTask final : public Task {
  public:
   ComplianceTask(const RobotModel& model, const ComplianceParams& params);
-  void Reset(const Eigen::VectorXd&, const RobotData&, const Trajectory&) override { law_.Reset(); }
+  void Reset(const Eigen::VectorXd&, const RobotData&) override { law_.Reset(); }
   void Update(const TaskInput& in, LevelInput& out) override;
   const ViscoelasticLaw& law() const { return law_; }
   const Eigen::VectorXd& spring() const { return tau_s_; }  // tau_s of (28), N m

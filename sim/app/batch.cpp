@@ -7,7 +7,6 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
-#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -19,7 +18,6 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "sim/experiment/figures.h"
 #include "sim/experiment/results.h"
@@ -42,7 +40,6 @@ struct Job {
   std::string scenario;                              // its resolved scenario, as the run records it
   bool timeseries = true;                            // the run writes its time series ...
   TimeseriesFormat format = TimeseriesFormat::kCsv;  // ... in this format
-  bool renders = false;                              // it writes frames
 };
 
 volatile std::sig_atomic_t g_interrupted = 0;
@@ -132,9 +129,8 @@ std::string ShellQuote(const std::string& s) {
   return out + "'";
 }
 
-// starts the run with its standard error into `log`, for the reason of a failure, with our
-// environment and `extra` (NAME=value entries)
-pid_t Spawn(const Job& job, const fs::path& log, const std::vector<std::string>& extra) {
+// starts the run with its standard error into `log`, for the reason of a failure
+pid_t Spawn(const Job& job, const fs::path& log) {
   std::vector<std::string> args = job.args;
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -143,13 +139,8 @@ pid_t Spawn(const Job& job, const fs::path& log, const std::vector<std::string>&
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(),
                                    O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<std::string> variables = extra;
-  std::vector<char*> envp;
-  for (char** e = environ; *e != nullptr; ++e) envp.push_back(*e);
-  for (std::string& v : variables) envp.push_back(v.data());
-  envp.push_back(nullptr);
   pid_t pid = 0;
-  const int error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
+  const int error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (error != 0) throw std::runtime_error("cannot start " + job.args[0]);
   return pid;
@@ -264,7 +255,6 @@ int RunBatch(const BatchOptions& o) {
         if (!o.render_args.empty() && (r == 0 || o.render_all)) {
           job.args.push_back("--render");
           job.args.insert(job.args.end(), o.render_args.begin(), o.render_args.end());
-          job.renders = true;
         }
         job.rep = r;
         job.dir = RunDirectory(dir, s.case_name, r);
@@ -322,21 +312,6 @@ int RunBatch(const BatchOptions& o) {
                  jobs.size() - todo.size(), jobs.size(), todo.size());
   }
 
-  // the rendered runs first: the longest, they then share the cores from the start rather than
-  // one finishing alone at the end; and when several render at once, OSMesa's rasterizer
-  // (llvmpipe, a thread per core by default) gets its share of the cores, not every core each:
-  // the same frames, byte for byte, for less work (README, "Performance")
-  std::stable_partition(todo.begin(), todo.end(), [](const Job* job) { return job->renders; });
-  const long rendering =
-      std::count_if(todo.begin(), todo.end(), [](const Job* job) { return job->renders; });
-  const long together = std::min<long>(std::max(1, o.jobs), rendering);
-  std::vector<std::string> render_environment;
-  if (together > 1 && std::getenv("LP_NUM_THREADS") == nullptr) {
-    const long cores = std::max(1u, std::thread::hardware_concurrency());
-    render_environment.push_back("LP_NUM_THREADS=" +
-                                 std::to_string(std::max(1L, cores / together)));
-  }
-
   // run them, --jobs at a time; SIGINT stops the batch cleanly
   g_interrupted = 0;
   struct sigaction action {
@@ -355,8 +330,7 @@ int RunBatch(const BatchOptions& o) {
     while (!g_interrupted && running.size() < static_cast<size_t>(std::max(1, o.jobs)) &&
            next < todo.size()) {
       const fs::path log = logs / ("start-" + std::to_string(started++));
-      const pid_t pid = Spawn(
-          *todo[next], log, todo[next]->renders ? render_environment : std::vector<std::string>{});
+      const pid_t pid = Spawn(*todo[next], log);
       fs::rename(log, log_of(pid));
       running[pid] = todo[next];
       ++next;

@@ -48,9 +48,9 @@ def main(directory):
         row("controller step, case VI's stack", "%.2f us" % (ours * 1e6), "<= 1.5 us", ours <= 1.5e-6)
         row("the same work in orocos KDL", "%.2f us: ours %.1fx faster" % (kdl * 1e6, kdl / ours), ">= 8x",
             kdl / ours >= 8)
-    parts = ["BM_Part_FkJacobian", "BM_Part_MassCoriolisGravity", "BM_Part_OneDlsLevel", "BM_Part_Observer"]
+    parts = ["BM_Part_FkJacobian", "BM_Part_MomentumCoriolisGravity", "BM_Part_OneDlsLevel", "BM_Part_Observer"]
     if have(c, *parts):
-        row("parts: FK + Jacobian / M, C^T qd, g / one DLS level / observer",
+        row("parts: FK + Jacobian / p = M qd, C^T qd, g / one DLS level / observer",
             " / ".join("%.2f" % (c[p]["s"] * 1e6) for p in parts) + " us")
     levels = ["BM_ControllerStep_Levels/%d" % i for i in range(1, 6)]
     if have(c, *levels):

@@ -78,7 +78,7 @@ void BM_Part_FkJacobian(benchmark::State& state) {
 }
 BENCHMARK(BM_Part_FkJacobian);
 
-void BM_Part_MassCoriolisGravity(benchmark::State& state) {
+void BM_Part_MomentumCoriolisGravity(benchmark::State& state) {
   const auto& m = Robot();
   controller::RobotData d(m);
   Eigen::VectorXd p(m.n), ct(m.n), g(m.n), qd = Eigen::VectorXd::Constant(m.n, 0.3);
@@ -88,9 +88,11 @@ void BM_Part_MassCoriolisGravity(benchmark::State& state) {
     controller::MomentumAndCoriolis(m, d, p, ct);
     controller::Gravity(m, d, g);
     benchmark::DoNotOptimize(p.data());
+    benchmark::DoNotOptimize(ct.data());
+    benchmark::DoNotOptimize(g.data());
   }
 }
-BENCHMARK(BM_Part_MassCoriolisGravity);
+BENCHMARK(BM_Part_MomentumCoriolisGravity);
 
 void BM_Part_OneDlsLevel(benchmark::State& state) {
   Eigen::MatrixXd J = Eigen::MatrixXd::Random(3, 7), Js(7, 3);

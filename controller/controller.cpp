@@ -93,6 +93,37 @@ Controller::Controller(const RobotModel& model, double period_s, const Controlle
 
 Controller::~Controller() = default;
 
+Controller::Controller(const Controller& other)
+    : model_(other.model_),
+      period_s_(other.period_s_),
+      params_(other.params_),
+      reference_params_(other.reference_params_),
+      data_(other.data_),
+      observer_(other.observer_),
+      solver_(other.solver_),
+      box_(other.box_),
+      reference_(other.reference_),
+      v_desired_(other.v_desired_),
+      task_params_(other.task_params_),
+      inputs_(other.inputs_),
+      momentum_(other.momentum_),
+      coriolis_T_qd_(other.coriolis_T_qd_),
+      gravity_(other.gravity_),
+      lower_(other.lower_),
+      upper_(other.upper_),
+      vmax_(other.vmax_),
+      qd_prev_(other.qd_prev_),
+      command_(other.command_),
+      report_(other.report_),
+      t0_(other.t0_) {
+  for (const auto& task : other.tasks_) {
+    tasks_.push_back(task->Clone());
+    if (task.get() == other.compliance_) {
+      compliance_ = static_cast<const ComplianceTask*>(tasks_.back().get());
+    }
+  }
+}
+
 void Controller::ComputeDynamics(const Measurement& m) {
   ForwardKinematics(model_, data_, m.q);
   ForwardVelocities(model_, data_, m.qd);

@@ -63,6 +63,10 @@ class Controller {
   Controller(const RobotModel& model, double period_s, const ControllerParams& params,
              const std::vector<TaskParams>& tasks, const ReferenceParams& reference);
   ~Controller();
+  // a copy that goes on from this controller's state on its own (the reference shared: it is
+  // fixed at Reset)
+  Controller(const Controller& other);
+  Controller& operator=(const Controller&) = delete;
 
   // Start at time t0 and posture q0 (measured), commanding q0.
   void Reset(const Measurement& first);
@@ -90,11 +94,11 @@ class Controller {
   MomentumObserver observer_;
   TaskPrioritySolver solver_;
   MainTaskBoxProjection box_;
-  std::unique_ptr<Trajectory> reference_;
+  std::shared_ptr<const Trajectory> reference_;
   Eigen::Vector3d v_desired_ = Eigen::Vector3d::Zero();  // the reference's velocity this step
   std::vector<std::unique_ptr<Task>> tasks_;
   std::vector<TaskParams> task_params_;
-  const ComplianceTask* compliance_ = nullptr;
+  const ComplianceTask* compliance_ = nullptr;  // in tasks_
   std::vector<LevelInput> inputs_;
   Eigen::VectorXd momentum_, coriolis_T_qd_, gravity_, lower_, upper_, vmax_, qd_prev_;
   Command command_;

@@ -87,6 +87,8 @@ class Task {
   // at the start: the measured posture and its kinematics
   virtual void Reset(const Eigen::VectorXd& q0, const RobotData& data) = 0;
   virtual void Update(const TaskInput& in, LevelInput& out) = 0;
+  // a copy that goes on from this task's state
+  virtual std::unique_ptr<Task> Clone() const = 0;
 };
 
 // tip_position (3-D) and tip_pose (6-D, with the orientation rows)
@@ -96,6 +98,7 @@ class TipTask final : public Task {
   TipTask(const RobotModel& model, const TipPoseParams& params);
   void Reset(const Eigen::VectorXd& q0, const RobotData& data) override;
   void Update(const TaskInput& in, LevelInput& out) override;
+  std::unique_ptr<Task> Clone() const override { return std::make_unique<TipTask>(*this); }
 
  private:
   const RobotModel& model_;
@@ -109,6 +112,9 @@ class JointTrackingTask final : public Task {
   explicit JointTrackingTask(const JointTrackingParams& params) : params_(params) {}
   void Reset(const Eigen::VectorXd& q0, const RobotData& data) override;
   void Update(const TaskInput& in, LevelInput& out) override;
+  std::unique_ptr<Task> Clone() const override {
+    return std::make_unique<JointTrackingTask>(*this);
+  }
 
  private:
   JointTrackingParams params_;
@@ -120,6 +126,7 @@ class ComplianceTask final : public Task {
   ComplianceTask(const RobotModel& model, const ComplianceParams& params);
   void Reset(const Eigen::VectorXd&, const RobotData&) override { law_.Reset(); }
   void Update(const TaskInput& in, LevelInput& out) override;
+  std::unique_ptr<Task> Clone() const override { return std::make_unique<ComplianceTask>(*this); }
   const ViscoelasticLaw& law() const { return law_; }
   const Eigen::VectorXd& spring() const { return tau_s_; }  // tau_s of (28), N m
 

@@ -1,8 +1,10 @@
 #include "sim/experiment/rollout.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include "sim/experiment/hold_prediction.h"
@@ -40,36 +42,75 @@ Plant BuildPlant(const Scenario& s, const controller::RobotModel& robot, const S
   return plant;
 }
 
-std::string Rollout(const Scenario& s, const controller::RobotModel& robot, const Plant& plant,
-                    const std::vector<PushSpec>& pushes, const std::vector<HandSpec>& hands,
-                    uint64_t seed, const std::vector<RolloutSink*>& sinks) {
-  const double T = s.simulation.control_period_s;
-  const int steps = static_cast<int>(std::lround(s.simulation.duration_s / T));
+namespace {
+
+PlantSettings SettingsFor(const Scenario& s, const Plant& plant) {
   PlantSettings settings = s.plant_settings();
   settings.board_top_z = plant.board_top_z;
-  SimulatedRobot robot_plant(plant.scene.get(), plant.model, settings, pushes, seed,
-                             plant.own.get(), hands);
-  controller::Controller ctrl(robot, T, s.controller, s.tasks, s.reference);
-  robot_plant.Reset(s.robot.start_q);
+  return settings;
+}
 
-  controller::Measurement meas{0.0, Eigen::VectorXd(robot.n), Eigen::VectorXd(robot.n),
-                               Eigen::VectorXd(robot.n)};
-  std::string status = "ok";
-  for (int k = 0; k < steps; ++k) {
+}  // namespace
+
+Rollout::Rollout(const Scenario& s, const controller::RobotModel& robot, const Plant& plant,
+                 std::vector<PushSpec> pushes, std::vector<HandSpec> hands, uint64_t seed)
+    : steps_(
+          static_cast<int>(std::lround(s.simulation.duration_s / s.simulation.control_period_s))),
+      plant_(plant.scene.get(), plant.model, SettingsFor(s, plant), std::move(pushes), seed,
+             plant.own.get(), std::move(hands)),
+      controller_(robot, s.simulation.control_period_s, s.controller, s.tasks, s.reference),
+      measurement_{0.0, Eigen::VectorXd(robot.n), Eigen::VectorXd(robot.n),
+                   Eigen::VectorXd(robot.n)} {
+  plant_.Reset(s.robot.start_q);
+}
+
+void Rollout::RunTo(int end, const std::vector<RolloutSink*>& sinks) {
+  end = std::min(end, steps_);
+  for (; k_ < end && status_ == "ok"; ++k_) {
     // sense, control
-    robot_plant.Measure(&meas);
-    if (k == 0) ctrl.Reset(meas);
-    const controller::Command& cmd = ctrl.Step(meas);
-    for (RolloutSink* sink : sinks) sink->OnStep(StepView{k, meas, cmd, ctrl, robot_plant});
-
-    // act
-    if (!robot_plant.Advance(cmd)) {
-      status = robot_plant.failure();
-      break;
+    plant_.Measure(&measurement_);
+    if (k_ == 0) controller_.Reset(measurement_);
+    const controller::Command& cmd = controller_.Step(measurement_);
+    for (RolloutSink* sink : sinks) {
+      sink->OnStep(StepView{k_, measurement_, cmd, controller_, plant_});
     }
+    // act
+    if (!plant_.Advance(cmd)) status_ = plant_.failure();
   }
-  for (RolloutSink* sink : sinks) sink->OnEnd(ctrl, robot_plant);
-  return status;
+}
+
+void Rollout::Finish(const std::vector<RolloutSink*>& sinks) const {
+  for (RolloutSink* sink : sinks) sink->OnEnd(controller_, plant_);
+}
+
+Rollout::Rollout(const Rollout& other, SimulatedRobot plant)
+    : steps_(other.steps_),
+      plant_(std::move(plant)),
+      controller_(other.controller_),
+      measurement_(other.measurement_),
+      k_(other.k_),
+      status_(other.status_) {}
+
+Rollout Rollout::PushFree() const { return Rollout(*this, plant_.PushFree()); }
+
+int FirstActingPeriod(const Scenario& s, const std::vector<PushSpec>& pushes,
+                      const std::vector<HandSpec>& hands) {
+  const double T = s.simulation.control_period_s;
+  const int steps = static_cast<int>(std::lround(s.simulation.duration_s / T));
+  double first = std::numeric_limits<double>::infinity();
+  for (const PushSpec& p : pushes) first = std::min(first, p.start_s);
+  for (const HandSpec& h : hands) first = std::min(first, h.start_s);
+  if (!std::isfinite(first)) return steps;
+  return std::clamp(static_cast<int>(std::floor(first / T)) - 1, 0, steps);
+}
+
+std::string RunRollout(const Scenario& s, const controller::RobotModel& robot, const Plant& plant,
+                       const std::vector<PushSpec>& pushes, const std::vector<HandSpec>& hands,
+                       uint64_t seed, const std::vector<RolloutSink*>& sinks) {
+  Rollout rollout(s, robot, plant, pushes, hands, seed);
+  rollout.RunTo(rollout.periods(), sinks);
+  rollout.Finish(sinks);
+  return rollout.status();
 }
 
 InkTrail RunInk(const Scenario& s, double board_top_z, double spacing) {

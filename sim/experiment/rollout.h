@@ -52,11 +52,51 @@ Plant BuildPlant(const Scenario& s, const controller::RobotModel& robot, const S
 // the scene's contacts made the hands' and the pen's springs (soft_contact.h), as BuildPlant does
 void CalibrateContacts(const Scenario& s, const SceneParams& scene, mjModel* m);
 
-// Runs until the scenario's duration or the first failure; returns the status ("ok", or why the
-// plant had to stop). Throws controller::ParameterError for a push on a body the scene lacks.
-std::string Rollout(const Scenario& s, const controller::RobotModel& robot, const Plant& plant,
-                    const std::vector<PushSpec>& pushes, const std::vector<HandSpec>& hands,
-                    uint64_t seed, const std::vector<RolloutSink*>& sinks);
+// A rollout under way: the scenario's controller against its simulated robot, period by period,
+// each period shown to the sinks before its command is applied.
+class Rollout {
+ public:
+  // Throws controller::ParameterError for a push on a body the scene lacks.
+  Rollout(const Scenario& s, const controller::RobotModel& robot, const Plant& plant,
+          std::vector<PushSpec> pushes, std::vector<HandSpec> hands, uint64_t seed);
+
+  // Runs the periods before `end` (at most the scenario's), or to the first failure.
+  void RunTo(int end, const std::vector<RolloutSink*>& sinks);
+  // The end, shown to the sinks.
+  void Finish(const std::vector<RolloutSink*>& sinks) const;
+
+  // The same rollout from now on without its pushes and hands: a copy of the controller and of
+  // the plant (its state, its noise's generator). Up to the first period a push or hand acts in
+  // (FirstActingPeriod), the push-free run of the same seed is this run: forked there, it is
+  // that run without simulating its first part again.
+  Rollout PushFree() const;
+
+  int period() const { return k_; }  // the next period to run
+  int periods() const { return steps_; }
+  // "ok", or why the plant had to stop
+  const std::string& status() const { return status_; }
+
+ private:
+  Rollout(const Rollout& other, SimulatedRobot plant);
+
+  int steps_;
+  SimulatedRobot plant_;
+  controller::Controller controller_;
+  controller::Measurement measurement_;
+  int k_ = 0;
+  std::string status_ = "ok";
+};
+
+// The first control period in which a push or hand may act (their earliest start, one period
+// early for rounding); the number of periods when there are none.
+int FirstActingPeriod(const Scenario& s, const std::vector<PushSpec>& pushes,
+                      const std::vector<HandSpec>& hands);
+
+// A whole rollout; returns its status ("ok", or why the plant had to stop). Throws
+// controller::ParameterError for a push on a body the scene lacks.
+std::string RunRollout(const Scenario& s, const controller::RobotModel& robot, const Plant& plant,
+                       const std::vector<PushSpec>& pushes, const std::vector<HandSpec>& hands,
+                       uint64_t seed, const std::vector<RolloutSink*>& sinks);
 
 // The ink a run leaves: within 1 mm of the board at the tip's start, or where the tip presses
 // the board when the pen touches it (`board.contact`).

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -157,17 +158,29 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
         renderer.get(), RunInk(s, plant.board_top_z, kRenderedInkSpacing), options.render.fps);
     sinks.push_back(frames.get());
   }
-  const std::string status = Rollout(s, robot, plant, pushes, s.hands, seed, sinks);
+  // the run; for pushes or hands also the same run without them (same seed, same noise), which
+  // is the run itself until the first of them acts: forked from it there
+  Rollout rollout(s, robot, plant, pushes, s.hands, seed);
+  const bool pushed = !pushes.empty() || !s.hands.empty();
+  rollout.RunTo(pushed ? FirstActingPeriod(s, pushes, s.hands) : rollout.periods(), sinks);
+  std::optional<Rollout> twin;
+  std::unique_ptr<TraceSink> push_free;
+  if (pushed) {
+    twin.emplace(rollout.PushFree());
+    push_free = std::make_unique<TraceSink>(run);
+  }
+  rollout.RunTo(rollout.periods(), sinks);
+  rollout.Finish(sinks);
+  const std::string status = rollout.status();
   if (renderer) {
     const auto start = std::chrono::steady_clock::now();
     renderer->Finish();
     render_wall += frames->render_seconds() +
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
-  std::unique_ptr<TraceSink> push_free;
-  if (!pushes.empty() || !s.hands.empty()) {
-    push_free = std::make_unique<TraceSink>(s, robot.n);
-    Rollout(s, robot, plant, {}, {}, seed, {push_free.get()});
+  if (twin) {
+    twin->RunTo(twin->periods(), {push_free.get()});
+    twin->Finish({push_free.get()});
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count() -

@@ -67,6 +67,26 @@ struct DataDeleter {
 using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
+// An mjData of a model, copied whole (mj_copyData) when its owner is copied: a state to go on
+// from on its own.
+class OwnedData {
+ public:
+  explicit OwnedData(const mjModel* m)
+      : model_(m), data_(m != nullptr ? mj_makeData(m) : nullptr) {}
+  OwnedData(const OwnedData& other)
+      : model_(other.model_), data_(other ? mj_makeData(model_) : nullptr) {
+    if (data_) mj_copyData(data_.get(), model_, other.get());
+  }
+  OwnedData& operator=(const OwnedData&) = delete;
+  mjData* get() const { return data_.get(); }
+  mjData* operator->() const { return data_.get(); }
+  explicit operator bool() const { return data_ != nullptr; }
+
+ private:
+  const mjModel* model_;
+  DataPtr data_;
+};
+
 // Generates the scene's MJCF text. Throws std::runtime_error with MuJoCo's words and the file.
 std::string ComposeSceneXml(const PlantModel& plant, const SceneParams& params);
 

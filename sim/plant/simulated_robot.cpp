@@ -63,7 +63,7 @@ SimulatedRobot::SimulatedRobot(const mjModel* m, const PlantModel& plant,
                                uint64_t noise_seed, const mjModel* own_model,
                                std::vector<HandSpec> hands)
     : model_(m),
-      data_(mj_makeData(m)),
+      data_(m),
       n_(plant.n()),
       period_(settings.control_period_s),
       kp_(settings.servo.kp),
@@ -77,7 +77,7 @@ SimulatedRobot::SimulatedRobot(const mjModel* m, const PlantModel& plant,
       noise_(settings.noise),
       interface_(settings.interface),
       own_model_(own_model),
-      own_data_(own_model != nullptr ? mj_makeData(own_model) : nullptr),
+      own_data_(own_model),
       rotor_(plant.Column(&PlantJoint::armature)),
       stiffness_(settings.interface.joint_stiffness),
       spring_damping_(settings.interface.joint_damping.size() != 0
@@ -159,6 +159,13 @@ void SimulatedRobot::Reset(const Eigen::VectorXd& q0) {
                 controller::Command{theta_, Eigen::VectorXd::Zero(n_)});
   monitor_ = LimitMonitor{};
   failure_.clear();
+}
+
+SimulatedRobot SimulatedRobot::PushFree() const {
+  SimulatedRobot twin(*this);
+  twin.pushes_ = Pushes(model_, {});
+  twin.hands_ = Hands(model_, {});
+  return twin;
 }
 
 double SimulatedRobot::Gaussian() {

@@ -116,6 +116,11 @@ class SimulatedRobot {
 
   void Reset(const Eigen::VectorXd& q0);
 
+  // A copy of this plant from its state now that goes on without the pushes and hands: the
+  // push-free run of the same seed, forked before the first of them acts (what any push or hand
+  // had done by now stays done).
+  SimulatedRobot PushFree() const;
+
   // the sensors at the current time
   void Measure(controller::Measurement* out);
 
@@ -151,7 +156,7 @@ class SimulatedRobot {
   void ComputeFeedforward(const double* x, const double* xd);
 
   const mjModel* model_;
-  DataPtr data_;
+  OwnedData data_;
   int n_;
   int substeps_;
   double period_;
@@ -159,7 +164,7 @@ class SimulatedRobot {
   NoiseParams noise_;
   InterfaceParams interface_;
   const mjModel* own_model_;
-  DataPtr own_data_;
+  OwnedData own_data_;
   Eigen::VectorXd rotor_, stiffness_, spring_damping_, offset_;
   Eigen::VectorXd theta_, thetad_, ff_;    // motor state (elastic) and feedforward
   std::deque<controller::Command> queue_;  // commands sent, not yet acting

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "controller/rigid_body.h"
+#include "sim/experiment/profile.h"
 #include "sim/experiment/rollout.h"
 #include "sim/experiment/run.h"
 #include "sim/experiment/scenario_reader.h"
@@ -287,8 +288,8 @@ TraceSink RolloutOf(const std::string& file) {
   const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
   const Plant plant = BuildPlant(s, robot, SceneFor(s, robot));
   TraceSink sink(s, robot.n);
-  EXPECT_EQ(Rollout(s, robot, plant, JitteredPushes(s, s.simulation.seed), {}, s.simulation.seed,
-                    {&sink}),
+  EXPECT_EQ(RunRollout(s, robot, plant, JitteredPushes(s, s.simulation.seed), {}, s.simulation.seed,
+                       {&sink}),
             "ok");
   return sink;
 }
@@ -459,6 +460,79 @@ TEST(Tracking, TheBatchCountsTheRunsThatDidNotTrack) {
   EXPECT_NE(csv.find("\nV,2,0,2,"), std::string::npos) << csv.substr(0, 200);
   EXPECT_NE(csv.find("rep_00: tracking_failed: RMS circle error"), std::string::npos);
   std::filesystem::remove_all(out);
+}
+
+// The push-free run a run is compared with (the displacement figures, the q_ref columns) is
+// forked from the run where the first push or hand may act. Forked, it must be the push-free
+// run simulated from the start, to the bit, on every plant: pushes and hands, latency (a queue of
+// commands), elastic joints (the motors' state), the pen on the board (its contact); and the run
+// going on with its pushes must leave it alone.
+TEST(PushFreeRun, ForkedBeforeTheFirstPushItIsThePushFreeRunFromTheStart) {
+  const std::string real = std::string(TESTBED_SOURCE_DIR) + "/scenarios/profiles/realistic.yaml";
+  const std::vector<std::pair<std::string, std::vector<std::string>>> variants = {
+      {"case_4.yaml", {}},
+      {"human/press_maxwell.yaml", {}},
+      {"case_6.yaml", WithProfile(ReadProfile(real), {})},
+      {"case_3.yaml", {"board.contact=true"}},
+  };
+  for (auto [file, overrides] : variants) {
+    SCOPED_TRACE(file);
+    overrides.push_back("simulation.duration_s=4");  // past the first push and the hand's start
+    const auto s = LoadScenario(Scenario(file), overrides);
+    const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
+    const Plant plant = BuildPlant(s, robot, SceneFor(s, robot));
+    const uint64_t seed = s.simulation.seed + 1;
+    const std::vector<PushSpec> pushes = JitteredPushes(s, seed);
+
+    TraceSink whole(s, robot.n);
+    ASSERT_EQ(RunRollout(s, robot, plant, {}, {}, seed, {&whole}), "ok");
+
+    Rollout run(s, robot, plant, pushes, s.hands, seed);
+    TraceSink pushed(s, robot.n);
+    const int fork = FirstActingPeriod(s, pushes, s.hands);
+    ASSERT_GT(fork, 100);
+    ASSERT_LT(fork, run.periods() - 100);
+    run.RunTo(fork, {&pushed});
+    Rollout twin = run.PushFree();
+    TraceSink forked(pushed);
+    run.RunTo(run.periods(), {&pushed});
+    run.Finish({&pushed});
+    twin.RunTo(twin.periods(), {&forked});
+    twin.Finish({&forked});
+    ASSERT_EQ(twin.status(), "ok");
+
+    const Trace &a = whole.trace, &b = forked.trace;
+    ASSERT_EQ(a.size, b.size);
+    const std::vector<std::pair<const Eigen::MatrixXd*, const Eigen::MatrixXd*>> columns = {
+        {&a.q, &b.q},
+        {&a.qd, &b.qd},
+        {&a.q_cmd, &b.q_cmd},
+        {&a.qd_cmd, &b.qd_cmd},
+        {&a.tau, &b.tau},
+        {&a.tau_ext_true, &b.tau_ext_true},
+        {&a.tau_ext_hat, &b.tau_ext_hat},
+        {&a.q_true, &b.q_true},
+        {&a.p_tip, &b.p_tip},
+        {&a.p_true, &b.p_true},
+        {&a.push_force, &b.push_force},
+        {&a.scale, &b.scale},
+        {&a.law_motion, &b.law_motion},
+        {&a.law_dq, &b.law_dq},
+        {&a.law_integral, &b.law_integral},
+        {&a.hand_force, &b.hand_force},
+        {&a.hand_depth, &b.hand_depth}};
+    for (size_t c = 0; c < columns.size(); ++c) {
+      EXPECT_TRUE(*columns[c].first == *columns[c].second) << "column group " << c;
+    }
+    EXPECT_TRUE(a.t == b.t);
+    EXPECT_TRUE(a.error == b.error);
+    EXPECT_EQ(whole.acceleration_limited_periods, forked.acceleration_limited_periods);
+    EXPECT_EQ(whole.contacts.size(), forked.contacts.size());
+    EXPECT_EQ(whole.monitor.min_range_margin_rad, forked.monitor.min_range_margin_rad);
+    EXPECT_EQ(whole.monitor.max_torque_ratio, forked.monitor.max_torque_ratio);
+    // and the pushes did act on the run after the fork
+    EXPECT_GT((pushed.trace.q_true - a.q_true).cwiseAbs().maxCoeff(), 1e-4);
+  }
 }
 
 }  // namespace

@@ -230,7 +230,7 @@ TEST(Hands, MuJoCosContactIsTheBodyModelsSpringAndDamper) {
   const mjModel* m = plant.scene.get();
   const double w = m->body_invweight0[2 * mj_name2id(m, mjOBJ_BODY, "iiwa_link_4")];
   ContactLawSink sink(s.hands.at(0), w);
-  ASSERT_EQ(Rollout(s, robot, plant, {}, s.hands, 1, {&sink}), "ok");
+  ASSERT_EQ(RunRollout(s, robot, plant, {}, s.hands, 1, {&sink}), "ok");
   ASSERT_GT(sink.contacts, 1000);              // the 3 s hold, and more
   EXPECT_GT(sink.peak_depth, 30.0 / 75000.0);  // 30 N into 75 N/mm
   EXPECT_LT(sink.worst_law, 1e-6);
@@ -289,7 +289,7 @@ TEST(Press, TheObserverSeesTheHandThroughTheTorqueSensors) {
   const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
   const Plant plant = BuildPlant(s, robot, SceneFor(s, robot));
   TraceSink sink(s, robot.n);
-  ASSERT_EQ(Rollout(s, robot, plant, {}, s.hands, 1, {&sink}), "ok");
+  ASSERT_EQ(RunRollout(s, robot, plant, {}, s.hands, 1, {&sink}), "ok");
   const Trace& tr = sink.trace;
   // during the hold (3 to 5 s) the estimate of the loaded joints follows the true torque
   double true_peak = 0.0, error2 = 0.0;
@@ -361,7 +361,7 @@ TEST(Board, ThePenPressesItsPreloadAndTheFrictionOpposesItsMotion) {
   const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
   const Plant plant = BuildPlant(s, robot, SceneFor(s, robot));
   TraceSink sink(s, robot.n);
-  ASSERT_EQ(Rollout(s, robot, plant, {}, {}, 1, {&sink}), "ok");
+  ASSERT_EQ(RunRollout(s, robot, plant, {}, {}, 1, {&sink}), "ok");
   const Trace& tr = sink.trace;
   // the surface is the preload above the tip's start; the tip's spring carries k preload
   RunFigures f;
@@ -450,7 +450,7 @@ TEST(Board, MuJoCosContactIsTheTipsSpringAndTheBoardsFriction) {
       s.board.friction * s.board.tip_stiffness_n_m * s.board.preload_m / s.board.slip_speed_m_s,
       1e-9);
   PenLawSink sink(s.board);
-  ASSERT_EQ(Rollout(s, robot, plant, {}, {}, 1, {&sink}), "ok");
+  ASSERT_EQ(RunRollout(s, robot, plant, {}, {}, 1, {&sink}), "ok");
   ASSERT_GT(sink.contacts, 2900);  // every period
   EXPECT_LT(sink.worst_cone, 1.0 + 1e-9);
   ASSERT_GT(sink.viscous, 50);  // the start, slow

@@ -176,7 +176,7 @@ TEST(TorqueOffset, ShowsInTheSensorsAndInTheObserversEstimate) {
   auto estimate = [&](const Scenario& sc) {
     const Plant plant = BuildPlant(sc, robot, SceneFor(sc, robot));
     TraceSink sink(sc, robot.n);
-    EXPECT_EQ(Rollout(sc, robot, plant, {}, {}, 1, {&sink}), "ok");
+    EXPECT_EQ(RunRollout(sc, robot, plant, {}, {}, 1, {&sink}), "ok");
     const int n = sink.trace.size;
     return Eigen::VectorXd(sink.trace.tau_ext_hat.middleRows(n / 2, n / 2).colwise().mean());
   };

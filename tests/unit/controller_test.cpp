@@ -152,6 +152,53 @@ TEST(Controller, ThreeLevelStackKeepsTheCircleWhileTheWagIsScaled) {
   EXPECT_LT(two_levels, three_levels);
 }
 
+// A perfectly tracking robot pushed from 0.4 s to 0.9 s (the law's state moves), from period
+// `from` to period `to` of controller c.
+void Drive(Controller& c, int from, int to, Measurement* meas) {
+  const RobotModel& m = c.model();
+  RobotData data(m);
+  Eigen::VectorXd g(7), push(7);
+  push << 0.0, 4.0, 0.0, -3.0, 1.0, 0.0, 0.0;
+  for (int k = from; k < to; ++k) {
+    meas->t = k * c.period();
+    ForwardKinematics(m, data, meas->q);
+    Gravity(m, data, g);
+    meas->tau = (meas->t >= 0.4 && meas->t < 0.9) ? Eigen::VectorXd(g - push) : g;
+    if (k == 0) c.Reset(*meas);
+    const Command& cmd = c.Step(*meas);
+    meas->q = cmd.q;
+    meas->qd = cmd.qd;
+  }
+}
+
+TEST(Controller, ACopyGoesOnAsTheOriginalWouldOnItsOwn) {
+  // straight through, against a copy taken half-way while its original goes on too: both end
+  // where the straight run ends, to the bit (a state the two shared would be stepped twice)
+  const Stack params = CaseSix();
+  const RobotModel& m = Iiwa();
+  const Measurement start{0.0, StartPosture(), Eigen::VectorXd::Zero(7), Eigen::VectorXd::Zero(7)};
+  Controller straight = params.Make(m);
+  Measurement ms = start;
+  Drive(straight, 0, 600, &ms);
+
+  Controller original = params.Make(m);
+  Measurement mo = start;
+  Drive(original, 0, 300, &mo);
+  Controller copy(original);
+  Measurement mc = mo;
+  Drive(original, 300, 600, &mo);
+  Drive(copy, 300, 600, &mc);
+
+  ASSERT_GT(straight.report().compliance_displacement.norm(), 1e-4);  // the law has moved
+  for (const Controller* c : {&original, &copy}) {
+    EXPECT_EQ(c->command().q, straight.command().q);
+    EXPECT_EQ(c->command().qd, straight.command().qd);
+    EXPECT_EQ(c->report().compliance_displacement, straight.report().compliance_displacement);
+    EXPECT_EQ(c->report().compliance_integral, straight.report().compliance_integral);
+    EXPECT_EQ(c->report().tau_ext_hat, straight.report().tau_ext_hat);
+  }
+}
+
 TEST(Controller, AControlStepAllocatesNoHeapMemory) {
   long allocations = -1;
   TrackPerfectly(CaseSix(), Eigen::VectorXd::Zero(7), &allocations);

@@ -36,7 +36,9 @@ Plant BuildPlant(const Scenario& s, const controller::RobotModel& robot, const S
   CalibrateContacts(s, scene, plant.scene.get());
   plant.board_top_z = scene.board_center.z();
   if (s.interface.feedforward == Feedforward::kOwnModel) {
-    plant.own = CompileXml(ComposeSceneXml(ReadPlantModel(s.robot.urdf, s.robot.tool_link), scene),
+    SceneParams own = scene;  // never rendered
+    own.textures = false;
+    plant.own = CompileXml(ComposeSceneXml(ReadPlantModel(s.robot.urdf, s.robot.tool_link), own),
                            s.robot.urdf);
   }
   return plant;

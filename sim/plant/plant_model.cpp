@@ -112,7 +112,7 @@ PlantModel ReadPlantModel(const std::string& urdf_path, const std::string& tool_
   std::map<std::string, PlantJoint> by_name = ReadDrives(text.str(), urdf_path);
 
   // the joints as MuJoCo imports them, in its order
-  const ModelPtr imported = ImportUrdf(urdf_path);
+  const std::shared_ptr<const mjModel> imported = ImportUrdf(urdf_path);
   const mjModel* m = imported.get();
   for (int j = 0; j < m->njnt; ++j) {
     if (m->jnt_type[j] != mjJNT_HINGE)

@@ -267,21 +267,32 @@ std::string CollisionGeomName(const std::string& body, int index) {
   return body + "_collision_" + std::to_string(index);
 }
 
-ModelPtr ImportUrdf(const std::string& urdf_path) {
-  // keep every link a body and keep the visuals; the URDF file itself stays pure URDF
+std::shared_ptr<const mjModel> ImportUrdf(const std::string& urdf_path) {
+  // keep every link a body and keep the visuals; the URDF file itself stays pure URDF. The
+  // sizes are those of a bare chain (MuJoCo's defaults would allocate and clear megabytes for
+  // an mjData it only compiles with).
   std::string urdf = ReadFile(urdf_path);
   const size_t robot = urdf.find("<robot");
   const size_t open_end = robot == std::string::npos ? robot : urdf.find('>', robot);
   if (open_end == std::string::npos) throw std::runtime_error(urdf_path + ": no <robot> element");
   urdf.insert(open_end + 1,
               "<mujoco><compiler fusestatic=\"false\" discardvisual=\"false\" "
-              "strippath=\"true\"/></mujoco>");
-  return CompileVirtual(urdf, "robot.urdf", urdf_path);
+              "strippath=\"true\"/><size njmax=\"16\" nconmax=\"4\" nstack=\"1000\"/></mujoco>");
+  // a run imports its URDF twice (the plant's description, the scene): the last import is kept
+  static std::mutex mutex;
+  static std::string last_text;
+  static std::shared_ptr<const mjModel> last_model;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (last_model == nullptr || urdf != last_text) {
+    last_model = CompileVirtual(urdf, "robot.urdf", urdf_path);
+    last_text = std::move(urdf);
+  }
+  return last_model;
 }
 
 std::string ComposeSceneXml(const PlantModel& plant, const SceneParams& params) {
   const std::string& urdf_path = plant.urdf;
-  ModelPtr imported = ImportUrdf(urdf_path);
+  const std::shared_ptr<const mjModel> imported = ImportUrdf(urdf_path);
   const mjModel* m = imported.get();
 
   // the robot, imported from the URDF (written first: the contact pairs need its geoms' names)
@@ -324,11 +335,13 @@ std::string ComposeSceneXml(const PlantModel& plant, const SceneParams& params) 
       << "    <headlight ambient=\"0.3 0.3 0.3\" diffuse=\"0.4 0.4 0.4\"/>\n"
       << "  </visual>\n"
       << "  <asset>\n"
-      << "    <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.85 0.88 0.92\" "
-         "rgb2=\"0.55 0.6 0.68\" width=\"256\" height=\"256\"/>\n"
-      << "    <texture name=\"floor\" type=\"2d\" builtin=\"checker\" rgb1=\"0.42 0.44 0.46\" "
-         "rgb2=\"0.36 0.38 0.4\" width=\"256\" height=\"256\"/>\n"
-      << "    <material name=\"floor\" texture=\"floor\" texrepeat=\"6 6\"/>\n"
+      << (params.textures
+              ? "    <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" "
+                "rgb1=\"0.85 0.88 0.92\" rgb2=\"0.55 0.6 0.68\" width=\"256\" height=\"256\"/>\n"
+                "    <texture name=\"floor\" type=\"2d\" builtin=\"checker\" "
+                "rgb1=\"0.42 0.44 0.46\" rgb2=\"0.36 0.38 0.4\" width=\"256\" height=\"256\"/>\n"
+                "    <material name=\"floor\" texture=\"floor\" texrepeat=\"6 6\"/>\n"
+              : "    <material name=\"floor\"/>\n")
       << "    <material name=\"table\" rgba=\"0.55 0.45 0.35 1\"/>\n"
       << "    <material name=\"board\" rgba=\"0.97 0.97 0.97 1\" specular=\"0.3\"/>\n"
       << "  </asset>\n"

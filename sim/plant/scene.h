@@ -39,6 +39,9 @@ struct SceneParams {
   Eigen::Vector2d board_size{0.60, 0.45};          // m
   int offscreen_width = 1280;
   int offscreen_height = 720;
+  // the sky's and the floor's textures (frames only: a scene no one renders compiles without
+  // them, five times faster, the same physics)
+  bool textures = true;
   // the rotors' reflected inertia as the joints' armature (rigid joints); false when the
   // drives simulate them on the motor side of elastic joints (simulated_robot.h)
   bool rotor_on_link = true;
@@ -98,7 +101,8 @@ std::string WithContactParameters(std::string xml, const mjModel* m);
 // Compiles MJCF text. A MuJoCo error or warning is an exception naming `source`.
 ModelPtr CompileXml(const std::string& xml, const std::string& source);
 
-// Imports a URDF into MuJoCo as it is (with fusestatic off), for comparisons and the generator.
-ModelPtr ImportUrdf(const std::string& urdf_path);
+// Imports a URDF into MuJoCo as it is (with fusestatic off), for comparisons and the generator;
+// the same text twice running gives the same model.
+std::shared_ptr<const mjModel> ImportUrdf(const std::string& urdf_path);
 
 }  // namespace sim

@@ -279,6 +279,12 @@ TEST(Render, RenderingTwiceGivesTheSameBytesAndNeverChangesTheSimulation) {
     EXPECT_EQ(Slurp(e.path()), Slurp(twin)) << e.path();
   }
   EXPECT_EQ(frames, 2 * 4);  // 0.4 s at 10 fps, two cameras
+  // the sky behind the arm: the skybox's gradient (a scene compiled for frames has its textures),
+  // not the black of an empty background
+  const Image first = ReadPng(a / "renders" / "case_I" / "overview" / "frame_00000.png");
+  double sky = 0.0;
+  for (int x = 0; x < first.width; ++x) sky += first.pixels[3 * x + 2];
+  EXPECT_GT(sky / first.width, 120.0) << "the top row's mean blue";
   EXPECT_TRUE(fs::exists(a / "renders" / "case_I" / "board" / "frame_00003.png"));
   EXPECT_EQ(Slurp(a / "results/case_I/rep_00/timeseries.csv"),
             Slurp(plain / "results/case_I/rep_00/timeseries.csv"));

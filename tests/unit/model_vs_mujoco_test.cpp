@@ -1,6 +1,7 @@
 // The controller's model from the URDF against MuJoCo's model of the generated scene.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "controller/rigid_body.h"
@@ -33,6 +34,30 @@ TEST(ModelVsMuJoCo, SceneLoadsWithoutWarningsWithTheRobotCamerasAndBoard) {
   EXPECT_GE(mj_name2id(m.get(), mjOBJ_BODY, "pen_tip"), 0);
   EXPECT_NEAR(m->actuator_ctrlrange[2 * 5 + 1], 40.0, 1e-12);
   EXPECT_NEAR(m->dof_armature[0], Iiwa().armature(0), 1e-12);
+}
+
+// A scene no one renders is compiled without the sky's and the floor's textures: the same
+// physics, step for step, to the bit.
+TEST(ModelVsMuJoCo, TheSceneWithoutTexturesSimulatesTheSame) {
+  SceneParams bare;
+  bare.textures = false;
+  const ModelPtr textured = Scene();
+  const ModelPtr plain = CompileXml(
+      ComposeSceneXml(ReadPlantModel(SourcePath("models/iiwa14_pen.urdf"), "pen_tip"), bare),
+      "scene");
+  EXPECT_EQ(textured->ntex, 2);
+  EXPECT_EQ(plain->ntex, 0);
+  const DataPtr a(mj_makeData(textured.get())), b(mj_makeData(plain.get()));
+  for (mjData* d : {a.get(), b.get()}) {
+    const mjModel* m = d == a.get() ? textured.get() : plain.get();
+    for (int i = 0; i < m->nu; ++i) d->ctrl[i] = 3.0 * std::sin(i + 1.0);
+    for (int k = 0; k < 2000; ++k) mj_step(m, d);
+  }
+  for (int i = 0; i < textured->nq; ++i) {
+    EXPECT_EQ(a->qpos[i], b->qpos[i]) << i;
+    EXPECT_EQ(a->qvel[i], b->qvel[i]) << i;
+  }
+  EXPECT_GT(std::abs(a->qpos[0] - textured->qpos0[0]), 1e-3);  // it moved
 }
 
 TEST(PlantModel, ReadsTheSameDrivesAndLimitsAsTheControllersModelFromTheSameUrdf) {
@@ -93,7 +118,7 @@ TEST(ModelVsMuJoCo, KinematicsAndDynamicsAgreeAtSeededStates) {
 }
 
 TEST(ModelVsMuJoCo, ImportedUrdfKeepsEveryLinkAsABody) {
-  const ModelPtr m = ImportUrdf(SourcePath("models/iiwa14_pen.urdf"));
+  const std::shared_ptr<const mjModel> m = ImportUrdf(SourcePath("models/iiwa14_pen.urdf"));
   for (const char* body : {"iiwa_link_7", "media_flange", "pen_holder", "marker", "pen_tip"}) {
     EXPECT_GE(mj_name2id(m.get(), mjOBJ_BODY, body), 0) << body;
   }

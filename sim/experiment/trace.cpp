@@ -37,6 +37,21 @@ Trace::Trace(int samples, int n, int levels, int hands)
       hand_force(samples, hands),
       hand_depth(samples, hands) {}
 
+Trace::Trace(const Trace& other)
+    : Trace(static_cast<int>(other.t.size()), static_cast<int>(other.q.cols()),
+            static_cast<int>(other.scale.cols()), static_cast<int>(other.hand_force.cols())) {
+  size = other.size;
+  t.head(size) = other.t.head(size);
+  error.head(size) = other.error.head(size);
+  for (Eigen::MatrixXd Trace::*m :
+       {&Trace::q, &Trace::qd, &Trace::q_cmd, &Trace::qd_cmd, &Trace::tau, &Trace::tau_ext_true,
+        &Trace::tau_ext_hat, &Trace::q_true, &Trace::p_desired, &Trace::p_tip, &Trace::p_true,
+        &Trace::push_force, &Trace::scale, &Trace::sigma_min, &Trace::law_motion, &Trace::law_dq,
+        &Trace::law_integral, &Trace::hand_force, &Trace::hand_depth}) {
+    (this->*m).topRows(size) = (other.*m).topRows(size);
+  }
+}
+
 namespace {
 
 // the shortest text of v as a float, at p (at most 15 characters)

@@ -21,6 +21,9 @@ const char* TimeseriesFile(TimeseriesFormat format);
 // One row per control period, preallocated for the whole run.
 struct Trace {
   Trace(int samples, int n, int levels, int hands = 0);
+  // the rows filled (a push-free run forked from its run copies the run's first part)
+  Trace(const Trace& other);
+  Trace& operator=(const Trace&) = delete;
 
   int size = 0;  // rows filled
   Eigen::VectorXd t;

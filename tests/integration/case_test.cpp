@@ -526,6 +526,10 @@ TEST(PushFreeRun, ForkedBeforeTheFirstPushItIsThePushFreeRunFromTheStart) {
     }
     EXPECT_TRUE(a.t == b.t);
     EXPECT_TRUE(a.error == b.error);
+    std::ostringstream text_a, text_b;  // and every column the files have
+    a.WriteCsv(text_a);
+    b.WriteCsv(text_b);
+    EXPECT_TRUE(text_a.str() == text_b.str());
     EXPECT_EQ(whole.acceleration_limited_periods, forked.acceleration_limited_periods);
     EXPECT_EQ(whole.contacts.size(), forked.contacts.size());
     EXPECT_EQ(whole.monitor.min_range_margin_rad, forked.monitor.min_range_margin_rad);

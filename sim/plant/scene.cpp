@@ -40,7 +40,8 @@ std::string ReadFile(const std::string& path) {
 ModelPtr CompileVirtual(const std::string& text, const std::string& name,
                         const std::string& source) {
   InstallWarningHook();
-  auto vfs = std::make_unique<mjVFS>();
+  // not value-initialized: an mjVFS is 2 MB, which mj_defaultVFS need not have cleared
+  std::unique_ptr<mjVFS> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
   if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(text.size())) != 0) {
     throw std::runtime_error(source + ": cannot create the virtual file for MuJoCo");

@@ -70,6 +70,14 @@ DlsInfo DampedPseudoInverse::Compute(const Eigen::Ref<const Eigen::MatrixXd>& J,
   if (lambda2 > 0.0 || s2_min >= params.rank_tolerance) {
     // full rank or damped: J* = J^T (J J^T + lambda^2 I)^-1, by Cholesky
     JJt_.diagonal().array() += lambda2;
+    if (JJt_.rows() == 3) {
+      // a position task: the same steps on fixed-size matrices (no dynamic dispatch), the same
+      // values to the bit
+      const Eigen::LLT<Eigen::Matrix3d> cholesky(JJt_);
+      const Eigen::Matrix3d W = cholesky.solve(Eigen::Matrix3d::Identity());
+      J_star.noalias() = J.transpose().lazyProduct(W);
+      return info;
+    }
     cholesky_.compute(JJt_);
     W_.setIdentity();
     cholesky_.solveInPlace(W_);

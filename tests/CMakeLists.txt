@@ -9,6 +9,11 @@ function(testbed_add_test name label)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              TESTBED_BINARY="$<TARGET_FILE:testbed>")
+  # the tests' own code unoptimized: it checks, and the code it checks (the layers, the testbed
+  # binary) is built as it is built. A test file compiles in three quarters of its time at -O3
+  # (four fifths of it at -O1 under the sanitizers); the suites run as fast but for the unit
+  # tests' own Eigen (3 s more in the Release suite, 9 s under the sanitizers)
+  target_compile_options(${name} PRIVATE -O0)
   set(environment "")
   if(TESTBED_SANITIZE)
     # Mesa's OSMesa keeps a few allocations for the process's life; everything else must be clean

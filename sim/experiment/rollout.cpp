@@ -46,6 +46,11 @@ Plant BuildPlant(const Scenario& s, const controller::RobotModel& robot, const S
 
 namespace {
 
+// the scenario's control periods
+int Periods(const Scenario& s) {
+  return static_cast<int>(std::lround(s.simulation.duration_s / s.simulation.control_period_s));
+}
+
 PlantSettings SettingsFor(const Scenario& s, const Plant& plant) {
   PlantSettings settings = s.plant_settings();
   settings.board_top_z = plant.board_top_z;
@@ -56,8 +61,7 @@ PlantSettings SettingsFor(const Scenario& s, const Plant& plant) {
 
 Rollout::Rollout(const Scenario& s, const controller::RobotModel& robot, const Plant& plant,
                  std::vector<PushSpec> pushes, std::vector<HandSpec> hands, uint64_t seed)
-    : steps_(
-          static_cast<int>(std::lround(s.simulation.duration_s / s.simulation.control_period_s))),
+    : steps_(Periods(s)),
       plant_(plant.scene.get(), plant.model, SettingsFor(s, plant), std::move(pushes), seed,
              plant.own.get(), std::move(hands)),
       controller_(robot, s.simulation.control_period_s, s.controller, s.tasks, s.reference),
@@ -98,7 +102,7 @@ Rollout Rollout::PushFree() const { return Rollout(*this, plant_.PushFree()); }
 int FirstActingPeriod(const Scenario& s, const std::vector<PushSpec>& pushes,
                       const std::vector<HandSpec>& hands) {
   const double T = s.simulation.control_period_s;
-  const int steps = static_cast<int>(std::lround(s.simulation.duration_s / T));
+  const int steps = Periods(s);
   double first = std::numeric_limits<double>::infinity();
   for (const PushSpec& p : pushes) first = std::min(first, p.start_s);
   for (const HandSpec& h : hands) first = std::min(first, h.start_s);
@@ -121,8 +125,7 @@ InkTrail RunInk(const Scenario& s, double board_top_z, double spacing) {
 }
 
 TraceSink::TraceSink(const Scenario& s, int n)
-    : trace(static_cast<int>(std::lround(s.simulation.duration_s / s.simulation.control_period_s)),
-            n, static_cast<int>(s.tasks.size()), static_cast<int>(s.hands.size())),
+    : trace(Periods(s), n, static_cast<int>(s.tasks.size()), static_cast<int>(s.hands.size())),
       law_prev_(Eigen::VectorXd::Zero(n)),
       observer_gain_per_s_(s.controller.observer_gain_per_s),
       duration_s_(s.simulation.duration_s) {

@@ -80,6 +80,7 @@ class OwnedData {
       : model_(other.model_), data_(other ? mj_makeData(model_) : nullptr) {
     if (data_) mj_copyData(data_.get(), model_, other.get());
   }
+  OwnedData(OwnedData&&) = default;
   OwnedData& operator=(const OwnedData&) = delete;
   mjData* get() const { return data_.get(); }
   mjData* operator->() const { return data_.get(); }

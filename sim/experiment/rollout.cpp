@@ -37,7 +37,7 @@ Plant BuildPlant(const Scenario& s, const controller::RobotModel& robot, const S
   plant.board_top_z = scene.board_center.z();
   if (s.interface.feedforward == Feedforward::kOwnModel) {
     SceneParams own = scene;  // never rendered
-    own.textures = false;
+    own.drawn = false;
     plant.own = CompileXml(ComposeSceneXml(ReadPlantModel(s.robot.urdf, s.robot.tool_link), own),
                            s.robot.urdf);
   }

@@ -113,7 +113,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   SceneParams scene = SceneFor(s, robot);
   scene.offscreen_width = std::max(scene.offscreen_width, options.render.width);
   scene.offscreen_height = std::max(scene.offscreen_height, options.render.height);
-  scene.textures = options.render.enabled;
+  scene.drawn = options.render.enabled;
   // and as the simulated robot is
   const Plant plant = BuildPlant(s, robot, scene);
   const mjModel* model = plant.scene.get();

@@ -36,25 +36,34 @@ std::string ReadFile(const std::string& path) {
   return buffer.str();
 }
 
+// each thread's virtual file system, made once: an mjVFS is 2 MB, which mj_defaultVFS clears
+// (and mj_deleteVFS clears again), against a compile of a few milliseconds
+mjVFS& ThreadVfs() {
+  thread_local const std::unique_ptr<mjVFS> vfs = [] {
+    std::unique_ptr<mjVFS> v(new mjVFS);
+    mj_defaultVFS(v.get());
+    return v;
+  }();
+  return *vfs;
+}
+
 // compiles `text` stored in a virtual file `name`
 ModelPtr CompileVirtual(const std::string& text, const std::string& name,
                         const std::string& source) {
   InstallWarningHook();
-  // not value-initialized: an mjVFS is 2 MB, which mj_defaultVFS need not have cleared
-  std::unique_ptr<mjVFS> vfs(new mjVFS);
-  mj_defaultVFS(vfs.get());
-  if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(text.size())) != 0) {
+  mjVFS* vfs = &ThreadVfs();
+  if (mj_makeEmptyFileVFS(vfs, name.c_str(), static_cast<int>(text.size())) != 0) {
     throw std::runtime_error(source + ": cannot create the virtual file for MuJoCo");
   }
-  const int index = mj_findFileVFS(vfs.get(), name.c_str());
+  const int index = mj_findFileVFS(vfs, name.c_str());
   std::memcpy(vfs->filedata[index], text.data(), text.size());
 
   std::string warnings;
   g_warnings = &warnings;
   char error[1024] = "";
-  mjModel* m = mj_loadXML(name.c_str(), vfs.get(), error, sizeof(error));
+  mjModel* m = mj_loadXML(name.c_str(), vfs, error, sizeof(error));
   g_warnings = nullptr;
-  mj_deleteVFS(vfs.get());
+  mj_deleteFileVFS(vfs, name.c_str());
   std::string words(error);
   for (char& c : words) c = c == '\n' ? ';' : c;
   while (!words.empty() && (words.back() == ';' || words.back() == ' ')) words.pop_back();
@@ -180,6 +189,7 @@ void WriteBody(const mjModel* m, int b, const PlantModel& plant, const ScenePara
     // the URDF's visuals (MuJoCo imports them without contacts) in group 1; its collision
     // geometry in group kCollisionGroup, not drawn, where the hands find a link's surface
     const bool collides = m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0;
+    if (!params.drawn && (!collides || params.hands.empty())) continue;
     // a collision cylinder becomes a capsule of its radius and length, its ends rounded beyond
     // it: MuJoCo 2.2 collides cylinders by MPR, whose depths against the hands' spheres were
     // off by up to a third; a sphere and a capsule it collides exactly
@@ -336,7 +346,7 @@ std::string ComposeSceneXml(const PlantModel& plant, const SceneParams& params) 
       << "    <headlight ambient=\"0.3 0.3 0.3\" diffuse=\"0.4 0.4 0.4\"/>\n"
       << "  </visual>\n"
       << "  <asset>\n"
-      << (params.textures
+      << (params.drawn
               ? "    <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" "
                 "rgb1=\"0.85 0.88 0.92\" rgb2=\"0.55 0.6 0.68\" width=\"256\" height=\"256\"/>\n"
                 "    <texture name=\"floor\" type=\"2d\" builtin=\"checker\" "
@@ -346,15 +356,17 @@ std::string ComposeSceneXml(const PlantModel& plant, const SceneParams& params) 
       << "    <material name=\"table\" rgba=\"0.55 0.45 0.35 1\"/>\n"
       << "    <material name=\"board\" rgba=\"0.97 0.97 0.97 1\" specular=\"0.3\"/>\n"
       << "  </asset>\n"
-      << "  <worldbody>\n"
-      << "    <light name=\"key\" pos=\"1.5 -1.5 3\" dir=\"-0.4 0.4 -1\" directional=\"true\" "
-         "castshadow=\"true\" diffuse=\"0.6 0.6 0.6\"/>\n"
-      << "    <light name=\"fill\" pos=\"-1 1 2.5\" dir=\"0.3 -0.3 -1\" directional=\"true\" "
-         "castshadow=\"false\" diffuse=\"0.3 0.3 0.3\"/>\n"
-      << "    <geom name=\"floor\" type=\"plane\" size=\"4 4 0.1\" pos=\"0 0 -0.8\" "
-         "material=\"floor\" contype=\"0\" conaffinity=\"0\"/>\n"
-      << "    <geom name=\"table\" type=\"box\" size=\"0.6 0.6 0.4\" pos=\"0.35 0 -0.4\" "
-         "material=\"table\" contype=\"0\" conaffinity=\"0\"/>\n";
+      << "  <worldbody>\n";
+  if (params.drawn) {
+    out << "    <light name=\"key\" pos=\"1.5 -1.5 3\" dir=\"-0.4 0.4 -1\" directional=\"true\" "
+           "castshadow=\"true\" diffuse=\"0.6 0.6 0.6\"/>\n"
+        << "    <light name=\"fill\" pos=\"-1 1 2.5\" dir=\"0.3 -0.3 -1\" directional=\"true\" "
+           "castshadow=\"false\" diffuse=\"0.3 0.3 0.3\"/>\n"
+        << "    <geom name=\"floor\" type=\"plane\" size=\"4 4 0.1\" pos=\"0 0 -0.8\" "
+           "material=\"floor\" contype=\"0\" conaffinity=\"0\"/>\n"
+        << "    <geom name=\"table\" type=\"box\" size=\"0.6 0.6 0.4\" pos=\"0.35 0 -0.4\" "
+           "material=\"table\" contype=\"0\" conaffinity=\"0\"/>\n";
+  }
 
   // the whiteboard lies on the table, its surface at the pen tip's start height
   const double top = params.board_center.z();
@@ -371,10 +383,13 @@ std::string ComposeSceneXml(const PlantModel& plant, const SceneParams& params) 
   // hides it), and an oblique view of the board from the front that the arm does not hide
   const Eigen::Vector3d c = params.board_center;
   const double tilt = 30.0 * M_PI / 180.0;
-  out << Camera("overview", Eigen::Vector3d(1.45, -1.1, 1.0), Eigen::Vector3d(0.35, 0.02, 0.35), 45)
-      << Camera("side", Eigen::Vector3d(0.45, -2.0, 0.5), Eigen::Vector3d(0.45, 0.0, 0.45), 45)
-      << Camera("top", c + 2.5 * Eigen::Vector3d(std::sin(tilt), 0.0, std::cos(tilt)), c, 14)
-      << Camera("board", c + Eigen::Vector3d(0.75, -0.05, 0.55), c, 40);
+  if (params.drawn) {
+    out << Camera("overview", Eigen::Vector3d(1.45, -1.1, 1.0), Eigen::Vector3d(0.35, 0.02, 0.35),
+                  45)
+        << Camera("side", Eigen::Vector3d(0.45, -2.0, 0.5), Eigen::Vector3d(0.45, 0.0, 0.45), 45)
+        << Camera("top", c + 2.5 * Eigen::Vector3d(std::sin(tilt), 0.0, std::cos(tilt)), c, 14)
+        << Camera("board", c + Eigen::Vector3d(0.75, -0.05, 0.55), c, 40);
+  }
 
   out << robot.str();
   // the hands: kinematic (mocap) bodies that hands.h moves, parked below the floor until they

@@ -39,9 +39,12 @@ struct SceneParams {
   Eigen::Vector2d board_size{0.60, 0.45};          // m
   int offscreen_width = 1280;
   int offscreen_height = 720;
-  // the sky's and the floor's textures (frames only: a scene no one renders compiles without
-  // them, five times faster, the same physics)
-  bool textures = true;
+  // a scene for frames: the URDF's visuals, the floor and the table, the sky's and the floor's
+  // textures, the lights and the cameras. A scene no one renders has none of them, nor the
+  // robot's collision geometry unless hands touch it: the same physics to the bit (the bodies
+  // carry their inertia, nothing collides with those geoms), compiled five times faster and
+  // stepped faster (MuJoCo places every geom, camera and light at each step)
+  bool drawn = true;
   // the rotors' reflected inertia as the joints' armature (rigid joints); false when the
   // drives simulate them on the motor side of elastic joints (simulated_robot.h)
   bool rotor_on_link = true;

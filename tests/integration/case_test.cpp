@@ -467,7 +467,9 @@ TEST(Tracking, TheBatchCountsTheRunsThatDidNotTrack) {
 // run simulated from the start, to the bit, on every plant: pushes and hands, latency (a queue of
 // commands), elastic joints (the motors' state), the pen on the board (its contact); and the run
 // going on with its pushes must leave it alone.
-TEST(PushFreeRun, ForkedBeforeTheFirstPushItIsThePushFreeRunFromTheStart) {
+// every plant, 4 s of it (past the first push and the hand's start): pushes, a hand, the
+// realistic robot (latency, elastic joints), the pen on the board
+std::vector<sim::Scenario> EveryPlant() {
   const std::string real = std::string(TESTBED_SOURCE_DIR) + "/scenarios/profiles/realistic.yaml";
   const std::vector<std::pair<std::string, std::vector<std::string>>> variants = {
       {"case_4.yaml", {}},
@@ -475,10 +477,17 @@ TEST(PushFreeRun, ForkedBeforeTheFirstPushItIsThePushFreeRunFromTheStart) {
       {"case_6.yaml", WithProfile(ReadProfile(real), {})},
       {"case_3.yaml", {"board.contact=true"}},
   };
+  std::vector<sim::Scenario> out;
   for (auto [file, overrides] : variants) {
-    SCOPED_TRACE(file);
-    overrides.push_back("simulation.duration_s=4");  // past the first push and the hand's start
-    const auto s = LoadScenario(Scenario(file), overrides);
+    overrides.push_back("simulation.duration_s=4");
+    out.push_back(LoadScenario(Scenario(file), overrides));
+  }
+  return out;
+}
+
+TEST(PushFreeRun, ForkedBeforeTheFirstPushItIsThePushFreeRunFromTheStart) {
+  for (const sim::Scenario& s : EveryPlant()) {
+    SCOPED_TRACE(s.file);
     const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
     const Plant plant = BuildPlant(s, robot, SceneFor(s, robot));
     const uint64_t seed = s.simulation.seed + 1;
@@ -536,6 +545,35 @@ TEST(PushFreeRun, ForkedBeforeTheFirstPushItIsThePushFreeRunFromTheStart) {
     EXPECT_EQ(whole.monitor.max_torque_ratio, forked.monitor.max_torque_ratio);
     // and the pushes did act on the run after the fork
     EXPECT_GT((pushed.trace.q_true - a.q_true).cwiseAbs().maxCoeff(), 1e-4);
+  }
+}
+
+// A run that renders nothing simulates a scene without what only frames need (visuals, floor,
+// lights, cameras, textures; the robot's collision geometry unless hands touch it). Its run must
+// be the drawn scene's, to the bit, on every plant.
+TEST(UndrawnScene, ARunWithoutFramesIsTheRunOfTheDrawnScene) {
+  for (const sim::Scenario& s : EveryPlant()) {
+    SCOPED_TRACE(s.file);
+    const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
+    SceneParams drawn = SceneFor(s, robot), bare = drawn;
+    bare.drawn = false;
+    const Plant a = BuildPlant(s, robot, drawn), b = BuildPlant(s, robot, bare);
+    EXPECT_LT(b.scene->ngeom, a.scene->ngeom);
+    EXPECT_EQ(b.scene->ncam, 0);
+    EXPECT_EQ(b.scene->nlight, 0);
+    const uint64_t seed = s.simulation.seed + 1;
+    const std::vector<PushSpec> pushes = JitteredPushes(s, seed);
+    TraceSink on_a(s, robot.n), on_b(s, robot.n);
+    ASSERT_EQ(RunRollout(s, robot, a, pushes, s.hands, seed, {&on_a}), "ok");
+    ASSERT_EQ(RunRollout(s, robot, b, pushes, s.hands, seed, {&on_b}), "ok");
+    std::ostringstream text_a, text_b;
+    on_a.trace.WriteCsv(text_a);
+    on_b.trace.WriteCsv(text_b);
+    EXPECT_TRUE(text_a.str() == text_b.str());
+    EXPECT_TRUE(on_a.trace.q_true == on_b.trace.q_true);
+    EXPECT_TRUE(on_a.trace.tau_ext_true == on_b.trace.tau_ext_true);
+    EXPECT_TRUE(on_a.trace.hand_force == on_b.trace.hand_force);
+    EXPECT_EQ(on_a.contacts.size(), on_b.contacts.size());
   }
 }
 

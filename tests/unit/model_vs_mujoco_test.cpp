@@ -36,28 +36,37 @@ TEST(ModelVsMuJoCo, SceneLoadsWithoutWarningsWithTheRobotCamerasAndBoard) {
   EXPECT_NEAR(m->dof_armature[0], Iiwa().armature(0), 1e-12);
 }
 
-// A scene no one renders is compiled without the sky's and the floor's textures: the same
-// physics, step for step, to the bit.
-TEST(ModelVsMuJoCo, TheSceneWithoutTexturesSimulatesTheSame) {
+// A scene no one renders is compiled without what only frames need (the textures, the visuals,
+// the floor and the table, the lights and the cameras): the same physics, step for step, to the
+// bit, under the motors and under a push.
+TEST(ModelVsMuJoCo, TheSceneNoOneDrawsSimulatesTheSame) {
   SceneParams bare;
-  bare.textures = false;
-  const ModelPtr textured = Scene();
+  bare.drawn = false;
+  const ModelPtr drawn = Scene();
   const ModelPtr plain = CompileXml(
       ComposeSceneXml(ReadPlantModel(SourcePath("models/iiwa14_pen.urdf"), "pen_tip"), bare),
       "scene");
-  EXPECT_EQ(textured->ntex, 2);
+  EXPECT_EQ(drawn->ntex, 2);
   EXPECT_EQ(plain->ntex, 0);
-  const DataPtr a(mj_makeData(textured.get())), b(mj_makeData(plain.get()));
+  EXPECT_EQ(plain->ncam, 0);
+  EXPECT_EQ(plain->nlight, 0);
+  EXPECT_EQ(plain->ngeom, 1);  // the board
+  EXPECT_GT(drawn->ngeom, 20);
+  const DataPtr a(mj_makeData(drawn.get())), b(mj_makeData(plain.get()));
   for (mjData* d : {a.get(), b.get()}) {
-    const mjModel* m = d == a.get() ? textured.get() : plain.get();
+    const mjModel* m = d == a.get() ? drawn.get() : plain.get();
     for (int i = 0; i < m->nu; ++i) d->ctrl[i] = 3.0 * std::sin(i + 1.0);
-    for (int k = 0; k < 2000; ++k) mj_step(m, d);
+    const int elbow = mj_name2id(m, mjOBJ_BODY, "iiwa_link_4");
+    for (int k = 0; k < 2000; ++k) {
+      d->xfrc_applied[6 * elbow + 1] = k < 500 ? 40.0 : 0.0;
+      mj_step(m, d);
+    }
   }
-  for (int i = 0; i < textured->nq; ++i) {
+  for (int i = 0; i < drawn->nq; ++i) {
     EXPECT_EQ(a->qpos[i], b->qpos[i]) << i;
     EXPECT_EQ(a->qvel[i], b->qvel[i]) << i;
   }
-  EXPECT_GT(std::abs(a->qpos[0] - textured->qpos0[0]), 1e-3);  // it moved
+  EXPECT_GT(std::abs(a->qpos[0] - drawn->qpos0[0]), 1e-3);  // it moved
 }
 
 TEST(PlantModel, ReadsTheSameDrivesAndLimitsAsTheControllersModelFromTheSameUrdf) {

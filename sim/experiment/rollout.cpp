@@ -158,9 +158,9 @@ void TraceSink::OnStep(const StepView& step) {
   if (k == 0) {
     tr.law_motion.row(k).setZero();
   } else {
-    tr.law_motion.row(k) = tr.law_motion.row(k - 1) + (step.controller.compliance_projector() *
-                                                       (rep.compliance_displacement - law_prev_))
-                                                          .transpose();
+    law_change_ = rep.compliance_displacement - law_prev_;
+    law_step_.noalias() = step.controller.compliance_projector() * law_change_;
+    tr.law_motion.row(k) = tr.law_motion.row(k - 1) + law_step_.transpose();
   }
   law_prev_ = rep.compliance_displacement;
   tr.law_dq.row(k) = rep.compliance_displacement;

@@ -119,7 +119,7 @@ class TraceSink : public RolloutSink {
   int acceleration_limited_periods = 0, acceleration_overridden_periods = 0;
 
  private:
-  Eigen::VectorXd law_prev_;
+  Eigen::VectorXd law_prev_, law_change_, law_step_;  // (law_step_ = P law_change_: no allocation)
   size_t next_push_end_ = 0;
   std::optional<controller::ComplianceParams> compliance_;
   double observer_gain_per_s_ = 0.0, duration_s_ = 0.0;

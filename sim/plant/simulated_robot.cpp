@@ -155,8 +155,9 @@ void SimulatedRobot::Reset(const Eigen::VectorXd& q0) {
   thetad_.setZero();
   tau_ext_.setZero();
   // until the first commands act, the servo holds the start
-  queue_.assign(interface_.command_delay_periods,
-                controller::Command{theta_, Eigen::VectorXd::Zero(n_)});
+  sent_.assign(interface_.command_delay_periods + 1,
+               controller::Command{theta_, Eigen::VectorXd::Zero(n_)});
+  next_sent_ = 0;
   monitor_ = LimitMonitor{};
   failure_.clear();
 }
@@ -226,9 +227,9 @@ bool SimulatedRobot::Advance(const controller::Command& received) {
   }
 
   // the command that acts now: the one sent command_delay_periods ago
-  queue_.push_back(received);
-  const controller::Command command = std::move(queue_.front());
-  queue_.pop_front();
+  sent_[next_sent_] = received;
+  next_sent_ = (next_sent_ + 1) % sent_.size();
+  const controller::Command& command = sent_[next_sent_];  // sent command_delay_periods ago
 
   const bool elastic = interface_.elastic();
   const double h = model_->opt.timestep;

@@ -38,7 +38,6 @@
 
 #include <Eigen/Dense>
 #include <cstdint>
-#include <deque>
 #include <random>
 #include <string>
 #include <vector>
@@ -166,8 +165,11 @@ class SimulatedRobot {
   const mjModel* own_model_;
   OwnedData own_data_;
   Eigen::VectorXd rotor_, stiffness_, spring_damping_, offset_;
-  Eigen::VectorXd theta_, thetad_, ff_;    // motor state (elastic) and feedforward
-  std::deque<controller::Command> queue_;  // commands sent, not yet acting
+  Eigen::VectorXd theta_, thetad_, ff_;  // motor state (elastic) and feedforward
+  // the last command_delay_periods + 1 commands sent, a ring (written in place: no allocation
+  // per period); next_sent_ is the slot the next one goes to, the one after it the oldest
+  std::vector<controller::Command> sent_;
+  size_t next_sent_ = 0;
   Pushes pushes_;
   Hands hands_;
   BoardContact board_;

@@ -3,16 +3,61 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cstdlib>
 #include <new>
 
 #include "test_robot.h"
 
-// counts heap allocations while enabled
+// counts heap allocations while enabled: operator new, and malloc itself (Eigen's matrices call
+// it): glibc's replaced by one that counts and forwards, or under AddressSanitizer (which
+// replaces malloc) its allocation hook
 namespace {
 std::atomic<bool> g_counting{false};
 std::atomic<long> g_allocations{0};
 }  // namespace
+
+#if defined(__SANITIZE_ADDRESS__)
+// the sanitizers' allocator interface (GCC ships the runtime, not this header)
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
+                                                                             size_t),
+                                                         void (*free_hook)(const volatile void*));
+namespace {
+void CountAllocation(const volatile void*, size_t) {
+  if (g_counting) ++g_allocations;
+}
+void IgnoreFree(const volatile void*) {}
+const int g_hooks = __sanitizer_install_malloc_and_free_hooks(CountAllocation, IgnoreFree);
+}  // namespace
+#else
+extern "C" {
+void* __libc_malloc(size_t size);
+void* __libc_calloc(size_t count, size_t size);
+void* __libc_realloc(void* p, size_t size);
+void* __libc_memalign(size_t align, size_t size);
+void* malloc(size_t size) {
+  if (g_counting) ++g_allocations;
+  return __libc_malloc(size);
+}
+void* calloc(size_t count, size_t size) {
+  if (g_counting) ++g_allocations;
+  return __libc_calloc(count, size);
+}
+void* realloc(void* p, size_t size) {
+  if (g_counting) ++g_allocations;
+  return __libc_realloc(p, size);
+}
+void* aligned_alloc(size_t align, size_t size) {
+  if (g_counting) ++g_allocations;
+  return __libc_memalign(align, size);
+}
+int posix_memalign(void** out, size_t align, size_t size) {
+  if (g_counting) ++g_allocations;
+  *out = __libc_memalign(align, size);
+  return *out == nullptr ? ENOMEM : 0;
+}
+}
+#endif
 
 void* operator new(std::size_t size) {
   if (g_counting) ++g_allocations;
@@ -203,13 +248,20 @@ TEST(Controller, AControlStepAllocatesNoHeapMemory) {
   long allocations = -1;
   TrackPerfectly(CaseSix(), Eigen::VectorXd::Zero(7), &allocations);
   EXPECT_EQ(allocations, 0);
-  // the counter works: an allocation while counting is seen
+  // the counter works: an allocation while counting is seen, a matrix's storage (malloc) as
+  // well as operator new
   g_allocations = 0;
   g_counting = true;
-  auto* probe = new Eigen::VectorXd(100);
+  const Eigen::VectorXd storage = Eigen::VectorXd::Ones(100);
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 1);
+  EXPECT_EQ(storage.sum(), 100.0);
+  g_allocations = 0;
+  g_counting = true;
+  auto* probe = new int(1);
   g_counting = false;
   delete probe;
-  EXPECT_GT(g_allocations.load(), 0);
+  EXPECT_GE(g_allocations.load(), 1);
 }
 
 TEST(Controller, CommandsStayWithinTheVelocityAndAccelerationLimits) {

@@ -36,6 +36,7 @@ testbed_add_test(controller_tests unit
   unit/observer_at_speed_test.cpp
   unit/circle_trajectory_test.cpp
   unit/controller_test.cpp
+  support/allocations.cpp
   LIBS controller)
 
 testbed_add_test(sim_tests unit
@@ -54,6 +55,7 @@ testbed_add_test(case_tests integration
   integration/hand_test.cpp
   integration/output_keys_test.cpp
   integration/readme_test.cpp
+  support/allocations.cpp
   LIBS app PNG::PNG)
 add_dependencies(case_tests testbed)
 

@@ -127,6 +127,9 @@ InkTrail RunInk(const Scenario& s, double board_top_z, double spacing) {
 TraceSink::TraceSink(const Scenario& s, int n)
     : trace(Periods(s), n, static_cast<int>(s.tasks.size()), static_cast<int>(s.hands.size())),
       law_prev_(Eigen::VectorXd::Zero(n)),
+      law_change_(n),
+      law_step_(n),
+      direction_(n),
       observer_gain_per_s_(s.controller.observer_gain_per_s),
       duration_s_(s.simulation.duration_s) {
   if (const controller::ComplianceParams* c = controller::FindCompliance(s.tasks)) compliance_ = *c;
@@ -178,8 +181,10 @@ void TraceSink::OnStep(const StepView& step) {
   kappa_.resize(hands.specs().size(), std::nan(""));
   for (size_t h = 0; h < kappa_.size(); ++h) {
     if (!std::isnan(kappa_[h]) || !hands.Started(h)) continue;
-    const Eigen::VectorXd j = hands.JointDirection(step.plant.data(), h).head(law_prev_.size());
-    kappa_[h] = j.dot(step.controller.compliance_projector() * j);
+    hands.JointDirection(step.plant.data(), h, direction_);
+    const auto j = direction_.head(law_prev_.size());
+    law_step_.noalias() = step.controller.compliance_projector() * j;
+    kappa_[h] = j.dot(law_step_);
   }
   const std::vector<PushSpec>& pushes = step.plant.pushes();
   while (next_push_end_ < pushes.size() &&

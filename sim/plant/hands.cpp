@@ -77,7 +77,11 @@ void CalibrateHandContacts(mjModel* m, const std::vector<HandSpec>& hands) {
 }
 
 Hands::Hands(const mjModel* m, std::vector<HandSpec> specs)
-    : model_(m), specs_(std::move(specs)), states_(specs_.size()), jacp_(3, m->nv) {
+    : model_(m),
+      specs_(std::move(specs)),
+      states_(specs_.size()),
+      jacp_(3, m->nv),
+      direction_jac_(3, m->nv) {
   for (size_t k = 0; k < specs_.size(); ++k) {
     bodies_.push_back(LinkBody(m, specs_[k].body, k));
     const int geom = mj_name2id(m, mjOBJ_GEOM, HandName(k).c_str());
@@ -113,6 +117,12 @@ Hands::Hands(const mjModel* m, std::vector<HandSpec> specs)
     r.start_s = specs_[k].start_s;
     r.quasi_static_limit_n = specs_[k].quasi_static_limit_n;
     r.transient_limit_n = specs_[k].transient_limit_n;
+    // the hold's force, sampled every physics step, kept without a reallocation on the way
+    if (specs_[k].kind == HandKind::kPress) {
+      const size_t samples = static_cast<size_t>(std::ceil(specs_[k].hold_s / m->opt.timestep)) + 2;
+      states_[k].hold_t.reserve(samples);
+      states_[k].hold_f.reserve(samples);
+    }
   }
 }
 
@@ -264,11 +274,10 @@ void Hands::Feel(const mjData* d, double dt, Eigen::VectorXd& tau_hands, Eigen::
   }
 }
 
-Eigen::VectorXd Hands::JointDirection(const mjData* d, size_t k) const {
+void Hands::JointDirection(const mjData* d, size_t k, Eigen::VectorXd& out) const {
   const Eigen::Vector3d p = Point(d, k, states_[k].local);
-  Jacobian jac(3, model_->nv);
-  mj_jac(model_, d, jac.data(), nullptr, p.data(), bodies_[k]);
-  return jac.transpose() * specs_[k].direction;
+  mj_jac(model_, d, direction_jac_.data(), nullptr, p.data(), bodies_[k]);
+  out.noalias() = direction_jac_.transpose() * specs_[k].direction;
 }
 
 std::vector<Hands::View> Hands::Views() const {

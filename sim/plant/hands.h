@@ -126,9 +126,9 @@ class Hands {
   double Depth(size_t k) const { return states_[k].depth; }
   const std::vector<HandSpec>& specs() const { return specs_; }
   // whether hand k has started (its touched point is fixed on the link), and then the contact's
-  // joint-space direction Jc^T u at the state d
+  // joint-space direction Jc^T u at the state d, into `out` (nv; no allocation once it is sized)
   bool Started(size_t k) const { return states_[k].phase != Phase::kWaiting; }
-  Eigen::VectorXd JointDirection(const mjData* d, size_t k) const;
+  void JointDirection(const mjData* d, size_t k, Eigen::VectorXd& out) const;
 
  private:
   enum class Phase { kWaiting, kApproach, kFree, kHold, kWithdraw, kDone };
@@ -154,6 +154,7 @@ class Hands {
   std::vector<int> mocap_, geoms_;  // the hands' mocap indices and spheres in the scene
   std::vector<State> states_;
   Jacobian jacp_;
+  mutable Jacobian direction_jac_;  // JointDirection's scratch
 };
 
 }  // namespace sim

@@ -13,6 +13,7 @@
 #include "sim/experiment/scenario_reader.h"
 #include "sim/plant/plant_model.h"
 #include "sim/plant/simulated_robot.h"
+#include "support/allocations.h"
 #include "support/process.h"
 
 namespace sim {
@@ -485,13 +486,28 @@ std::vector<sim::Scenario> EveryPlant() {
   return out;
 }
 
+// what a run of a scenario needs: its robot, its (drawn) plant, the first repetition's seed and
+// jittered pushes
+struct RunParts {
+  explicit RunParts(const sim::Scenario& s)
+      : robot(controller::LoadUrdf(s.robot.urdf, s.robot.tool_link)),
+        plant(BuildPlant(s, robot, SceneFor(s, robot))),
+        seed(s.simulation.seed + 1),
+        pushes(JitteredPushes(s, seed)) {}
+  controller::RobotModel robot;
+  Plant plant;
+  uint64_t seed;
+  std::vector<PushSpec> pushes;
+};
+
 TEST(PushFreeRun, ForkedBeforeTheFirstPushItIsThePushFreeRunFromTheStart) {
   for (const sim::Scenario& s : EveryPlant()) {
     SCOPED_TRACE(s.file);
-    const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
-    const Plant plant = BuildPlant(s, robot, SceneFor(s, robot));
-    const uint64_t seed = s.simulation.seed + 1;
-    const std::vector<PushSpec> pushes = JitteredPushes(s, seed);
+    const RunParts parts(s);
+    const controller::RobotModel& robot = parts.robot;
+    const Plant& plant = parts.plant;
+    const uint64_t seed = parts.seed;
+    const std::vector<PushSpec>& pushes = parts.pushes;
 
     TraceSink whole(s, robot.n);
     ASSERT_EQ(RunRollout(s, robot, plant, {}, {}, seed, {&whole}), "ok");
@@ -545,6 +561,30 @@ TEST(PushFreeRun, ForkedBeforeTheFirstPushItIsThePushFreeRunFromTheStart) {
     EXPECT_EQ(whole.monitor.max_torque_ratio, forked.monitor.max_torque_ratio);
     // and the pushes did act on the run after the fork
     EXPECT_GT((pushed.trace.q_true - a.q_true).cwiseAbs().maxCoeff(), 1e-4);
+  }
+}
+
+// A control period allocates nothing on any plant (the controller, the drives, the commands in
+// flight, the pushes, a hand's contact, the pen's, the trace), before the first push or hand
+// acts and while it acts.
+TEST(Rollout, AControlPeriodAllocatesNothing) {
+  for (const sim::Scenario& s : EveryPlant()) {
+    SCOPED_TRACE(s.file);
+    const RunParts p(s);
+    const int acting = FirstActingPeriod(s, p.pushes, s.hands);
+    Rollout run(s, p.robot, p.plant, p.pushes, s.hands, p.seed);
+    TraceSink sink(s, p.robot.n);
+    const std::vector<RolloutSink*> sinks{&sink};
+    run.RunTo(acting - 200, sinks);
+    // 0.3 s into the push (before it ends: its end keeps the law's projector, once), or 1.2 s
+    // into the hand's approach and press (its gap closes in 0.4 s)
+    const int end = acting + (s.hands.empty() ? 150 : 600);
+    testing_support::StartCountingAllocations();
+    run.RunTo(end, sinks);
+    EXPECT_EQ(testing_support::StopCountingAllocations(), 0);
+    ASSERT_EQ(run.status(), "ok");
+    const Eigen::MatrixXd window = sink.trace.push_force.middleRows(acting, end - acting);
+    EXPECT_GT(window.rowwise().norm().maxCoeff(), 5.0);  // it acted
   }
 }
 

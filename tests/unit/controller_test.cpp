@@ -2,86 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cerrno>
 #include <cstdlib>
-#include <new>
 
+#include "support/allocations.h"
 #include "test_robot.h"
-
-// counts heap allocations while enabled: operator new, and malloc itself (Eigen's matrices call
-// it): glibc's replaced by one that counts and forwards, or under AddressSanitizer (which
-// replaces malloc) its allocation hook
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-#if defined(__SANITIZE_ADDRESS__)
-// the sanitizers' allocator interface (GCC ships the runtime, not this header)
-extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
-                                                                             size_t),
-                                                         void (*free_hook)(const volatile void*));
-namespace {
-void CountAllocation(const volatile void*, size_t) {
-  if (g_counting) ++g_allocations;
-}
-void IgnoreFree(const volatile void*) {}
-const int g_hooks = __sanitizer_install_malloc_and_free_hooks(CountAllocation, IgnoreFree);
-}  // namespace
-#else
-extern "C" {
-void* __libc_malloc(size_t size);
-void* __libc_calloc(size_t count, size_t size);
-void* __libc_realloc(void* p, size_t size);
-void* __libc_memalign(size_t align, size_t size);
-void* malloc(size_t size) {
-  if (g_counting) ++g_allocations;
-  return __libc_malloc(size);
-}
-void* calloc(size_t count, size_t size) {
-  if (g_counting) ++g_allocations;
-  return __libc_calloc(count, size);
-}
-void* realloc(void* p, size_t size) {
-  if (g_counting) ++g_allocations;
-  return __libc_realloc(p, size);
-}
-void* aligned_alloc(size_t align, size_t size) {
-  if (g_counting) ++g_allocations;
-  return __libc_memalign(align, size);
-}
-int posix_memalign(void** out, size_t align, size_t size) {
-  if (g_counting) ++g_allocations;
-  *out = __libc_memalign(align, size);
-  return *out == nullptr ? ENOMEM : 0;
-}
-}
-#endif
-
-void* operator new(std::size_t size) {
-  if (g_counting) ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new(std::size_t size, std::align_val_t align) {
-  if (g_counting) ++g_allocations;
-  if (void* p =
-          std::aligned_alloc(static_cast<size_t>(align), (size + static_cast<size_t>(align) - 1) &
-                                                             ~(static_cast<size_t>(align) - 1)))
-    return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size, std::align_val_t align) { return operator new(size, align); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace controller {
 namespace {
@@ -129,7 +53,7 @@ double TrackPerfectly(const Stack& params, Eigen::VectorXd tau_ext, long* alloca
   meas.tau = g;
   c.Reset(meas);
   double worst = 0.0;
-  g_allocations = 0;
+  long allocations_in_steps = 0;
   for (int k = 0; k * params.period_s < params.circle.duration_s; ++k) {
     meas.t = k * params.period_s;
     // the external torque acts for half a second (the torque sensors read less by as much)
@@ -138,14 +62,14 @@ double TrackPerfectly(const Stack& params, Eigen::VectorXd tau_ext, long* alloca
       Gravity(m, data, g);
       meas.tau = (meas.t >= 2.0 && meas.t < 2.5) ? Eigen::VectorXd(g - tau_ext) : g;
     }
-    g_counting = true;
+    testing_support::StartCountingAllocations();
     const Command& cmd = c.Step(meas);
-    g_counting = false;
+    allocations_in_steps += testing_support::StopCountingAllocations();
     worst = std::max(worst, (c.report().p_tip - c.report().p_desired).norm());
     meas.q = cmd.q;
     meas.qd = cmd.qd;
   }
-  *allocations = g_allocations;
+  *allocations = allocations_in_steps;
   return worst;
 }
 
@@ -250,18 +174,14 @@ TEST(Controller, AControlStepAllocatesNoHeapMemory) {
   EXPECT_EQ(allocations, 0);
   // the counter works: an allocation while counting is seen, a matrix's storage (malloc) as
   // well as operator new
-  g_allocations = 0;
-  g_counting = true;
+  testing_support::StartCountingAllocations();
   const Eigen::VectorXd storage = Eigen::VectorXd::Ones(100);
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 1);
+  EXPECT_EQ(testing_support::StopCountingAllocations(), 1);
   EXPECT_EQ(storage.sum(), 100.0);
-  g_allocations = 0;
-  g_counting = true;
+  testing_support::StartCountingAllocations();
   auto* probe = new int(1);
-  g_counting = false;
+  EXPECT_EQ(testing_support::StopCountingAllocations(), 1);
   delete probe;
-  EXPECT_GE(g_allocations.load(), 1);
 }
 
 TEST(Controller, CommandsStayWithinTheVelocityAndAccelerationLimits) {

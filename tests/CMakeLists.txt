@@ -24,6 +24,12 @@ function(testbed_add_test name label)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# the references the tests compare with (Eigen's decompositions), compiled once for every suite
+add_library(test_support STATIC support/linear_algebra.cpp)
+target_include_directories(test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_support PUBLIC Eigen3::Eigen)
+target_compile_options(test_support PRIVATE -O0)
+
 testbed_add_test(controller_tests unit
   unit/damped_least_squares_test.cpp
   unit/task_priority_test.cpp
@@ -37,7 +43,7 @@ testbed_add_test(controller_tests unit
   unit/circle_trajectory_test.cpp
   unit/controller_test.cpp
   support/allocations.cpp
-  LIBS controller)
+  LIBS controller test_support)
 
 testbed_add_test(sim_tests unit
   unit/model_vs_mujoco_test.cpp
@@ -56,7 +62,7 @@ testbed_add_test(case_tests integration
   integration/output_keys_test.cpp
   integration/readme_test.cpp
   support/allocations.cpp
-  LIBS app PNG::PNG)
+  LIBS app PNG::PNG test_support)
 add_dependencies(case_tests testbed)
 
 testbed_add_test(regression_tests regression

@@ -10,6 +10,7 @@
 #include "sim/experiment/run.h"
 #include "sim/experiment/scenario_reader.h"
 #include "sim/plant/soft_contact.h"
+#include "support/linear_algebra.h"
 #include "support/process.h"
 
 namespace sim {
@@ -117,8 +118,8 @@ double KappaAtTheStart(const Scenario& s) {
   mj_jac(m, d, jc.data(), nullptr, point.data(), link);
   mj_jac(m, d, jt.data(), nullptr, d->xpos + 3 * tip, tip);
   const Eigen::MatrixXd Jt = jt.leftCols(robot.n);
-  const Eigen::MatrixXd P = Eigen::MatrixXd::Identity(robot.n, robot.n) -
-                            Jt.completeOrthogonalDecomposition().pseudoInverse() * Jt;
+  const Eigen::MatrixXd P =
+      Eigen::MatrixXd::Identity(robot.n, robot.n) - testing_support::PseudoInverse(Jt) * Jt;
   const Eigen::VectorXd j = jc.leftCols(robot.n).transpose() * h.direction;
   return j.dot(P * j);
 }

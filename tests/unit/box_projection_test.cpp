@@ -6,6 +6,7 @@
 
 #include "controller/rigid_body.h"
 #include "controller/task_priority.h"
+#include "support/linear_algebra.h"
 #include "test_robot.h"
 
 namespace controller {
@@ -26,7 +27,7 @@ MainTask At(const Eigen::VectorXd& q) {
   Eigen::MatrixXd J6(6, m.n);
   FrameJacobian(m, d, m.tool, J6);
   MainTask t{J6.topRows<3>(), Eigen::MatrixXd::Identity(m.n, m.n)};
-  t.P1 -= t.J1.completeOrthogonalDecomposition().pseudoInverse() * t.J1;
+  t.P1 -= testing_support::PseudoInverse(t.J1) * t.J1;
   return t;
 }
 
@@ -40,7 +41,7 @@ TEST(BoxProjection, KeepsTheMainTaskAndTheBoxAndMovesTowardsTheSolution) {
     // the last command, and a new solution whose null-space part jumped
     const Eigen::VectorXd qd_prev = RandomVector(m.n, 0.5, rng);
     Eigen::VectorXd qd_star = qd_prev + t.P1 * RandomVector(m.n, 1.0, rng);
-    qd_star += t.J1.completeOrthogonalDecomposition().pseudoInverse() * RandomVector(3, 1e-3, rng);
+    qd_star += testing_support::PseudoInverse(t.J1) * RandomVector(3, 1e-3, rng);
     const Eigen::VectorXd step = Eigen::VectorXd::Constant(m.n, 0.02);  // a_max dt
     const Eigen::VectorXd lower = qd_prev - step, upper = qd_prev + step;
     Eigen::VectorXd qd = qd_star;
@@ -70,8 +71,7 @@ TEST(BoxProjection, GivesThePriorityToTheMainTaskWhenItAloneNeedsMore) {
   MainTaskBoxProjection box(3, 7, DlsParams{});
   const Eigen::VectorXd qd_prev = Eigen::VectorXd::Zero(7);
   // the main task jumps to 0.5 m/s: far beyond 1e-4 rad/s of change per joint
-  Eigen::VectorXd qd =
-      t.J1.completeOrthogonalDecomposition().pseudoInverse() * Eigen::Vector3d(0.5, 0, 0);
+  Eigen::VectorXd qd = testing_support::PseudoInverse(t.J1) * Eigen::Vector3d(0.5, 0, 0);
   const Eigen::VectorXd before = qd;
   const Eigen::VectorXd step = Eigen::VectorXd::Constant(7, 1e-4);
   EXPECT_FALSE(box.Project(t.J1, t.P1, qd_prev, qd_prev - step, qd_prev + step, qd));

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "support/linear_algebra.h"
 namespace controller {
 namespace {
 
@@ -30,7 +31,7 @@ TEST(DampedLeastSquares, FarFromSingularIsThePseudoInverseWithItsFourProperties)
     EXPECT_LT((J * Jp - (J * Jp).transpose()).norm(), 1e-12);
     EXPECT_LT((Jp * J - (Jp * J).transpose()).norm(), 1e-12);
     // against an independent computation: the SVD's pseudo-inverse
-    const Eigen::MatrixXd reference = J.completeOrthogonalDecomposition().pseudoInverse();
+    const Eigen::MatrixXd reference = testing_support::PseudoInverse(J);
     EXPECT_LT((Jp - reference).norm(), 1e-12);
   }
 }
@@ -48,8 +49,8 @@ TEST(DampedLeastSquares, EveryTaskDimensionMatchesTheSvdsDampedInverse) {
         const Eigen::RowVectorXd own = J.row(m - 1);
         J.row(m - 1) = (m > 1 ? Eigen::RowVectorXd(0.5 * J.row(0)) : Eigen::RowVectorXd::Zero(7)) +
                        shrink * (seed % 2 ? 0.05 : 1.0) * own;
-        Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
-        const Eigen::VectorXd sigma = svd.singularValues();
+        const testing_support::SingularValueDecomposition svd = testing_support::FullSvd(J);
+        const Eigen::VectorXd& sigma = svd.sigma;
         const double sigma_min = sigma(m - 1);
         double lambda2 = 0.0;
         if (sigma_min < params.epsilon) {
@@ -59,8 +60,8 @@ TEST(DampedLeastSquares, EveryTaskDimensionMatchesTheSvdsDampedInverse) {
         Eigen::MatrixXd reference = Eigen::MatrixXd::Zero(7, m);
         for (int i = 0; i < m; ++i) {
           if (sigma(i) * sigma(i) + lambda2 > 0.0)
-            reference += sigma(i) / (sigma(i) * sigma(i) + lambda2) * svd.matrixV().col(i) *
-                         svd.matrixU().col(i).transpose();
+            reference += sigma(i) / (sigma(i) * sigma(i) + lambda2) * svd.V.col(i) *
+                         svd.U.col(i).transpose();
         }
         DampedPseudoInverse dls(m);
         Eigen::MatrixXd Jd(7, m);
@@ -83,7 +84,7 @@ TEST(DampedLeastSquares, EveryTaskDimensionMatchesTheSvdsDampedInverse) {
     DampedPseudoInverse dls(m);
     Eigen::MatrixXd Jd(7, m);
     dls.Compute(J, DlsParams{0.0, 0.0, 1e-12}, Jd);
-    const Eigen::MatrixXd reference = J.completeOrthogonalDecomposition().pseudoInverse();
+    const Eigen::MatrixXd reference = testing_support::PseudoInverse(J);
     EXPECT_LT((Jd - reference).norm(), 1e-9 * reference.norm()) << m << " rows";
   }
 }

@@ -130,6 +130,7 @@ TraceSink::TraceSink(const Scenario& s, int n)
       law_change_(n),
       law_step_(n),
       direction_(n),
+      projected_(n),
       observer_gain_per_s_(s.controller.observer_gain_per_s),
       duration_s_(s.simulation.duration_s) {
   if (const controller::ComplianceParams* c = controller::FindCompliance(s.tasks)) compliance_ = *c;
@@ -183,8 +184,8 @@ void TraceSink::OnStep(const StepView& step) {
     if (!std::isnan(kappa_[h]) || !hands.Started(h)) continue;
     hands.JointDirection(step.plant.data(), h, direction_);
     const auto j = direction_.head(law_prev_.size());
-    law_step_.noalias() = step.controller.compliance_projector() * j;
-    kappa_[h] = j.dot(law_step_);
+    projected_.noalias() = step.controller.compliance_projector() * j;
+    kappa_[h] = j.dot(projected_);
   }
   const std::vector<PushSpec>& pushes = step.plant.pushes();
   while (next_push_end_ < pushes.size() &&

@@ -167,7 +167,7 @@ class SimulatedRobot {
   Eigen::VectorXd rotor_, stiffness_, spring_damping_, offset_;
   Eigen::VectorXd theta_, thetad_, ff_;  // motor state (elastic) and feedforward
   // the last command_delay_periods + 1 commands sent, a ring (written in place: no allocation
-  // per period); next_sent_ is the slot the next one goes to, the one after it the oldest
+  // per period); slot next_sent_ holds the oldest, which the next command sent replaces
   std::vector<controller::Command> sent_;
   size_t next_sent_ = 0;
   Pushes pushes_;

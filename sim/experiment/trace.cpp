@@ -1,41 +1,123 @@
 #include "sim/experiment/trace.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <new>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#if defined(__SANITIZE_ADDRESS__)
+#define TESTBED_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TESTBED_ASAN 1
+#endif
+#endif
+#if defined(TESTBED_ASAN)
+#include <sanitizer/asan_interface.h>
+#define TESTBED_POISON(p, bytes) ASAN_POISON_MEMORY_REGION(p, bytes)
+#define TESTBED_UNPOISON(p, bytes) ASAN_UNPOISON_MEMORY_REGION(p, bytes)
+#else
+#define TESTBED_POISON(p, bytes) ((void)(p), (void)(bytes))
+#define TESTBED_UNPOISON(p, bytes) ((void)(p), (void)(bytes))
+#endif
+
 namespace sim {
 
+namespace {
+
+constexpr size_t kHugePage = size_t{2} << 20;
+constexpr size_t kAlignDoubles = 8;  // 64 bytes
+
+size_t RoundUp(size_t value, size_t to) { return (value + to - 1) / to * to; }
+
+// the doubles a trace of these sizes takes, each matrix rounded up to 64 bytes
+size_t TraceDoubles(int samples, int n, int levels, int hands) {
+  const size_t rows = static_cast<size_t>(samples);
+  const int widths[] = {1, n, n,      n,      n, n, n, n, n,     3,    3,
+                        3, 3, levels, levels, 1, n, n, n, hands, hands};
+  size_t doubles = 0;
+  for (int width : widths) doubles += RoundUp(rows * static_cast<size_t>(width), kAlignDoubles);
+  return doubles;
+}
+
+}  // namespace
+
+ColumnBlock::ColumnBlock(size_t doubles) : bytes_(doubles * sizeof(double)) {
+  if (bytes_ >= kHugePage) {
+    // a mapping a huge page larger, trimmed to start and end on huge pages
+    const size_t bytes = RoundUp(bytes_, kHugePage);
+    void* raw = mmap(nullptr, bytes + kHugePage, PROT_READ | PROT_WRITE,
+                     MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (raw == MAP_FAILED) throw std::bad_alloc();
+    const uintptr_t start = reinterpret_cast<uintptr_t>(raw);
+    const uintptr_t aligned = RoundUp(start, kHugePage);
+    if (aligned > start) munmap(raw, aligned - start);
+    if (aligned + bytes < start + bytes + kHugePage)
+      munmap(reinterpret_cast<void*>(aligned + bytes), start + kHugePage - aligned);
+    base_ = reinterpret_cast<void*>(aligned);
+    bytes_ = bytes;
+    mapped_ = true;
+    madvise(base_, bytes_, MADV_HUGEPAGE);  // advice: where it is refused, 4 kB pages
+  } else {
+    bytes_ = RoundUp(std::max<size_t>(bytes_, 64), 64);
+    base_ = std::aligned_alloc(64, bytes_);
+    if (base_ == nullptr) throw std::bad_alloc();
+  }
+  // under AddressSanitizer what no column takes stays unreadable, as past a heap block's end
+  TESTBED_POISON(base_, bytes_);
+}
+
+ColumnBlock::~ColumnBlock() {
+  TESTBED_UNPOISON(base_, bytes_);
+  if (mapped_) {
+    munmap(base_, bytes_);
+  } else {
+    std::free(base_);
+  }
+}
+
+double* ColumnBlock::Take(Eigen::Index count) {
+  double* p = static_cast<double*>(base_) + used_;
+  used_ += RoundUp(static_cast<size_t>(count), kAlignDoubles);
+  if (used_ * sizeof(double) > bytes_) throw std::logic_error("ColumnBlock: taken beyond its size");
+  TESTBED_UNPOISON(p, static_cast<size_t>(count) * sizeof(double));
+  return p;
+}
+
 Trace::Trace(int samples, int n, int levels, int hands)
-    : t(samples),
-      q(samples, n),
-      qd(samples, n),
-      q_cmd(samples, n),
-      qd_cmd(samples, n),
-      tau(samples, n),
-      tau_ext_true(samples, n),
-      tau_ext_hat(samples, n),
-      q_true(samples, n),
-      p_desired(samples, 3),
-      p_tip(samples, 3),
-      p_true(samples, 3),
-      push_force(samples, 3),
-      scale(samples, levels),
-      sigma_min(samples, levels),
-      error(samples),
-      law_motion(samples, n),
-      law_dq(samples, n),
-      law_integral(samples, n),
-      hand_force(samples, hands),
-      hand_depth(samples, hands) {}
+    : block_(TraceDoubles(samples, n, levels, hands)),
+      t(block_.Take(samples), samples),
+      q(block_.Take(samples * n), samples, n),
+      qd(block_.Take(samples * n), samples, n),
+      q_cmd(block_.Take(samples * n), samples, n),
+      qd_cmd(block_.Take(samples * n), samples, n),
+      tau(block_.Take(samples * n), samples, n),
+      tau_ext_true(block_.Take(samples * n), samples, n),
+      tau_ext_hat(block_.Take(samples * n), samples, n),
+      q_true(block_.Take(samples * n), samples, n),
+      p_desired(block_.Take(samples * 3), samples, 3),
+      p_tip(block_.Take(samples * 3), samples, 3),
+      p_true(block_.Take(samples * 3), samples, 3),
+      push_force(block_.Take(samples * 3), samples, 3),
+      scale(block_.Take(samples * levels), samples, levels),
+      sigma_min(block_.Take(samples * levels), samples, levels),
+      error(block_.Take(samples), samples),
+      law_motion(block_.Take(samples * n), samples, n),
+      law_dq(block_.Take(samples * n), samples, n),
+      law_integral(block_.Take(samples * n), samples, n),
+      hand_force(block_.Take(samples * hands), samples, hands),
+      hand_depth(block_.Take(samples * hands), samples, hands) {}
 
 Trace::Trace(const Trace& other)
     : Trace(static_cast<int>(other.t.size()), static_cast<int>(other.q.cols()),
@@ -43,7 +125,7 @@ Trace::Trace(const Trace& other)
   size = other.size;
   t.head(size) = other.t.head(size);
   error.head(size) = other.error.head(size);
-  for (Eigen::MatrixXd Trace::*m :
+  for (Trace::Matrix Trace::*m :
        {&Trace::q, &Trace::qd, &Trace::q_cmd, &Trace::qd_cmd, &Trace::tau, &Trace::tau_ext_true,
         &Trace::tau_ext_hat, &Trace::q_true, &Trace::p_desired, &Trace::p_tip, &Trace::p_true,
         &Trace::push_force, &Trace::scale, &Trace::sigma_min, &Trace::law_motion, &Trace::law_dq,
@@ -103,12 +185,12 @@ std::vector<std::string> Trace::Columns(bool with_reference) const {
 
 template <class Put>
 void Trace::Row(int k, const Trace* reference, Put&& put) const {
-  auto block = [&](const Eigen::MatrixXd& m) {
+  auto block = [&](const Matrix& m) {
     for (Eigen::Index j = 0; j < m.cols(); ++j) put(m(k, j));
   };
   put(t(k));
-  for (const Eigen::MatrixXd* m : {&q, &qd, &q_cmd, &qd_cmd, &tau, &tau_ext_true, &tau_ext_hat,
-                                   &q_true, &p_desired, &p_tip, &p_true, &push_force}) {
+  for (const Matrix* m : {&q, &qd, &q_cmd, &qd_cmd, &tau, &tau_ext_true, &tau_ext_hat, &q_true,
+                          &p_desired, &p_tip, &p_true, &push_force}) {
     block(*m);
   }
   put(error(k));

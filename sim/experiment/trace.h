@@ -18,26 +18,55 @@ enum class TimeseriesFormat { kCsv, kNpy };
 // the file a run writes its time series to in that format
 const char* TimeseriesFile(TimeseriesFormat format);
 
-// One row per control period, preallocated for the whole run.
+// The storage of a trace's columns: one block, carved in order. A control period writes one value
+// to each of about 100 columns, a column's values apart from the next column's by the run's
+// length: in 4 kB pages a period touches as many pages, and a run's trace is about 1700 pages,
+// each faulted in. A block of 2 MB or more is aligned to 2 MB and asked to be backed by
+// transparent huge pages (madvise; where the system allows them): a handful of pages a run.
+class ColumnBlock {
+ public:
+  explicit ColumnBlock(size_t doubles);
+  ~ColumnBlock();
+  ColumnBlock(const ColumnBlock&) = delete;
+  ColumnBlock& operator=(const ColumnBlock&) = delete;
+
+  // the next `count` values of the block, 64-byte aligned
+  double* Take(Eigen::Index count);
+
+ private:
+  void* base_ = nullptr;
+  size_t bytes_ = 0, used_ = 0;
+  bool mapped_ = false;  // from mmap (else from the heap)
+};
+
+// One row per control period, preallocated for the whole run (the columns as Eigen matrices over
+// one ColumnBlock).
 struct Trace {
+  using Matrix = Eigen::Map<Eigen::MatrixXd, Eigen::Aligned16>;
+  using Vector = Eigen::Map<Eigen::VectorXd, Eigen::Aligned16>;
+
   Trace(int samples, int n, int levels, int hands = 0);
   // the rows filled (a push-free run forked from its run copies the run's first part)
   Trace(const Trace& other);
   Trace& operator=(const Trace&) = delete;
 
+ private:
+  ColumnBlock block_;  // declared before the columns: they are carved from it as they are built
+
+ public:
   int size = 0;  // rows filled
-  Eigen::VectorXd t;
-  Eigen::MatrixXd q, qd, q_cmd, qd_cmd, tau, tau_ext_true, tau_ext_hat, q_true;  // size x n
-  Eigen::MatrixXd p_desired, p_tip, p_true, push_force;                          // size x 3
-  Eigen::MatrixXd scale, sigma_min;                                              // size x levels
-  Eigen::VectorXd error;  // |p_tip - p_desired|, p_tip from the measured q
+  Vector t;
+  Matrix q, qd, q_cmd, qd_cmd, tau, tau_ext_true, tau_ext_hat, q_true;  // size x n
+  Matrix p_desired, p_tip, p_true, push_force;                          // size x 3
+  Matrix scale, sigma_min;                                              // size x levels
+  Vector error;  // |p_tip - p_desired|, p_tip from the measured q
   // the compliance law's motion as commanded: sum over steps of P_k (dq_law_k - dq_law_k-1)
-  Eigen::MatrixXd law_motion;  // size x n
+  Matrix law_motion;  // size x n
   // the compliance law's state: its displacement dq (rad) and, for Maxwell, int tau_ext dt (N m s)
-  Eigen::MatrixXd law_dq, law_integral;  // size x n (zero without a compliance level)
+  Matrix law_dq, law_integral;  // size x n (zero without a compliance level)
   // each hand's contact at the period's last physics step (sim/plant/hands.h): MuJoCo's normal
   // force, N, and the deepest penetration, m
-  Eigen::MatrixXd hand_force, hand_depth;  // size x hands (no columns without hands)
+  Matrix hand_force, hand_depth;  // size x hands (no columns without hands)
 
   // the time series, header first, every value to single precision (7 significant digits,
   // the shortest text that reads back to the same float); with a reference (the same run

@@ -528,7 +528,7 @@ TEST(PushFreeRun, ForkedBeforeTheFirstPushItIsThePushFreeRunFromTheStart) {
 
     const Trace &a = whole.trace, &b = forked.trace;
     ASSERT_EQ(a.size, b.size);
-    const std::vector<std::pair<const Eigen::MatrixXd*, const Eigen::MatrixXd*>> columns = {
+    const std::vector<std::pair<const Trace::Matrix*, const Trace::Matrix*>> columns = {
         {&a.q, &b.q},
         {&a.qd, &b.qd},
         {&a.q_cmd, &b.q_cmd},

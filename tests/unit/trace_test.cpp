@@ -2,7 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/asan_interface.h>
+#endif
+
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -38,10 +46,10 @@ TEST(TimeSeries, EveryCellReadsBackToItsSinglePrecisionRoundingInItsColumn) {
   const int samples = 20000, n = 7, levels = 3;  // about 3 MB of text: several chunks
   Trace trace(samples, n, levels), reference(samples, n, levels);
   trace.size = reference.size = samples;
-  std::vector<Eigen::MatrixXd*> blocks{&trace.q,           &trace.qd,     &trace.q_cmd,
-                                       &trace.qd_cmd,      &trace.tau,    &trace.tau_ext_true,
-                                       &trace.tau_ext_hat, &trace.q_true, &trace.p_desired,
-                                       &trace.p_tip,       &trace.p_true, &trace.push_force};
+  std::vector<Trace::Matrix*> blocks{&trace.q,           &trace.qd,     &trace.q_cmd,
+                                     &trace.qd_cmd,      &trace.tau,    &trace.tau_ext_true,
+                                     &trace.tau_ext_hat, &trace.q_true, &trace.p_desired,
+                                     &trace.p_tip,       &trace.p_true, &trace.push_force};
   auto value = [](int block, int k, int j) {
     return std::sin(0.37 * k + 1.3 * j + 2.1 * block) * std::pow(10.0, (k + j + block) % 12 - 8);
   };
@@ -86,7 +94,7 @@ TEST(TimeSeries, EveryCellReadsBackToItsSinglePrecisionRoundingInItsColumn) {
     const std::vector<std::string> cells = Split(line);
     ASSERT_EQ(cells.size(), header.size()) << "row " << row;
     std::vector<double> expected{trace.t(row)};
-    for (const Eigen::MatrixXd* m : blocks) {
+    for (const Trace::Matrix* m : blocks) {
       for (int j = 0; j < m->cols(); ++j) expected.push_back((*m)(row, j));
     }
     expected.push_back(trace.error(row));
@@ -103,6 +111,95 @@ TEST(TimeSeries, EveryCellReadsBackToItsSinglePrecisionRoundingInItsColumn) {
   EXPECT_EQ(row, samples);
   // the special values are where they were put
   EXPECT_EQ(Split(out.str().substr(out.str().find("\n0.01,") + 1)).at(1 + 2), "nan");
+}
+
+// every column of a trace, in its order
+std::vector<std::pair<const double*, Eigen::Index>> Extents(const Trace& tr) {
+  std::vector<std::pair<const double*, Eigen::Index>> out{{tr.t.data(), tr.t.size()},
+                                                          {tr.error.data(), tr.error.size()}};
+  for (const Trace::Matrix* m :
+       {&tr.q, &tr.qd, &tr.q_cmd, &tr.qd_cmd, &tr.tau, &tr.tau_ext_true, &tr.tau_ext_hat,
+        &tr.q_true, &tr.p_desired, &tr.p_tip, &tr.p_true, &tr.push_force, &tr.scale, &tr.sigma_min,
+        &tr.law_motion, &tr.law_dq, &tr.law_integral, &tr.hand_force, &tr.hand_depth}) {
+    out.emplace_back(m->data(), m->size());
+  }
+  return out;
+}
+
+// A trace's columns share one block: each starts on 64 bytes and none overlaps another, for a
+// trace of a few rows (from the heap) as for a run's (its own mapping); a copy holds the rows
+// filled.
+TEST(Trace, ItsColumnsAreAlignedAndApartInOneBlock) {
+  for (int samples : {3, 8650}) {
+    Trace tr(samples, 7, 3, 2);
+    auto extents = Extents(tr);
+    for (const auto& [data, size] : extents) {
+      EXPECT_EQ(reinterpret_cast<uintptr_t>(data) % 64, 0u) << samples << " rows";
+      EXPECT_EQ(size % samples, 0) << samples << " rows";
+    }
+#if defined(__SANITIZE_ADDRESS__)
+    // under AddressSanitizer the gap after a column to its next 64 bytes is unreadable
+    if (samples % 8 != 0) EXPECT_TRUE(__asan_address_is_poisoned(tr.t.data() + samples));
+    EXPECT_FALSE(__asan_address_is_poisoned(tr.t.data() + samples - 1));
+#endif
+    std::sort(extents.begin(), extents.end());
+    for (size_t c = 1; c < extents.size(); ++c)
+      EXPECT_LE(extents[c - 1].first + extents[c - 1].second, extents[c].first)
+          << samples << " rows";
+    // every cell its own value, read back after all are written (an overlap overwrites one)
+    int value = 0;
+    for (const auto& [data, size] : Extents(tr)) {
+      for (Eigen::Index i = 0; i < size; ++i) const_cast<double*>(data)[i] = value++;
+    }
+    tr.size = samples;
+    const Trace copy(tr);
+    value = 0;
+    for (const auto& extent : {Extents(tr), Extents(copy)}) {
+      value = 0;
+      for (const auto& [data, size] : extent) {
+        for (Eigen::Index i = 0; i < size; ++i) ASSERT_EQ(data[i], value++) << samples << " rows";
+      }
+    }
+  }
+}
+
+// A run's trace (8650 rows of 97 values, 6.7 MB) is one mapping on 2 MB boundaries that the
+// kernel may back with transparent huge pages (it says so in /proc/self/smaps): a period writes
+// to every column, and in 4 kB pages that is a hundred pages a period and 1700 page faults a run.
+TEST(Trace, ARunsTraceIsOneMappingTheKernelMayBackWithHugePages) {
+  std::ifstream policy("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string modes;
+  std::getline(policy, modes);
+  if (!policy || modes.find("[never]") != std::string::npos)
+    GTEST_SKIP() << "transparent huge pages are off on this system: " << modes;
+  Trace tr(8650, 7, 3, 0);
+  const auto extents = Extents(tr);
+  const uintptr_t first = reinterpret_cast<uintptr_t>(tr.t.data());
+  uintptr_t last = first;
+  for (const auto& [data, size] : extents)
+    last = std::max(last, reinterpret_cast<uintptr_t>(data + size));
+  std::ifstream smaps("/proc/self/smaps");
+  std::string line;
+  bool inside = false, found = false;
+  while (std::getline(smaps, line)) {
+    // a mapping's line: "begin-end perms offset device inode [path]"; its fields follow, "Name:
+    // value"
+    const std::string head = line.substr(0, line.find(' '));
+    uintptr_t begin = 0, end = 0;
+    if (head.find(':') == std::string::npos &&
+        std::sscanf(head.c_str(), "%lx-%lx", &begin, &end) == 2) {
+      inside = begin <= first && first < end;
+      if (inside) {
+        found = true;
+        EXPECT_EQ(begin % (uintptr_t{2} << 20), 0u) << line;
+        EXPECT_EQ(end % (uintptr_t{2} << 20), 0u) << line;
+        EXPECT_LE(last, end) << "the columns run past their mapping: " << line;
+      }
+    } else if (inside && line.rfind("THPeligible:", 0) == 0) {
+      EXPECT_NE(line.find('1'), std::string::npos) << line;
+    }
+  }
+  EXPECT_TRUE(found) << "no mapping holds the trace";
 }
 
 }  // namespace

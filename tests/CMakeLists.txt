@@ -1,6 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+set(TESTBED_TEST_BATCH 0 CACHE STRING "test files compiled together (0: a suite at once)")
+# the allocation counter replaces malloc: a file of its own
+set_source_files_properties(support/allocations.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+
 # testbed_add_test(NAME LABEL SOURCES... [LIBS ...])
 function(testbed_add_test name label)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
@@ -14,6 +18,9 @@ function(testbed_add_test name label)
   # (four fifths of it at -O1 under the sanitizers); the suites run as fast but for the unit
   # tests' own Eigen (3 s more in the Release suite, 9 s under the sanitizers)
   target_compile_options(${name} PRIVATE -O0)
+  # the test files of a suite compiled together (each file's helpers in a namespace of its
+  # name): gtest's and Eigen's templates are instantiated once a batch, not once a file
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${TESTBED_TEST_BATCH})
   set(environment "")
   if(TESTBED_SANITIZE)
     # Mesa's OSMesa keeps a few allocations for the process's life; everything else must be clean

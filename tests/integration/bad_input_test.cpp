@@ -10,7 +10,7 @@
 
 #include "support/process.h"
 
-namespace {
+namespace bad_input_test {
 
 namespace fs = std::filesystem;
 
@@ -75,4 +75,4 @@ TEST(BadInput, EveryCommandLineOfTheCorpusGetsItsMessageAndExitCodeTwo) {
   EXPECT_GE(cases, 7);
 }
 
-}  // namespace
+}  // namespace bad_input_test

@@ -17,7 +17,7 @@
 #include "support/process.h"
 
 namespace sim {
-namespace {
+namespace case_test {
 
 std::string Scenario(const std::string& name) {
   return std::string(TESTBED_SOURCE_DIR) + "/scenarios/" + name;
@@ -110,11 +110,11 @@ TEST(Determinism, AnotherSeedGivesAnotherRun) {
               0.2 * a.summary.figures.circle_error_rms_m);  // and the same kind of run
 }
 
-}  // namespace
+}  // namespace case_test
 }  // namespace sim
 
 namespace sim {
-namespace {
+namespace case_test {
 
 RunResult RunQuietly(const std::string& path) {
   RunOptions options;
@@ -180,11 +180,11 @@ TEST(Determinism, SameScenarioAndSeedGiveTheSameFiguresWithPushes) {
   EXPECT_EQ(SummaryJson(x), SummaryJson(y));
 }
 
-}  // namespace
+}  // namespace case_test
 }  // namespace sim
 
 namespace sim {
-namespace {
+namespace case_test {
 
 std::string Case(const std::string& name) {
   return std::string(TESTBED_SOURCE_DIR) + "/scenarios/" + name;
@@ -244,11 +244,11 @@ TEST(FailedRuns, TheCommandLineExitsWithThreeAndKeepsTheFailedSummary) {
   EXPECT_EQ(j["status"].get<std::string>().rfind("limit_violation", 0), 0u);
 }
 
-}  // namespace
+}  // namespace case_test
 }  // namespace sim
 
 namespace sim {
-namespace {
+namespace case_test {
 
 // The stress set (tests/stress/): pushes three times the paper's, pushes on the wrist, a start
 // near a singularity and one 10 deg from a joint limit. Every run keeps every limit, its joints
@@ -277,11 +277,11 @@ TEST(Stress, EveryRunKeepsEveryLimitAndDrawsTheCircle) {
   EXPECT_EQ(runs, 6);
 }
 
-}  // namespace
+}  // namespace case_test
 }  // namespace sim
 
 namespace sim {
-namespace {
+namespace case_test {
 
 // runs a scenario and keeps its trace in memory (full precision, before the CSV's rounding)
 TraceSink RolloutOf(const std::string& file) {
@@ -342,11 +342,11 @@ TEST(Trace, TheMaxwellLawsIntegralMovesOnlyUnderAPushNotUnderTheSpring) {
   EXPECT_LT(largest, 20.0) << "N m s: of the pushes' size, not the spring's (320 N m for seconds)";
 }
 
-}  // namespace
+}  // namespace case_test
 }  // namespace sim
 
 namespace sim {
-namespace {
+namespace case_test {
 
 TEST(CommandLine, NoJitterRunsThePushesAsTheFileWritesThemInEveryRepetition) {
   const std::string out = (testing_support::TempPath("no_jitter")).string();
@@ -418,11 +418,11 @@ TEST(CommandLine, TheScenarioCommandPrintsEveryValueThatRuns) {
   EXPECT_EQ(again.jitter.time_s, 0.0);
 }
 
-}  // namespace
+}  // namespace case_test
 }  // namespace sim
 
 namespace sim {
-namespace {
+namespace case_test {
 
 TEST(Tracking, ARunThatKeptItsLimitsButDidNotDrawItsPathSaysSo) {
   RunOptions o;
@@ -617,5 +617,5 @@ TEST(UndrawnScene, ARunWithoutFramesIsTheRunOfTheDrawnScene) {
   }
 }
 
-}  // namespace
+}  // namespace case_test
 }  // namespace sim

@@ -14,7 +14,7 @@
 #include "support/process.h"
 
 namespace sim {
-namespace {
+namespace hand_test {
 
 const std::string kHuman = std::string(TESTBED_SOURCE_DIR) + "/scenarios/human/";
 
@@ -350,11 +350,11 @@ TEST(Hands, BadInputIsRefusedWithItsKey) {
   EXPECT_NE(message("hands.0.direction=[0, 0, 0]").find("expected a direction"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace hand_test
 }  // namespace sim
 
 namespace sim {
-namespace {
+namespace hand_test {
 
 TEST(Board, ThePenPressesItsPreloadAndTheFrictionOpposesItsMotion) {
   const std::string file = std::string(TESTBED_SOURCE_DIR) + "/scenarios/case_1.yaml";
@@ -497,5 +497,5 @@ TEST(Board, BadSettingsAreRefusedWithTheirKey) {
   }
 }
 
-}  // namespace
+}  // namespace hand_test
 }  // namespace sim

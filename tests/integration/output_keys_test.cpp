@@ -16,7 +16,7 @@
 #include "support/process.h"
 
 namespace sim {
-namespace {
+namespace output_keys_test {
 
 namespace fs = std::filesystem;
 using testing_support::Shell;
@@ -198,5 +198,5 @@ TEST(Readme, ItsFormatAndKeySectionsAreWhatTheTestbedPrints) {
   EXPECT_EQ(ReadmeBlock("testbed scenario scenarios/minimal.yaml"), text) << "run tools/readme.sh";
 }
 
-}  // namespace
+}  // namespace output_keys_test
 }  // namespace sim

@@ -10,7 +10,7 @@
 
 #include "support/process.h"
 
-namespace {
+namespace readme_test {
 
 namespace fs = std::filesystem;
 using testing_support::Shell;
@@ -80,4 +80,4 @@ TEST(Readme, TheSlurmRecipeSizesItsArrayFromTheJobList) {
   EXPECT_NE(recipe.find("${SLURM_ARRAY_TASK_ID}p"), std::string::npos) << recipe;
 }
 
-}  // namespace
+}  // namespace readme_test

@@ -20,7 +20,7 @@
 #include "support/process.h"
 
 namespace sim {
-namespace {
+namespace render_test {
 
 namespace fs = std::filesystem;
 
@@ -407,5 +407,5 @@ TEST(Whiteboard, CaseOneInkFormsTheCircle) {
   EXPECT_NEAR(0.5 * area, M_PI * 0.1 * 0.1, 0.02 * M_PI * 0.1 * 0.1);
 }
 
-}  // namespace
+}  // namespace render_test
 }  // namespace sim

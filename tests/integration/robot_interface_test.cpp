@@ -15,7 +15,7 @@
 #include "support/process.h"
 
 namespace sim {
-namespace {
+namespace robot_interface_test {
 
 const std::string kSource = TESTBED_SOURCE_DIR;
 
@@ -343,5 +343,5 @@ TEST(InterfaceSettings, OutOfRangeValuesAreRefusedWithTheirKey) {
             std::string::npos);
 }
 
-}  // namespace
+}  // namespace robot_interface_test
 }  // namespace sim

@@ -14,7 +14,7 @@
 #include "support/process.h"
 
 namespace sim {
-namespace {
+namespace robots_test {
 
 namespace fs = std::filesystem;
 
@@ -96,5 +96,5 @@ TEST(Lemniscate, TheMainTaskDrawsAFigureEightThroughItsStartPoint) {
   fs::remove_all(out);
 }
 
-}  // namespace
+}  // namespace robots_test
 }  // namespace sim

@@ -8,7 +8,7 @@
 #include "sim/experiment/scenario_reader.h"
 
 namespace sim {
-namespace {
+namespace case_figures_test {
 
 std::string Scenario(const std::string& name) {
   return std::string(TESTBED_SOURCE_DIR) + "/scenarios/" + name;
@@ -97,5 +97,5 @@ TEST(PaperCases, WithoutTheMainTasksFeedbackCaseOneLeavesItsBand) {
   EXPECT_GT(r.summary.figures.circle_error_rms_m, 2.0 * kCases[0].rms);
 }
 
-}  // namespace
+}  // namespace case_figures_test
 }  // namespace sim

@@ -11,7 +11,7 @@
 #include "sim/experiment/run_summary.h"
 #include "support/process.h"
 
-namespace {
+namespace gate_test {
 
 using sim::kTimingKeys;
 
@@ -457,4 +457,4 @@ TEST(Reproduction, ARunsRecordedScenarioRerunsItExactly) {
   EXPECT_FALSE(summary["testbed_version"].get<std::string>().empty());
 }
 
-}  // namespace
+}  // namespace gate_test

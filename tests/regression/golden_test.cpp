@@ -18,7 +18,7 @@
 #include "sim/experiment/run_summary.h"
 #include "support/process.h"
 
-namespace {
+namespace golden_test {
 
 using sim::kTimingKeys;
 
@@ -89,4 +89,4 @@ TEST(Golden, TheSixCasesWriteTheSameTimeSeriesAndFigures) {
   fs::remove_all(out);
 }
 
-}  // namespace
+}  // namespace golden_test

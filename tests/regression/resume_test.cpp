@@ -18,7 +18,7 @@
 
 extern char** environ;
 
-namespace {
+namespace resume_test {
 
 using sim::kTimingKeys;
 
@@ -155,4 +155,4 @@ TEST(Lock, ASecondBatchIntoTheSameDirectoryRefusesAndTheFirstEndsWhole) {
             0);
 }
 
-}  // namespace
+}  // namespace resume_test

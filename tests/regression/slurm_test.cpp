@@ -10,7 +10,7 @@
 #include "sim/experiment/run_summary.h"
 #include "support/process.h"
 
-namespace {
+namespace slurm_test {
 
 namespace fs = std::filesystem;
 using testing_support::Shell;
@@ -72,4 +72,4 @@ TEST(Slurm, TheReadmesRecipeRunsAnEmittedJobListWithTheBuiltInRunnersResults) {
   EXPECT_TRUE(fs::exists(external / "summary.csv"));
 }
 
-}  // namespace
+}  // namespace slurm_test

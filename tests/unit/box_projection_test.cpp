@@ -10,7 +10,7 @@
 #include "test_robot.h"
 
 namespace controller {
-namespace {
+namespace box_projection_test {
 
 using testing_support::Iiwa;
 using testing_support::RandomConfiguration;
@@ -78,5 +78,5 @@ TEST(BoxProjection, GivesThePriorityToTheMainTaskWhenItAloneNeedsMore) {
   EXPECT_EQ(qd, before);
 }
 
-}  // namespace
+}  // namespace box_projection_test
 }  // namespace controller

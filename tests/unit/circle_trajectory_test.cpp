@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 namespace controller {
-namespace {
+namespace circle_trajectory_test {
 
 TEST(CircleTrajectory, StartsAtTheTipHeadingPlusXCounterClockwiseAndCloses) {
   CircleParams params;  // 0.1 m, heading +x, counter-clockwise, 17.3 s
@@ -34,5 +34,5 @@ TEST(CircleTrajectory, StartsAtTheTipHeadingPlusXCounterClockwiseAndCloses) {
   }
 }
 
-}  // namespace
+}  // namespace circle_trajectory_test
 }  // namespace controller

@@ -8,7 +8,7 @@
 #include "test_robot.h"
 
 namespace controller {
-namespace {
+namespace controller_test {
 
 using testing_support::Iiwa;
 
@@ -281,5 +281,5 @@ TEST(Controller, NextToAJointsRangeTheSpringPushesAwayAndTheCommandBrakesInside)
   EXPECT_GT(highest, upper - margin - 0.5 * deg) << "it went to the range, and stopped there";
 }
 
-}  // namespace
+}  // namespace controller_test
 }  // namespace controller

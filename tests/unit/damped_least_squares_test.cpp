@@ -6,7 +6,7 @@
 
 #include "support/linear_algebra.h"
 namespace controller {
-namespace {
+namespace damped_least_squares_test {
 
 Eigen::MatrixXd RandomMatrix(int m, int n, unsigned seed) {
   std::mt19937_64 rng(seed);
@@ -120,5 +120,5 @@ TEST(DampedLeastSquares, ExactlySingularRowIsDroppedWithoutDamping) {
   EXPECT_NEAR(Jd.col(1).norm(), 0.0, 1e-15);
 }
 
-}  // namespace
+}  // namespace damped_least_squares_test
 }  // namespace controller

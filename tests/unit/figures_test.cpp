@@ -9,7 +9,7 @@
 #include "controller/circle_trajectory.h"
 
 namespace sim {
-namespace {
+namespace figures_test {
 
 constexpr int kN = 1000, kJoints = 7, kLevels = 2;
 constexpr double kDt = 0.002;
@@ -162,5 +162,5 @@ TEST(Figures, TheSpreadOfAFigureOverRuns) {
   EXPECT_EQ(SpreadOf({&a}, "no_such_figure").count, 0);
 }
 
-}  // namespace
+}  // namespace figures_test
 }  // namespace sim

@@ -10,7 +10,7 @@
 #include "test_robot.h"
 
 namespace controller {
-namespace {
+namespace joint_limits_test {
 
 // follows the curve from the distance d0: each period the largest speed it allows
 struct Braking {
@@ -94,5 +94,5 @@ TEST(VelocityBox, FarFromTheEndsItIsTheBoxWithTheBrakingCurveEverywhere) {
   EXPECT_GT(braked, 300);  // the curve bound often: the comparison means something
 }
 
-}  // namespace
+}  // namespace joint_limits_test
 }  // namespace controller

@@ -17,7 +17,7 @@
 #include "controller/viscoelastic_laws.h"
 
 namespace controller {
-namespace {
+namespace law_closed_form_test {
 
 using Complex = std::complex<double>;
 constexpr double kDt = 0.002;
@@ -194,5 +194,5 @@ TEST(MaxwellClosedForm, TheJointLimitSpringsShareIsElasticAndWindsNothingUp) {
   }
 }
 
-}  // namespace
+}  // namespace law_closed_form_test
 }  // namespace controller

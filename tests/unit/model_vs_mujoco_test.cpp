@@ -10,7 +10,7 @@
 #include "test_robot.h"
 
 namespace sim {
-namespace {
+namespace model_vs_mujoco_test {
 
 using testing_support::Iiwa;
 using testing_support::RandomConfiguration;
@@ -133,5 +133,5 @@ TEST(ModelVsMuJoCo, ImportedUrdfKeepsEveryLinkAsABody) {
   }
 }
 
-}  // namespace
+}  // namespace model_vs_mujoco_test
 }  // namespace sim

@@ -5,7 +5,7 @@
 #include <cmath>
 
 namespace controller {
-namespace {
+namespace momentum_observer_test {
 
 // a one-joint pendulum: I qdd = tau_joint + tau_ext - m g l sin(q), held by a PD motor
 TEST(MomentumObserver, ConvergesToAKnownExternalTorqueWithTimeConstantOneOverK) {
@@ -50,5 +50,5 @@ TEST(MomentumObserver, StaysAtZeroWithoutExternalTorque) {
   EXPECT_LT(observer.residual().norm(), 1e-12);
 }
 
-}  // namespace
+}  // namespace momentum_observer_test
 }  // namespace controller

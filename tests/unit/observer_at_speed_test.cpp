@@ -11,7 +11,7 @@
 #include "test_robot.h"
 
 namespace controller {
-namespace {
+namespace observer_at_speed_test {
 
 using testing_support::Iiwa;
 
@@ -98,5 +98,5 @@ TEST(MomentumObserver, OnTheSevenJointArmAtSpeedItFollowsTheTrueTorqueWithItsLag
   }
 }
 
-}  // namespace
+}  // namespace observer_at_speed_test
 }  // namespace controller

@@ -5,7 +5,7 @@
 #include "test_robot.h"
 
 namespace controller {
-namespace {
+namespace rigid_body_test {
 
 using testing_support::Iiwa;
 using testing_support::RandomConfiguration;
@@ -189,5 +189,5 @@ TEST(RobotModel, BrokenUrdfsGetMessagesNamingTheProblem) {
   expect_error("<robot name='r'><link name='a'></robot>", "a", "urdfdom");
 }
 
-}  // namespace
+}  // namespace rigid_body_test
 }  // namespace controller

@@ -8,7 +8,7 @@
 #include "test_robot.h"
 
 namespace sim {
-namespace {
+namespace scenario_test {
 
 using testing_support::SourcePath;
 
@@ -146,5 +146,5 @@ TEST(Scenario, BadInputNamesTheFileTheLineAndTheKey) {
               {"joint.yaml:8", "tasks.1.joint", "1 to 7"});
 }
 
-}  // namespace
+}  // namespace scenario_test
 }  // namespace sim

@@ -8,7 +8,7 @@
 #include "test_robot.h"
 
 namespace controller {
-namespace {
+namespace task_priority_test {
 
 using testing_support::Iiwa;
 using testing_support::RandomConfiguration;
@@ -154,5 +154,5 @@ TEST(TaskPriority, ALevelProjectedOutOfAJointAtItsBoundKeepsItsScale) {
   }
 }
 
-}  // namespace
+}  // namespace task_priority_test
 }  // namespace controller

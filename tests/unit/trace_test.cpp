@@ -17,7 +17,7 @@
 #include <vector>
 
 namespace sim {
-namespace {
+namespace trace_test {
 
 std::vector<std::string> Split(const std::string& line) {
   std::vector<std::string> cells;
@@ -202,5 +202,5 @@ TEST(Trace, ARunsTraceIsOneMappingTheKernelMayBackWithHugePages) {
   EXPECT_TRUE(found) << "no mapping holds the trace";
 }
 
-}  // namespace
+}  // namespace trace_test
 }  // namespace sim

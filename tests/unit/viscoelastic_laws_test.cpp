@@ -5,7 +5,7 @@
 #include <cmath>
 
 namespace controller {
-namespace {
+namespace viscoelastic_laws_test {
 
 ViscoelasticParams Paper(int n) {
   return {Eigen::VectorXd::Constant(n, 2.0), Eigen::VectorXd::Constant(n, 60.0),
@@ -86,5 +86,5 @@ TEST(JointLimitSpring, MatchesEquation28OnBothSidesOfBothLimits) {
   EXPECT_NEAR(spring(2.05), -125.0, 1e-9);
 }
 
-}  // namespace
+}  // namespace viscoelastic_laws_test
 }  // namespace controller

@@ -63,8 +63,7 @@ ColumnBlock::ColumnBlock(size_t doubles) : bytes_(doubles * sizeof(double)) {
     const uintptr_t start = reinterpret_cast<uintptr_t>(raw);
     const uintptr_t aligned = RoundUp(start, kHugePage);
     if (aligned > start) munmap(raw, aligned - start);
-    if (aligned + bytes < start + bytes + kHugePage)
-      munmap(reinterpret_cast<void*>(aligned + bytes), start + kHugePage - aligned);
+    munmap(reinterpret_cast<void*>(aligned + bytes), start + kHugePage - aligned);  // never empty
     base_ = reinterpret_cast<void*>(aligned);
     bytes_ = bytes;
     mapped_ = true;

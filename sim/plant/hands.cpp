@@ -192,6 +192,12 @@ void Hands::Move(mjData* d, double dt) {
   }
 }
 
+bool Hands::Parked() const {
+  return std::all_of(states_.begin(), states_.end(), [](const State& s) {
+    return s.phase == Phase::kWaiting || s.phase == Phase::kDone;
+  });
+}
+
 void Hands::Feel(const mjData* d, double dt, Eigen::VectorXd& tau_hands, Eigen::Vector3d& total) {
   const double t = d->time - dt;  // the contacts are those of the step's state
   for (size_t k = 0; k < specs_.size(); ++k) {

@@ -110,6 +110,8 @@ class Hands {
 
   // before a physics step (mj_step1) at the state d: where the hands are during it
   void Move(mjData* d, double timestep);
+  // whether every hand is parked below the floor (not started, or done)
+  bool Parked() const;
   // after it (mj_step2, the contacts and their forces still those of the step's state): adds the
   // hands' forces on the links (W) to total, their joint torques J^T F to tau_hands (the
   // plant's true external torque), and records the contacts

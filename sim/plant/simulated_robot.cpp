@@ -147,6 +147,7 @@ void SimulatedRobot::Reset(const Eigen::VectorXd& q0) {
   mj_resetData(model_, data_.get());
   for (int i = 0; i < n_; ++i) data_->qpos[i] = q0(i);
   mj_forward(model_, data_.get());
+  stepped_to_state_ = false;
   // at rest the sensors read the gravity torques; elastic joints start wound up to carry them
   for (int i = 0; i < n_; ++i) {
     tau_joint_(i) = data_->qfrc_bias[i];
@@ -240,9 +241,12 @@ bool SimulatedRobot::Advance(const controller::Command& received) {
         return fail("unstable", "joint " + std::to_string(i + 1) + " state is not finite");
       }
     }
-    // positions and velocities (the hands where they are over the step), bias forces
+    // positions and velocities (the hands where they are over the step), bias forces: at the
+    // period's first step already those of this state when nothing touched the arm and nothing
+    // does now (the end of Advance, below)
     hands_.Move(data_.get(), h);
-    mj_step1(model_, data_.get());
+    if (s > 0 || !stepped_to_state_ || !Untouched()) mj_step1(model_, data_.get());
+    stepped_to_state_ = false;
     pushes_.Apply(data_.get(), tau_ext_, push_force_);
 
     // servo and drive friction (and the motors of elastic joints)
@@ -335,8 +339,15 @@ bool SimulatedRobot::Advance(const controller::Command& received) {
   }
   // mj_step2 integrates the state but leaves the positions of the bodies those of the state
   // before it: bring them to the state reached, so that what is read now (the tip, the pushes'
-  // points, the frames) belongs to the same instant as q
-  mj_kinematics(model_, data_.get());
+  // points, the frames) belongs to the same instant as q. With nothing touching the arm, by the
+  // next step's mj_step1 itself (which that step then skips); else by the kinematics alone, so
+  // that MuJoCo's contacts stay those of the last step, with their forces (and a hand moves first)
+  if (Untouched()) {
+    mj_step1(model_, data_.get());
+    stepped_to_state_ = true;
+  } else {
+    mj_kinematics(model_, data_.get());
+  }
   return true;
 }
 

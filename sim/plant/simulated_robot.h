@@ -129,6 +129,9 @@ class SimulatedRobot {
   bool Advance(const controller::Command& command);
 
   double time() const { return data_->time; }
+  // MuJoCo's data after Advance: the bodies' positions those of the state reached; its contacts
+  // and their forces those of the last physics step (while nothing touches the arm, the
+  // constraints and the velocity terms already those of the next: its mj_step1 ran)
   const mjData* data() const { return data_.get(); }
   const mjModel* model() const { return model_; }
   Eigen::Map<const Eigen::VectorXd> q() const { return {data_->qpos, n_}; }
@@ -179,6 +182,10 @@ class SimulatedRobot {
   Eigen::Vector3d push_force_ = Eigen::Vector3d::Zero();
   LimitMonitor monitor_;
   std::string failure_;
+  // no hand out and no pen on the board: MuJoCo's contacts are nobody's
+  bool Untouched() const { return hands_.Parked() && !board_.enabled(); }
+  // whether mj_step1 has run at the state as it is now (Advance: the period's last step)
+  bool stepped_to_state_ = false;
 };
 
 }  // namespace sim

@@ -2,7 +2,9 @@
 // arm, Voigt and Maxwell, against what physics says it must be.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "sim/experiment/figures.h"
 #include "sim/experiment/output_keys.h"
@@ -237,6 +239,55 @@ TEST(Hands, MuJoCosContactIsTheBodyModelsSpringAndDamper) {
   EXPECT_LT(sink.worst_law, 1e-6);
   EXPECT_LT(sink.worst_torque, 1e-9);
   EXPECT_GT(sink.along, 0.99);
+}
+
+// What is read of MuJoCo between periods belongs to the state reached: the bodies' positions
+// always (MuJoCo's kinematics of a copy of the state give the same numbers), and with the hands
+// parked (and the pen off the board) everything the next step's mj_step1 would compute, which
+// that step then skips
+class FreshDataSink : public RolloutSink {
+ public:
+  explicit FreshDataSink(const mjModel* m) : m_(m), scratch_(mj_makeData(m), mj_deleteData) {}
+  void OnStep(const StepView& step) override {
+    const mjData* d = step.plant.data();
+    mjData* fresh = scratch_.get();
+    mj_copyData(fresh, m_, d);
+    auto same = [](const mjtNum* a, const mjtNum* b, int count) {
+      return std::equal(a, a + count, b);
+    };
+    mj_kinematics(m_, fresh);
+    stale_positions += !same(fresh->xpos, d->xpos, 3 * m_->nbody) ||
+                       !same(fresh->xquat, d->xquat, 4 * m_->nbody) ||
+                       !same(fresh->geom_xpos, d->geom_xpos, 3 * m_->ngeom);
+    if (!step.plant.hands().Parked()) {
+      ++out;
+      return;
+    }
+    ++parked;
+    mj_copyData(fresh, m_, d);
+    mj_step1(m_, fresh);
+    stale_step1 += !same(fresh->qfrc_bias, d->qfrc_bias, m_->nv) ||
+                   !same(fresh->cdof, d->cdof, 6 * m_->nv) ||
+                   !same(fresh->subtree_com, d->subtree_com, 3 * m_->nbody) ||
+                   !same(fresh->qM, d->qM, m_->nM) || fresh->ncon != d->ncon;
+  }
+  int parked = 0, out = 0, stale_positions = 0, stale_step1 = 0;
+
+ private:
+  const mjModel* m_;
+  std::unique_ptr<mjData, void (*)(mjData*)> scratch_;
+};
+
+TEST(Plant, AfterEachPeriodMuJoCosDataAreThoseOfTheStateReached) {
+  const Scenario s = LoadScenario(kHuman + "press_voigt.yaml");
+  const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
+  const Plant plant = BuildPlant(s, robot, SceneFor(s, robot));
+  FreshDataSink sink(plant.scene.get());
+  ASSERT_EQ(RunRollout(s, robot, plant, {}, s.hands, 1, {&sink}), "ok");
+  EXPECT_GT(sink.parked, 500);  // before the hand and after it
+  EXPECT_GT(sink.out, 500);     // and while it is out
+  EXPECT_EQ(sink.stale_positions, 0);
+  EXPECT_EQ(sink.stale_step1, 0);
 }
 
 // The time series carries each hand's force and depth (hand_force1, hand_depth1), period by

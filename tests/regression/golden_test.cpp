@@ -1,5 +1,6 @@
-// The six cases' outputs against digests of what a known version wrote: a change that is meant to
-// leave every figure alone (a refactoring, an optimization) must leave these digests alone too.
+// The six cases' outputs, and two with a human hand, against digests of what a known version
+// wrote: a change that is meant to leave every figure alone (a refactoring, an optimization) must
+// leave these digests alone too.
 //
 // Each case runs as a user runs it (repetition 1: jittered pushes, seeded noise); the digest is
 // FNV-1a (64 bits) of timeseries.csv's bytes and of summary.json without its timing and path
@@ -62,9 +63,13 @@ constexpr Golden kGolden[] = {
     {"case_4.yaml", "IV", 0xea2679aed017ae55ULL, 0x8dc2eb90ac0c477bULL},
     {"case_5.yaml", "V", 0xf917deef0505dcfcULL, 0x28f4d77c56a8ed7fULL},
     {"case_6.yaml", "VI", 0x828fa1335f9a7f88ULL, 0xcc03ceebea15c32eULL},
+    // the hands (mocap bodies in MuJoCo's contacts): added with the period's closing mj_step1
+    // (which the next physics step then skips unless a hand moves), which left them identical
+    {"human/press_maxwell.yaml", "press_maxwell", 0xb1833ebd397fa21cULL, 0xb39798231906cf49ULL},
+    {"human/impact_voigt.yaml", "impact_voigt", 0x5dcd8bfe21f39916ULL, 0xe8131902d983e304ULL},
 };
 
-TEST(Golden, TheSixCasesWriteTheSameTimeSeriesAndFigures) {
+TEST(Golden, TheSixCasesAndTheHandsWriteTheSameTimeSeriesAndFigures) {
   const fs::path out = testing_support::TempPath("golden");
   fs::remove_all(out);
   const bool print = std::getenv("GOLDEN_PRINT") != nullptr;

@@ -218,9 +218,10 @@ void Trace::WriteCsv(std::ostream& stream, const Trace* reference) const {
   header += '\n';
   stream.write(header.data(), static_cast<std::streamsize>(header.size()));
 
-  // rows, formatted into one reused buffer that is flushed to the stream as it fills
+  // rows, formatted into one reused buffer that is flushed to the stream as it fills (64 kB: the
+  // stream's writes cost the same per byte from 64 kB up, and each page of it is a page fault)
   const size_t row_bound = 16 * names.size();
-  std::vector<char> buffer(std::max<size_t>(size_t{1} << 20, 4 * row_bound));
+  std::vector<char> buffer(std::max<size_t>(size_t{1} << 16, 4 * row_bound));
   char* const begin = buffer.data();
   char* const flush_at = begin + buffer.size() - row_bound;
   char* p = begin;

@@ -1,5 +1,7 @@
 #include "sim/plant/scene.h"
 
+#include <sys/mman.h>
+
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -36,15 +38,23 @@ std::string ReadFile(const std::string& path) {
   return buffer.str();
 }
 
-// each thread's virtual file system, made once: an mjVFS is 2 MB, which mj_defaultVFS clears
-// (and mj_deleteVFS clears again), against a compile of a few milliseconds
+// each thread's virtual file system, made once. An mjVFS is 2 MB: cleared (mj_defaultVFS), its
+// every page is written, at four times the cost of the compiles that use it. Fresh anonymous pages
+// are the all-zero bytes mj_defaultVFS leaves (model_vs_mujoco_test checks it), and of them a
+// compile touches only those of its one file's entry
 mjVFS& ThreadVfs() {
-  thread_local const std::unique_ptr<mjVFS> vfs = [] {
-    std::unique_ptr<mjVFS> v(new mjVFS);
-    mj_defaultVFS(v.get());
-    return v;
-  }();
-  return *vfs;
+  struct Mapping {
+    mjVFS* vfs;
+    Mapping() {
+      void* p = ::mmap(nullptr, sizeof(mjVFS), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS,
+                       -1, 0);
+      if (p == MAP_FAILED) throw std::runtime_error("cannot map MuJoCo's virtual file system");
+      vfs = static_cast<mjVFS*>(p);
+    }
+    ~Mapping() { ::munmap(vfs, sizeof(mjVFS)); }
+  };
+  thread_local const Mapping mapping;
+  return *mapping.vfs;
 }
 
 // compiles `text` stored in a virtual file `name`

@@ -1,6 +1,7 @@
 // The controller's model from the URDF against MuJoCo's model of the generated scene.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -34,6 +35,17 @@ TEST(ModelVsMuJoCo, SceneLoadsWithoutWarningsWithTheRobotCamerasAndBoard) {
   EXPECT_GE(mj_name2id(m.get(), mjOBJ_BODY, "pen_tip"), 0);
   EXPECT_NEAR(m->actuator_ctrlrange[2 * 5 + 1], 40.0, 1e-12);
   EXPECT_NEAR(m->dof_armature[0], Iiwa().armature(0), 1e-12);
+}
+
+// The scenes compile from a virtual file system on fresh zero pages (scene.cpp), not cleared by
+// mj_defaultVFS: the same, as long as a cleared mjVFS is all zero bytes
+TEST(Scene, MuJoCosEmptyVirtualFileSystemIsAllZeroBytes) {
+  std::vector<unsigned char> bytes(sizeof(mjVFS), 0xab);
+  mj_defaultVFS(reinterpret_cast<mjVFS*>(bytes.data()));
+  EXPECT_EQ(std::count(bytes.begin(), bytes.end(), 0), static_cast<long>(bytes.size()));
+  // and compiles from it, one after another, work
+  const std::string urdf = std::string(TESTBED_SOURCE_DIR) + "/models/iiwa14_pen.urdf";
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(ReadPlantModel(urdf, "pen_tip").n(), 7);
 }
 
 // A scene no one renders is compiled without what only frames need (the textures, the visuals,

@@ -276,8 +276,9 @@ void BM_BareMjStep_CaseII(benchmark::State& state) {
   const sim::Scenario s = sim::LoadScenario(kSource + "/scenarios/case_2.yaml");
   const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
   const sim::PlantModel plant = sim::ReadPlantModel(s.robot.urdf, s.robot.tool_link);
-  const sim::ModelPtr m =
-      sim::CompileXml(sim::ComposeSceneXml(plant, sim::SceneFor(s, robot)), s.robot.urdf);
+  sim::SceneParams scene = sim::SceneFor(s, robot);
+  scene.drawn = false;  // the scene a run without frames simulates
+  const sim::ModelPtr m = sim::CompileXml(sim::ComposeSceneXml(plant, scene), s.robot.urdf);
   sim::DataPtr d(mj_makeData(m.get()));
   const int steps =
       static_cast<int>(std::lround(s.simulation.duration_s / s.simulation.physics_timestep_s));

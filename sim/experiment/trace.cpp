@@ -14,6 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -41,19 +42,15 @@ constexpr size_t kAlignDoubles = 8;  // 64 bytes
 
 size_t RoundUp(size_t value, size_t to) { return (value + to - 1) / to * to; }
 
-// the doubles a trace of these sizes takes, each matrix rounded up to 64 bytes
-size_t TraceDoubles(int samples, int n, int levels, int hands) {
-  const size_t rows = static_cast<size_t>(samples);
-  const int widths[] = {1, n, n,      n,      n, n, n, n, n,     3,    3,
-                        3, 3, levels, levels, 1, n, n, n, hands, hands};
-  size_t doubles = 0;
-  for (int width : widths) doubles += RoundUp(rows * static_cast<size_t>(width), kAlignDoubles);
-  return doubles;
-}
-
 }  // namespace
 
-ColumnBlock::ColumnBlock(size_t doubles) : bytes_(doubles * sizeof(double)) {
+size_t ColumnBlock::Footprint(Eigen::Index count) {
+  return RoundUp(static_cast<size_t>(count), kAlignDoubles);
+}
+
+void ColumnBlock::Reserve(size_t doubles) {
+  if (base_ != nullptr) throw std::logic_error("ColumnBlock: reserved twice");
+  bytes_ = doubles * sizeof(double);
   if (bytes_ >= kHugePage) {
     // a mapping a huge page larger, trimmed to start and end on huge pages
     const size_t bytes = RoundUp(bytes_, kHugePage);
@@ -78,6 +75,7 @@ ColumnBlock::ColumnBlock(size_t doubles) : bytes_(doubles * sizeof(double)) {
 }
 
 ColumnBlock::~ColumnBlock() {
+  if (base_ == nullptr) return;
   TESTBED_UNPOISON(base_, bytes_);
   if (mapped_) {
     munmap(base_, bytes_);
@@ -88,49 +86,56 @@ ColumnBlock::~ColumnBlock() {
 
 double* ColumnBlock::Take(Eigen::Index count) {
   double* p = static_cast<double*>(base_) + used_;
-  used_ += RoundUp(static_cast<size_t>(count), kAlignDoubles);
+  used_ += Footprint(count);
   if (used_ * sizeof(double) > bytes_) throw std::logic_error("ColumnBlock: taken beyond its size");
   TESTBED_UNPOISON(p, static_cast<size_t>(count) * sizeof(double));
   return p;
 }
 
 Trace::Trace(int samples, int n, int levels, int hands)
-    : block_(TraceDoubles(samples, n, levels, hands)),
-      t(block_.Take(samples), samples),
-      q(block_.Take(samples * n), samples, n),
-      qd(block_.Take(samples * n), samples, n),
-      q_cmd(block_.Take(samples * n), samples, n),
-      qd_cmd(block_.Take(samples * n), samples, n),
-      tau(block_.Take(samples * n), samples, n),
-      tau_ext_true(block_.Take(samples * n), samples, n),
-      tau_ext_hat(block_.Take(samples * n), samples, n),
-      q_true(block_.Take(samples * n), samples, n),
-      p_desired(block_.Take(samples * 3), samples, 3),
-      p_tip(block_.Take(samples * 3), samples, 3),
-      p_true(block_.Take(samples * 3), samples, 3),
-      push_force(block_.Take(samples * 3), samples, 3),
-      scale(block_.Take(samples * levels), samples, levels),
-      sigma_min(block_.Take(samples * levels), samples, levels),
-      error(block_.Take(samples), samples),
-      law_motion(block_.Take(samples * n), samples, n),
-      law_dq(block_.Take(samples * n), samples, n),
-      law_integral(block_.Take(samples * n), samples, n),
-      hand_force(block_.Take(samples * hands), samples, hands),
-      hand_depth(block_.Take(samples * hands), samples, hands) {}
+    : t(nullptr, samples),
+      q(nullptr, samples, n),
+      qd(nullptr, samples, n),
+      q_cmd(nullptr, samples, n),
+      qd_cmd(nullptr, samples, n),
+      tau(nullptr, samples, n),
+      tau_ext_true(nullptr, samples, n),
+      tau_ext_hat(nullptr, samples, n),
+      q_true(nullptr, samples, n),
+      p_desired(nullptr, samples, 3),
+      p_tip(nullptr, samples, 3),
+      p_true(nullptr, samples, 3),
+      push_force(nullptr, samples, 3),
+      scale(nullptr, samples, levels),
+      sigma_min(nullptr, samples, levels),
+      error(nullptr, samples),
+      law_motion(nullptr, samples, n),
+      law_dq(nullptr, samples, n),
+      law_integral(nullptr, samples, n),
+      hand_force(nullptr, samples, hands),
+      hand_depth(nullptr, samples, hands) {
+  // the columns' shapes above, their storage carved from one block (a Map is re-seated by
+  // constructing it again in place, as Eigen documents)
+  size_t doubles = 0;
+  ForEachColumn([&](const auto& c) { doubles += ColumnBlock::Footprint(c.size()); });
+  block_.Reserve(doubles);
+  ForEachColumn([&](auto& c) {
+    using Column = std::remove_reference_t<decltype(c)>;
+    new (&c) Column(block_.Take(c.size()), c.rows(), c.cols());
+  });
+}
 
 Trace::Trace(const Trace& other)
     : Trace(static_cast<int>(other.t.size()), static_cast<int>(other.q.cols()),
             static_cast<int>(other.scale.cols()), static_cast<int>(other.hand_force.cols())) {
   size = other.size;
-  t.head(size) = other.t.head(size);
-  error.head(size) = other.error.head(size);
-  for (Trace::Matrix Trace::*m :
-       {&Trace::q, &Trace::qd, &Trace::q_cmd, &Trace::qd_cmd, &Trace::tau, &Trace::tau_ext_true,
-        &Trace::tau_ext_hat, &Trace::q_true, &Trace::p_desired, &Trace::p_tip, &Trace::p_true,
-        &Trace::push_force, &Trace::scale, &Trace::sigma_min, &Trace::law_motion, &Trace::law_dq,
-        &Trace::law_integral, &Trace::hand_force, &Trace::hand_depth}) {
-    (this->*m).topRows(size) = (other.*m).topRows(size);
-  }
+  std::vector<const double*> from;
+  other.ForEachColumn([&](const auto& c) { from.push_back(c.data()); });
+  size_t i = 0;
+  ForEachColumn([&](auto& c) {
+    const Eigen::Map<const Eigen::MatrixXd> source(from[i++], c.rows(), c.cols());
+    c.topRows(size) = source.topRows(size);
+  });
 }
 
 namespace {

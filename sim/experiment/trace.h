@@ -25,11 +25,15 @@ const char* TimeseriesFile(TimeseriesFormat format);
 // transparent huge pages (madvise; where the system allows them): a handful of pages a run.
 class ColumnBlock {
  public:
-  explicit ColumnBlock(size_t doubles);
+  ColumnBlock() = default;  // empty until Reserve
   ~ColumnBlock();
   ColumnBlock(const ColumnBlock&) = delete;
   ColumnBlock& operator=(const ColumnBlock&) = delete;
 
+  // the doubles a column of `count` values takes of a block (rounded up to 64 bytes)
+  static size_t Footprint(Eigen::Index count);
+  // makes the block hold `doubles` (once)
+  void Reserve(size_t doubles);
   // the next `count` values of the block, 64-byte aligned
   double* Take(Eigen::Index count);
 
@@ -50,10 +54,6 @@ struct Trace {
   Trace(const Trace& other);
   Trace& operator=(const Trace&) = delete;
 
- private:
-  ColumnBlock block_;  // declared before the columns: they are carved from it as they are built
-
- public:
   int size = 0;  // rows filled
   Vector t;
   Matrix q, qd, q_cmd, qd_cmd, tau, tau_ext_true, tau_ext_hat, q_true;  // size x n
@@ -68,6 +68,17 @@ struct Trace {
   // force, N, and the deepest penetration, m
   Matrix hand_force, hand_depth;  // size x hands (no columns without hands)
 
+  // calls f(column) for every column above (a Vector or a Matrix), in the block's order: the one
+  // list of them (the constructors and the tests go through it)
+  template <class F>
+  void ForEachColumn(F&& f) {
+    Visit(*this, f);
+  }
+  template <class F>
+  void ForEachColumn(F&& f) const {
+    Visit(*this, f);
+  }
+
   // the time series, header first, every value to single precision (7 significant digits,
   // the shortest text that reads back to the same float); with a reference (the same run
   // without pushes) also its joint positions q_ref1..n, for the displacement q_true - q_ref;
@@ -81,9 +92,23 @@ struct Trace {
   std::vector<std::string> Columns(bool with_reference) const;
 
  private:
+  template <class T, class F>
+  static void Visit(T& tr, F& f) {
+    f(tr.t);
+    for (auto* m : {&tr.q, &tr.qd, &tr.q_cmd, &tr.qd_cmd, &tr.tau, &tr.tau_ext_true,
+                    &tr.tau_ext_hat, &tr.q_true, &tr.p_desired, &tr.p_tip, &tr.p_true,
+                    &tr.push_force, &tr.scale, &tr.sigma_min})
+      f(*m);
+    f(tr.error);
+    for (auto* m : {&tr.law_motion, &tr.law_dq, &tr.law_integral, &tr.hand_force, &tr.hand_depth})
+      f(*m);
+  }
+
   // calls put(value) for each value of row k in the columns' order
   template <class Put>
   void Row(int k, const Trace* reference, Put&& put) const;
+
+  ColumnBlock block_;  // the columns' storage
 };
 
 // A time series read back (either format): the columns' names and one row per period.

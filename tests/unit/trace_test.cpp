@@ -115,14 +115,8 @@ TEST(TimeSeries, EveryCellReadsBackToItsSinglePrecisionRoundingInItsColumn) {
 
 // every column of a trace, in its order
 std::vector<std::pair<const double*, Eigen::Index>> Extents(const Trace& tr) {
-  std::vector<std::pair<const double*, Eigen::Index>> out{{tr.t.data(), tr.t.size()},
-                                                          {tr.error.data(), tr.error.size()}};
-  for (const Trace::Matrix* m :
-       {&tr.q, &tr.qd, &tr.q_cmd, &tr.qd_cmd, &tr.tau, &tr.tau_ext_true, &tr.tau_ext_hat,
-        &tr.q_true, &tr.p_desired, &tr.p_tip, &tr.p_true, &tr.push_force, &tr.scale, &tr.sigma_min,
-        &tr.law_motion, &tr.law_dq, &tr.law_integral, &tr.hand_force, &tr.hand_depth}) {
-    out.emplace_back(m->data(), m->size());
-  }
+  std::vector<std::pair<const double*, Eigen::Index>> out;
+  tr.ForEachColumn([&](const auto& c) { out.emplace_back(c.data(), c.size()); });
   return out;
 }
 
@@ -133,6 +127,11 @@ TEST(Trace, ItsColumnsAreAlignedAndApartInOneBlock) {
   for (int samples : {3, 8650}) {
     Trace tr(samples, 7, 3, 2);
     auto extents = Extents(tr);
+    // every column: t and error, 11 of n joints, 4 of 3, 2 of the levels, 2 of the hands
+    Eigen::Index cells = 0;
+    for (const auto& extent : extents) cells += extent.second;
+    EXPECT_EQ(extents.size(), 21u);
+    EXPECT_EQ(cells, samples * (2 + 11 * 7 + 4 * 3 + 2 * 3 + 2 * 2));
     for (const auto& [data, size] : extents) {
       EXPECT_EQ(reinterpret_cast<uintptr_t>(data) % 64, 0u) << samples << " rows";
       EXPECT_EQ(size % samples, 0) << samples << " rows";

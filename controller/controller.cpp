@@ -69,15 +69,15 @@ Controller::Controller(const RobotModel& model, double period_s, const Controlle
   ValidateReference(reference);
   for (const TaskParams& spec : tasks) {
     if (const auto* p = std::get_if<TipPositionParams>(&spec)) {
-      tasks_.push_back(std::make_unique<TipTask>(model, *p));
+      tasks_.emplace_back(std::make_unique<TipTask>(model, *p));
     } else if (const auto* p = std::get_if<TipPoseParams>(&spec)) {
-      tasks_.push_back(std::make_unique<TipTask>(model, *p));
+      tasks_.emplace_back(std::make_unique<TipTask>(model, *p));
     } else if (const auto* p = std::get_if<JointTrackingParams>(&spec)) {
-      tasks_.push_back(std::make_unique<JointTrackingTask>(*p));
+      tasks_.emplace_back(std::make_unique<JointTrackingTask>(*p));
     } else {
-      auto compliance = std::make_unique<ComplianceTask>(model, std::get<ComplianceParams>(spec));
-      compliance_ = compliance.get();
-      tasks_.push_back(std::move(compliance));
+      compliance_level_ = static_cast<int>(tasks_.size());
+      tasks_.emplace_back(
+          std::make_unique<ComplianceTask>(model, std::get<ComplianceParams>(spec)));
     }
   }
   inputs_ = solver_.MakeInputs();
@@ -93,35 +93,10 @@ Controller::Controller(const RobotModel& model, double period_s, const Controlle
 
 Controller::~Controller() = default;
 
-Controller::Controller(const Controller& other)
-    : model_(other.model_),
-      period_s_(other.period_s_),
-      params_(other.params_),
-      reference_params_(other.reference_params_),
-      data_(other.data_),
-      observer_(other.observer_),
-      solver_(other.solver_),
-      box_(other.box_),
-      reference_(other.reference_),
-      v_desired_(other.v_desired_),
-      task_params_(other.task_params_),
-      inputs_(other.inputs_),
-      momentum_(other.momentum_),
-      coriolis_T_qd_(other.coriolis_T_qd_),
-      gravity_(other.gravity_),
-      lower_(other.lower_),
-      upper_(other.upper_),
-      vmax_(other.vmax_),
-      qd_prev_(other.qd_prev_),
-      command_(other.command_),
-      report_(other.report_),
-      t0_(other.t0_) {
-  for (const auto& task : other.tasks_) {
-    tasks_.push_back(task->Clone());
-    if (task.get() == other.compliance_) {
-      compliance_ = static_cast<const ComplianceTask*>(tasks_.back().get());
-    }
-  }
+const ComplianceTask* Controller::compliance() const {
+  return compliance_level_ < 0
+             ? nullptr
+             : static_cast<const ComplianceTask*>(tasks_[compliance_level_].get());
 }
 
 void Controller::ComputeDynamics(const Measurement& m) {
@@ -182,10 +157,10 @@ const Command& Controller::Step(const Measurement& m) {
   report_.p_tip = FramePose(data_, model_.tool).translation();
   report_.tau_ext_hat = observer_.residual();
   for (size_t i = 0; i < tasks_.size(); ++i) report_.levels[i] = solver_.reports()[i];
-  if (compliance_ != nullptr) {
-    report_.tau_spring = compliance_->spring();
-    report_.compliance_displacement = compliance_->law().displacement();
-    report_.compliance_integral = compliance_->law().torque_integral();
+  if (const ComplianceTask* compliance_task = compliance()) {
+    report_.tau_spring = compliance_task->spring();
+    report_.compliance_displacement = compliance_task->law().displacement();
+    report_.compliance_integral = compliance_task->law().torque_integral();
   }
   return command_;
 }

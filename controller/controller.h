@@ -63,9 +63,9 @@ class Controller {
   Controller(const RobotModel& model, double period_s, const ControllerParams& params,
              const std::vector<TaskParams>& tasks, const ReferenceParams& reference);
   ~Controller();
-  // a copy that goes on from this controller's state on its own (the reference shared: it is
-  // fixed at Reset)
-  Controller(const Controller& other);
+  // a copy that goes on from this controller's state on its own (the tasks cloned with their
+  // state, the reference shared: it is fixed at Reset)
+  Controller(const Controller& other) = default;
   Controller& operator=(const Controller&) = delete;
 
   // Start at time t0 and posture q0 (measured), commanding q0.
@@ -85,6 +85,7 @@ class Controller {
 
  private:
   void ComputeDynamics(const Measurement& m);
+  const ComplianceTask* compliance() const;  // nullptr without a compliance level
 
   const RobotModel& model_;
   double period_s_;
@@ -96,9 +97,9 @@ class Controller {
   MainTaskBoxProjection box_;
   std::shared_ptr<const Trajectory> reference_;
   Eigen::Vector3d v_desired_ = Eigen::Vector3d::Zero();  // the reference's velocity this step
-  std::vector<std::unique_ptr<Task>> tasks_;
+  std::vector<OwnedTask> tasks_;
   std::vector<TaskParams> task_params_;
-  const ComplianceTask* compliance_ = nullptr;  // in tasks_
+  int compliance_level_ = -1;  // the compliance level's index in tasks_ (-1: none)
   std::vector<LevelInput> inputs_;
   Eigen::VectorXd momentum_, coriolis_T_qd_, gravity_, lower_, upper_, vmax_, qd_prev_;
   Command command_;

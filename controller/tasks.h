@@ -91,6 +91,25 @@ class Task {
   virtual std::unique_ptr<Task> Clone() const = 0;
 };
 
+// A level's task held by value: a copy clones it, state and all, so that whatever holds tasks
+// copies itself member by member
+class OwnedTask {
+ public:
+  explicit OwnedTask(std::unique_ptr<Task> task) : task_(std::move(task)) {}
+  OwnedTask(const OwnedTask& other) : task_(other.task_->Clone()) {}
+  OwnedTask(OwnedTask&&) noexcept = default;
+  OwnedTask& operator=(const OwnedTask& other) {
+    task_ = other.task_->Clone();
+    return *this;
+  }
+  OwnedTask& operator=(OwnedTask&&) noexcept = default;
+  Task* operator->() const { return task_.get(); }
+  Task* get() const { return task_.get(); }
+
+ private:
+  std::unique_ptr<Task> task_;
+};
+
 // tip_position (3-D) and tip_pose (6-D, with the orientation rows)
 class TipTask final : public Task {
  public:

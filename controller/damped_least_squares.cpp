@@ -33,6 +33,30 @@ double Damping(double sigma_min, const DlsParams& params) {
 
 }  // namespace
 
+Eigen::Matrix3d InverseByCholesky3(const Eigen::Matrix3d& A) {
+  // A = L L^T, column by column as Eigen's unblocked LLT (only the lower triangle is read)
+  const double l00 = std::sqrt(A(0, 0));
+  const double l10 = A(1, 0) / l00, l20 = A(2, 0) / l00;
+  const double l11 = std::sqrt(A(1, 1) - l10 * l10);
+  const double l21 = (A(2, 1) - l20 * l10) / l11;
+  const double l22 = std::sqrt(A(2, 2) - (l20 * l20 + l21 * l21));
+  // L L^T X = I, a column of I at a time, in the order of Eigen's triangular solves with a matrix
+  // right-hand side: a panel of two rows by substitution (times the reciprocal of the diagonal),
+  // the third row by the panel's product, then the same upwards with L^T
+  const double r0 = 1.0 / l00, r1 = 1.0 / l11, r2 = 1.0 / l22;
+  Eigen::Matrix3d X;
+  for (int j = 0; j < 3; ++j) {
+    double x0 = (j == 0 ? 1.0 : 0.0) * r0;
+    double x1 = ((j == 1 ? 1.0 : 0.0) - x0 * l10) * r1;
+    double x2 = ((j == 2 ? 1.0 : 0.0) - (l20 * x0 + l21 * x1)) * r2;
+    x2 *= r2;
+    x1 = (x1 - x2 * l21) * r1;
+    x0 = (x0 - (l10 * x1 + l20 * x2)) * r0;
+    X.col(j) << x0, x1, x2;
+  }
+  return X;
+}
+
 DampedPseudoInverse::DampedPseudoInverse(int rows)
     : JJt_(rows, rows),
       UD_(rows, rows),
@@ -71,10 +95,8 @@ DlsInfo DampedPseudoInverse::Compute(const Eigen::Ref<const Eigen::MatrixXd>& J,
     // full rank or damped: J* = J^T (J J^T + lambda^2 I)^-1, by Cholesky
     JJt_.diagonal().array() += lambda2;
     if (JJt_.rows() == 3) {
-      // a position task: the same steps on fixed-size matrices (no dynamic dispatch), the same
-      // values to the bit
-      const Eigen::LLT<Eigen::Matrix3d> cholesky(JJt_);
-      const Eigen::Matrix3d W = cholesky.solve(Eigen::Matrix3d::Identity());
+      // a position task: Eigen's steps written out (InverseByCholesky3), the same values to the bit
+      const Eigen::Matrix3d W = InverseByCholesky3(JJt_);
       J_star.noalias() = J.transpose().lazyProduct(W);
       return info;
     }

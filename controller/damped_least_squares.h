@@ -32,6 +32,11 @@ struct DlsInfo {
   double lambda = 0.0;     // damping applied
 };
 
+// A^-1 of a symmetric positive definite 3 x 3 A by its Cholesky factor, in closed form: the
+// values of Eigen::LLT<Matrix3d>(A).solve(Identity()) to the bit, without its general
+// triangular-solve kernels (a test compares the two)
+Eigen::Matrix3d InverseByCholesky3(const Eigen::Matrix3d& A);
+
 class DampedPseudoInverse {
  public:
   explicit DampedPseudoInverse(int rows);  // rows: the task dimension

@@ -13,4 +13,8 @@ SingularValueDecomposition FullSvd(const Eigen::MatrixXd& a) {
   return {svd.matrixU(), svd.matrixV(), svd.singularValues()};
 }
 
+Eigen::Matrix3d LltInverse3(const Eigen::Matrix3d& a) {
+  return Eigen::LLT<Eigen::Matrix3d>(a).solve(Eigen::Matrix3d::Identity());
+}
+
 }  // namespace testing_support

@@ -17,4 +17,7 @@ struct SingularValueDecomposition {
 };
 SingularValueDecomposition FullSvd(const Eigen::MatrixXd& a);
 
+// a^-1 of a symmetric positive definite 3 x 3 a as Eigen's LLT solves it (a's lower triangle)
+Eigen::Matrix3d LltInverse3(const Eigen::Matrix3d& a);
+
 }  // namespace testing_support

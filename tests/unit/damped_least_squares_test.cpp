@@ -120,5 +120,32 @@ TEST(DampedLeastSquares, ExactlySingularRowIsDroppedWithoutDamping) {
   EXPECT_NEAR(Jd.col(1).norm(), 0.0, 1e-15);
 }
 
+// The 3 x 3 closed form gives Eigen's LLT inverse to the bit (what the position tasks' J* was
+// computed with before), for J J^T + lambda^2 I well and badly conditioned
+TEST(DampedLeastSquares, TheThreeByThreeCholeskyInverseIsEigensToTheBit) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int compared = 0;
+  for (double scale : {1.0, 1e-3, 30.0}) {
+    for (double lambda2 : {0.0, 1e-9, 1.6e-3}) {
+      for (int k = 0; k < 2000; ++k) {
+        Eigen::Matrix<double, 3, 7> J;
+        for (int i = 0; i < J.size(); ++i) J(i) = scale * u(rng);
+        if (k % 4 == 0) J.row(2) = 0.5 * J.row(0) + 1e-4 * J.row(2);  // nearly singular
+        Eigen::Matrix3d A = J * J.transpose();
+        A.diagonal().array() += lambda2;
+        const Eigen::Matrix3d ours = InverseByCholesky3(A);
+        const Eigen::Matrix3d eigen = testing_support::LltInverse3(A);
+        for (int i = 0; i < 9; ++i) ASSERT_EQ(ours(i), eigen(i)) << "matrix\n" << A;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 18000);
+  // and it is an inverse
+  const Eigen::Matrix3d A = (Eigen::Matrix3d() << 4, 2, 0.6, 2, 5, 1, 0.6, 1, 3).finished();
+  EXPECT_LT((A * InverseByCholesky3(A) - Eigen::Matrix3d::Identity()).norm(), 1e-15);
+}
+
 }  // namespace damped_least_squares_test
 }  // namespace controller

@@ -4,6 +4,23 @@
 #include <stdexcept>
 
 namespace controller {
+namespace {
+
+// out = A x, summed from zero column after column in every row, as Eigen's column-major
+// matrix-vector kernel does for fewer than 128 columns (the same values to the bit), without the
+// kernel's call and set-up at a task stack's sizes
+void Product(const Eigen::MatrixXd& A, const Eigen::VectorXd& x, Eigen::VectorXd& out) {
+  const Eigen::Index rows = A.rows(), cols = A.cols();
+  const double* a = A.data();
+  double* o = out.data();
+  for (Eigen::Index r = 0; r < rows; ++r) o[r] = 0.0;
+  for (Eigen::Index c = 0; c < cols; ++c) {
+    const double xc = x(c);
+    for (Eigen::Index r = 0; r < rows; ++r) o[r] += a[r + c * rows] * xc;
+  }
+}
+
+}  // namespace
 
 TaskPrioritySolver::TaskPrioritySolver(int n, const std::vector<int>& dims, const DlsParams& dls)
     : n_(n),
@@ -55,7 +72,7 @@ void TaskPrioritySolver::Solve(const std::vector<LevelInput>& levels, const Eige
     if (dims_[i] == 0) {
       // joint-space level: Jbar = P, Jbar^+ = P
       residual_[i] = level.xd - qd;
-      delta_.noalias() = P_ * residual_[i];
+      Product(P_, residual_[i], delta_);
       report.dls = DlsInfo{};
       P_.setZero();
     } else {
@@ -69,10 +86,20 @@ void TaskPrioritySolver::Solve(const std::vector<LevelInput>& levels, const Eige
       report.dls = inverses_[i].Compute(Jbar_[i], dls_, Jstar_[i]);
       residual_[i] = level.xd;
       if (i > 0) residual_[i].noalias() -= level.J * qd;  // qd is 0 before the first level
-      delta_.noalias() = Jstar_[i] * residual_[i];
-      // as rank-one updates, column by column (Eigen's small dynamic product is slower)
-      for (Eigen::Index k = 0; k < Jbar_[i].rows(); ++k) {
-        for (Eigen::Index j = 0; j < n_; ++j) P_.col(j) -= Jbar_[i](k, j) * Jstar_[i].col(k);
+      Product(Jstar_[i], residual_[i], delta_);
+      // as rank-one updates in place (Eigen's small dynamic product is slower), row k of Jbar
+      // after row k - 1 in every entry; plain loops the compiler vectorizes without Eigen's
+      // per-column alignment handling
+      const Eigen::Index m = Jbar_[i].rows();
+      const double* jbar = Jbar_[i].data();
+      const double* jstar = Jstar_[i].data();
+      for (Eigen::Index j = 0; j < n_; ++j) {
+        double* p = P_.col(j).data();
+        for (Eigen::Index k = 0; k < m; ++k) {
+          const double a = jbar[k + j * m];
+          const double* b = jstar + k * n_;
+          for (Eigen::Index r = 0; r < n_; ++r) p[r] -= a * b[r];
+        }
       }
     }
     report.scale = FeasibleScale(qd, delta_, lower, upper);

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Prints the performance budgets from the benchmarks' JSON files (tools/bench.sh).
 
-Usage: bench_table.py DIR   (DIR holds controller.json, render.json, batch.json)
+Usage: bench_table.py DIR   (DIR holds controller.json, render.json, batch.json, step.callgrind)
 Every figure is the median over the benchmark's repetitions; ratios are of medians measured in
 the same run.
 """
@@ -31,6 +31,25 @@ def medians(path):
     return out
 
 
+def step_instructions(path):
+    """instructions per Controller::Step from callgrind's output (bench.sh), or None"""
+    if not os.path.exists(path):
+        return None
+    total, calls, into_step, caller_is_step = 0, 0, False, False
+    with open(path) as f:
+        for line in f:
+            if line.startswith("totals:"):
+                total = int(line.split()[1])
+            elif line.startswith("fn="):
+                caller_is_step = "controller::Controller::Step(" in line
+            elif line.startswith("cfn="):
+                into_step = "controller::Controller::Step(" in line and not caller_is_step
+            elif line.startswith("calls=") and into_step:
+                calls += int(line[6:].split()[0])
+                into_step = False
+    return total / calls if total and calls else None
+
+
 def main(directory):
     c = medians(os.path.join(directory, "controller.json"))
     r = medians(os.path.join(directory, "render.json"))
@@ -48,6 +67,9 @@ def main(directory):
         row("controller step, case VI's stack", "%.2f us" % (ours * 1e6), "<= 1.5 us", ours <= 1.5e-6)
         row("the same work in orocos KDL", "%.2f us: ours %.1fx faster" % (kdl * 1e6, kdl / ours), ">= 8x",
             kdl / ours >= 8)
+    instructions = step_instructions(os.path.join(directory, "step.callgrind"))
+    if instructions:
+        row("the same step in instructions (callgrind; the host's speed aside)", "%.0f" % instructions)
     parts = ["BM_Part_FkJacobian", "BM_Part_MomentumCoriolisGravity", "BM_Part_OneDlsLevel", "BM_Part_Observer"]
     if have(c, *parts):
         row("parts: FK + Jacobian / p = M qd, C^T qd, g / one DLS level / observer",

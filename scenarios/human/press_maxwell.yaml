@@ -49,6 +49,9 @@ tasks:   # highest priority first
     spring_sigma_deg: 10
 
 hands:   # a hand presses the elbow (link 4) sideways to 30 N and holds it there for 3 s
+# The hand holds its position, the arm yields away from it: the contact opens and closes during
+# the hold, so the time series' hand_force1 is zero at most samples after the first touch and
+# non-zero where the arm comes back against the hand ("returns" in the README's table of presses).
   - {kind: press, body: iiwa_link_4, point_m: [0, 0, 0], direction: [0, 1, 0],
      start_s: 2.0,
      gap_m: 0.02, speed_m_s: 0.05, force_n: 30, hold_s: 3.0, region: hand,

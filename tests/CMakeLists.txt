@@ -91,3 +91,10 @@ endif()
 add_test(NAME Figures.ThePlotsShowWhatTheyClaim
          COMMAND ${TESTBED_PYTHON} -W ignore ${CMAKE_CURRENT_SOURCE_DIR}/figures/figures_test.py)
 set_tests_properties(Figures.ThePlotsShowWhatTheyClaim PROPERTIES LABELS unit)
+
+# the mutation check's list stays applicable as the code changes: each mutant's text is in its
+# file exactly once (tools/mutants.sh runs the mutants themselves; it is too long for CI)
+add_test(NAME Mutants.EachMutantsTextIsInItsFileOnce
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tools/mutants.sh --check
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(Mutants.EachMutantsTextIsInItsFileOnce PROPERTIES LABELS unit)

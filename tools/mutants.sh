@@ -2,11 +2,29 @@
 # The mutation check: applies each small change of tests/mutants/mutants.txt (a sign, a factor
 # of two, a dropped term in the laws, the observer, the projector, the limits, the figures) alone
 # to a copy of the tree, builds it and runs the test suite (CTest, unit tests first; not the
-# regression gate of .ci/run). A mutant the suite does not fail has survived: the script lists
-# every mutant with the first test that failed on it, and exits 1 if any survived.
+# regression gate of .ci/run, nor the check of the list itself, which every applied mutant fails).
+# A mutant the suite does not fail has survived: the script lists every mutant with the first test
+# that failed on it, and exits 1 if any survived.
 #   tools/mutants.sh [LIST] [NAME_FILTER]     (copy and build in $MUTANTS_DIR, default /tmp/testbed-mutants)
+#   tools/mutants.sh --check [LIST]           (only checks that each mutant's text is in its file once)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+if [[ "${1:-}" == --check ]]; then
+  python3 - "${2:-tests/mutants/mutants.txt}" <<'PY'
+import sys
+stale = []
+for number, line in enumerate(open(sys.argv[1]), 1):
+    if not line.strip() or line.startswith("#"):
+        continue
+    file, old = (part.strip() for part in line.split("|")[:2])
+    count = open(file).read().count(old.replace("\\n", "\n"))
+    if count != 1:
+        stale.append(f"{sys.argv[1]}:{number}: the text of the mutant occurs {count} times in {file}")
+print("\n".join(stale) or "every mutant's text is in its file once")
+sys.exit(1 if stale else 0)
+PY
+  exit
+fi
 list=$(realpath "${1:-tests/mutants/mutants.txt}")
 filter=${2:-}
 work=${MUTANTS_DIR:-/tmp/testbed-mutants}
@@ -48,7 +66,7 @@ PY
     failed=""
     for labels in "-L unit" "-LE unit"; do
       # shellcheck disable=SC2086
-      if ! out=$(ctest --test-dir "$work/build" $labels -j"$(nproc)" --stop-on-failure --timeout 600 2>&1 </dev/null); then
+      if ! out=$(ctest --test-dir "$work/build" $labels -E "^Mutants[.]" -j"$(nproc)" --stop-on-failure --timeout 600 2>&1 </dev/null); then
         failed=$(echo "$out" | grep -m1 -E '\*\*\*Failed|\*\*\*Exception|Timeout' | sed -E 's/^ *[0-9]+\/[0-9]+ Test +#[0-9]+: //; s/ \.+.*//')
         break
       fi

@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the testbed needs (only those missing) and builds what is stale.
 # Used by tools/paper.sh, tools/test.sh and tools/bench.sh (which names its own packages as
-# arguments); safe to run again. With TESTBED_SETUP_PACKAGES_ONLY=1 it installs the packages and builds nothing
-# (.ci/run builds the sanitizer tree beside the Release build).
+# arguments); safe to run again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -23,6 +22,5 @@ if ((${#missing[@]})); then
     "${missing[@]}" >/dev/null
 fi
 
-[ "${TESTBED_SETUP_PACKAGES_ONLY:-0}" = 1 ] && exit 0
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTESTBED_BUILD_TESTS=ON >/dev/null
 cmake --build build -j"$(nproc)" -- --no-print-directory --quiet

@@ -34,6 +34,20 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+# A compiler cache (ccache, where installed; tools/setup.sh installs it). Paths below the checkout
+# are hashed relative to it and the build directory not at all, and sources, debug information
+# and __FILE__ name files relative to the checkout: a fresh clone of a commit built before finds
+# its objects in the cache, and a change recompiles only the units it touches.
+option(TESTBED_COMPILER_CACHE "Compile through ccache where it is installed" ON)
+if(TESTBED_COMPILER_CACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(TESTBED_CCACHE ccache)
+  if(TESTBED_CCACHE)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+        CCACHE_NOHASHDIR=true ${TESTBED_CCACHE})
+  endif()
+endif()
+add_compile_options(-ffile-prefix-map=${PROJECT_SOURCE_DIR}/=)
+
 set(TESTBED_WARNINGS -Wall -Wextra -Wpedantic)
 if(TESTBED_STRICT_WARNINGS)
   list(APPEND TESTBED_WARNINGS -Werror)
@@ -86,10 +100,13 @@ target_compile_definitions(experiment PUBLIC TESTBED_VERSION="${PROJECT_VERSION}
 
 # sim/app/: the testbed command, batches, the regression gate, the report
 testbed_layer(app
-  SOURCES sim/app/batch.cpp sim/app/gate.cpp sim/app/report.cpp sim/app/sweep.cpp sim/app/tables.cpp
+  SOURCES sim/app/batch.cpp sim/app/gate.cpp sim/app/report.cpp sim/app/source_paths.cpp
+    sim/app/sweep.cpp sim/app/tables.cpp
   LINKS PUBLIC experiment)
-target_compile_definitions(app PRIVATE TESTBED_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools"
-  TESTBED_REPORT_TEMPLATE="${PROJECT_SOURCE_DIR}/sim/app/report_template.yaml")
+# the checkout's paths in a source of their own, outside the unity sources: every other compile is
+# the same in any clone of the same commit (a compiler cache serves them)
+set_source_files_properties(sim/app/source_paths.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
+  COMPILE_DEFINITIONS "TESTBED_TOOLS_DIR=\"${PROJECT_SOURCE_DIR}/tools\";TESTBED_REPORT_TEMPLATE=\"${PROJECT_SOURCE_DIR}/sim/app/report_template.yaml\"")
 
 add_executable(testbed sim/app/main.cpp)
 target_link_libraries(testbed PRIVATE app CLI11::CLI11)

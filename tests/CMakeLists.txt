@@ -9,10 +9,9 @@ set_source_files_properties(support/allocations.cpp PROPERTIES SKIP_UNITY_BUILD_
 function(testbed_add_test name label)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} test_support nlohmann_json::nlohmann_json
+                        GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             TESTBED_BINARY="$<TARGET_FILE:testbed>")
   # the tests' own code unoptimized: it checks, and the code it checks (the layers, the testbed
   # binary) is built as it is built. A test file compiles in three quarters of its time at -O3
   # (four fifths of it at -O1 under the sanitizers); the suites run as fast but for the unit
@@ -31,8 +30,12 @@ function(testbed_add_test name label)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# the references the tests compare with (Eigen's decompositions), compiled once for every suite
-add_library(test_support STATIC support/linear_algebra.cpp)
+# the references the tests compare with (Eigen's decompositions), compiled once for every suite,
+# and where the checkout and the testbed binary are (in a source of their own: the test files
+# compile the same in any clone)
+add_library(test_support STATIC support/linear_algebra.cpp support/source_paths.cpp)
+set_source_files_properties(support/source_paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TESTBED_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";TESTBED_BINARY=\"$<TARGET_FILE:testbed>\"")
 target_include_directories(test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_support PUBLIC Eigen3::Eigen)
 target_compile_options(test_support PRIVATE -O0)
@@ -50,7 +53,7 @@ testbed_add_test(controller_tests unit
   unit/circle_trajectory_test.cpp
   unit/controller_test.cpp
   support/allocations.cpp
-  LIBS controller test_support)
+  LIBS controller)
 
 testbed_add_test(sim_tests unit
   unit/model_vs_mujoco_test.cpp
@@ -69,7 +72,7 @@ testbed_add_test(case_tests integration
   integration/output_keys_test.cpp
   integration/readme_test.cpp
   support/allocations.cpp
-  LIBS app PNG::PNG test_support)
+  LIBS app PNG::PNG)
 add_dependencies(case_tests testbed)
 
 testbed_add_test(regression_tests regression

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "sim/app/batch.h"
+#include "sim/app/source_paths.h"
 #include "sim/experiment/results.h"
 #include "sim/experiment/run_summary.h"
 #include "sim/render/whiteboard.h"
@@ -29,9 +30,9 @@ class Template {
  public:
   Template() {
     try {
-      root_ = YAML::LoadFile(TESTBED_REPORT_TEMPLATE);
+      root_ = YAML::LoadFile(kReportTemplate);
     } catch (const YAML::Exception& e) {
-      throw std::runtime_error(std::string(TESTBED_REPORT_TEMPLATE) +
+      throw std::runtime_error(std::string(kReportTemplate) +
                                ": cannot read the report template: " + e.msg);
     }
   }
@@ -39,7 +40,7 @@ class Template {
   std::string Fill(const std::string& name,
                    const std::map<std::string, std::string>& values = {}) const {
     if (!root_[name] || !root_[name].IsScalar()) {
-      throw std::runtime_error(std::string(TESTBED_REPORT_TEMPLATE) + ": no block '" + name + "'");
+      throw std::runtime_error(std::string(kReportTemplate) + ": no block '" + name + "'");
     }
     std::string text = root_[name].as<std::string>();
     for (const auto& [key, value] : values) {
@@ -171,7 +172,7 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
   // the plots
   // Debian's interpreter, where python3-matplotlib is installed (not a python3 earlier on PATH)
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  std::string command = python + " '" + TESTBED_TOOLS_DIR + "/figures.py' '" + dir.string() + "'";
+  std::string command = python + " '" + kToolsDir + "/figures.py' '" + dir.string() + "'";
   if (!renders_dir.empty() && fs::is_directory(renders_dir))
     command += " --renders '" + fs::absolute(renders_dir).string() + "'";
   if (std::system(command.c_str()) != 0) {

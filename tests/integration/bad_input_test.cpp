@@ -9,12 +9,13 @@
 #include <sstream>
 
 #include "support/process.h"
+#include "support/source_paths.h"
 
 namespace bad_input_test {
 
 namespace fs = std::filesystem;
 
-const fs::path kCorpus = fs::path(TESTBED_SOURCE_DIR) / "tests" / "bad_input";
+const fs::path kCorpus = fs::path(testing_support::kSourceDir) / "tests" / "bad_input";
 
 using testing_support::Outcome;
 using testing_support::Shell;
@@ -35,8 +36,8 @@ TEST(BadInput, EveryScenarioOfTheCorpusGetsItsMessageAndExitCodeTwo) {
     ASSERT_FALSE(expected.empty()) << file << " has no '# expect:' line";
     const fs::path out = testing_support::TempPath("bad_" + file.stem().string());
     fs::remove_all(out);
-    const Outcome o =
-        Shell(std::string(TESTBED_BINARY) + " run " + file.string() + " --out " + out.string());
+    const Outcome o = Shell(std::string(testing_support::kTestbedBinary) + " run " + file.string() +
+                            " --out " + out.string());
     EXPECT_EQ(o.code, 2) << file << "\n" << o.output;
     EXPECT_NE(o.output.find(expected), std::string::npos)
         << file << "\n  got: " << o.output << "  expected: " << expected;
@@ -54,7 +55,7 @@ TEST(BadInput, EveryScenarioOfTheCorpusGetsItsMessageAndExitCodeTwo) {
 
 TEST(BadInput, EveryCommandLineOfTheCorpusGetsItsMessageAndExitCodeTwo) {
   std::ifstream in(kCorpus / "command_line.txt");
-  const std::string scenario = std::string(TESTBED_SOURCE_DIR) + "/scenarios/case_1.yaml";
+  const std::string scenario = std::string(testing_support::kSourceDir) + "/scenarios/case_1.yaml";
   int cases = 0;
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '#') continue;
@@ -64,9 +65,9 @@ TEST(BadInput, EveryCommandLineOfTheCorpusGetsItsMessageAndExitCodeTwo) {
     const fs::path out = testing_support::TempPath("bad_cli");
     fs::remove_all(out);
     const bool own_out = args.find("--out") != std::string::npos;
-    const Outcome o = Shell(std::string(TESTBED_BINARY) + " run " + scenario + " " + args +
-                            (own_out ? "" : " --out " + out.string()) + " --render-dir " +
-                            (out / "renders").string());
+    const Outcome o = Shell(std::string(testing_support::kTestbedBinary) + " run " + scenario +
+                            " " + args + (own_out ? "" : " --out " + out.string()) +
+                            " --render-dir " + (out / "renders").string());
     EXPECT_EQ(o.code, 2) << args << "\n" << o.output;
     EXPECT_NE(o.output.find(expected), std::string::npos) << args << "\n  got: " << o.output;
     EXPECT_FALSE(fs::exists(out / "case_I")) << args;

@@ -15,12 +15,13 @@
 #include "sim/plant/simulated_robot.h"
 #include "support/allocations.h"
 #include "support/process.h"
+#include "support/source_paths.h"
 
 namespace sim {
 namespace case_test {
 
 std::string Scenario(const std::string& name) {
-  return std::string(TESTBED_SOURCE_DIR) + "/scenarios/" + name;
+  return std::string(testing_support::kSourceDir) + "/scenarios/" + name;
 }
 
 std::string Slurp(const std::string& path) {
@@ -33,8 +34,8 @@ std::string Slurp(const std::string& path) {
 TEST(CaseI, CommandLineRunWritesTheResultsAndIsBitIdenticalWhenRepeated) {
   const std::string out = testing_support::TempPath("case1");
   std::filesystem::remove_all(out);
-  const std::string cmd = std::string(TESTBED_BINARY) + " run " + Scenario("case_1.yaml") +
-                          " --out " + out + " --quiet";
+  const std::string cmd = std::string(testing_support::kTestbedBinary) + " run " +
+                          Scenario("case_1.yaml") + " --out " + out + " --quiet";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const std::string dir = out + "/case_I/rep_00";
   const std::string first = Slurp(dir + "/timeseries.csv");
@@ -62,8 +63,8 @@ TEST(CommandLine, NoTimeseriesWritesTheSameFiguresWithoutTheCsv) {
   namespace fs = std::filesystem;
   const fs::path out = testing_support::TempPath("no_timeseries");
   fs::remove_all(out);
-  const std::string run =
-      std::string(TESTBED_BINARY) + " run " + Scenario("case_4.yaml") + " --quiet --out ";
+  const std::string run = std::string(testing_support::kTestbedBinary) + " run " +
+                          Scenario("case_4.yaml") + " --quiet --out ";
   ASSERT_EQ(std::system((run + (out / "with").string()).c_str()), 0);
   ASSERT_EQ(std::system((run + (out / "without").string() + " --no-timeseries").c_str()), 0);
   const fs::path with = out / "with/case_IV/rep_00", without = out / "without/case_IV/rep_00";
@@ -85,9 +86,9 @@ TEST(CommandLine, BadScenarioExitsWithTwoAndWritesNothing) {
   const std::string out = testing_support::TempPath("bad");
   std::filesystem::remove_all(out);
   // a circle of 1.5 m: a valid radius that the arm cannot reach (found only with the robot)
-  const auto o =
-      testing_support::Shell(std::string(TESTBED_BINARY) + " run " + Scenario("case_1.yaml") +
-                             " --out " + out + " --set circle.radius_m=1.5");
+  const auto o = testing_support::Shell(std::string(testing_support::kTestbedBinary) + " run " +
+                                        Scenario("case_1.yaml") + " --out " + out +
+                                        " --set circle.radius_m=1.5");
   EXPECT_EQ(o.code, 2) << o.output;
   EXPECT_NE(o.output.find("'circle.radius_m': the circle leaves the robot's reach"),
             std::string::npos)
@@ -123,7 +124,7 @@ RunResult RunQuietly(const std::string& path) {
 }
 
 std::string Isolated(const std::string& law) {
-  return std::string(TESTBED_SOURCE_DIR) + "/scenarios/isolated/" + law + ".yaml";
+  return std::string(testing_support::kSourceDir) + "/scenarios/isolated/" + law + ".yaml";
 }
 
 // One push, then settling: Voigt springs back, Maxwell keeps the offset its law predicts, in the
@@ -187,7 +188,7 @@ namespace sim {
 namespace case_test {
 
 std::string Case(const std::string& name) {
-  return std::string(TESTBED_SOURCE_DIR) + "/scenarios/" + name;
+  return std::string(testing_support::kSourceDir) + "/scenarios/" + name;
 }
 
 RunResult RunWith(const std::string& file, const std::vector<std::string>& overrides) {
@@ -235,8 +236,8 @@ TEST(FailedRuns, ASaturatedServoIsAFailedRunNotASilentClamp) {
 TEST(FailedRuns, TheCommandLineExitsWithThreeAndKeepsTheFailedSummary) {
   const std::string out = testing_support::TempPath("failed");
   std::filesystem::remove_all(out);
-  const std::string cmd = std::string(TESTBED_BINARY) + " run " + Case("case_1.yaml") + " --out " +
-                          out +
+  const std::string cmd = std::string(testing_support::kTestbedBinary) + " run " +
+                          Case("case_1.yaml") + " --out " + out +
                           " --quiet --set robot.servo.kp=1e9 --set robot.servo.kd=1 > /dev/null";
   const int status = std::system(cmd.c_str());
   EXPECT_EQ(WEXITSTATUS(status), 3);
@@ -257,7 +258,8 @@ namespace case_test {
 TEST(Stress, EveryRunKeepsEveryLimitAndDrawsTheCircle) {
   namespace fs = std::filesystem;
   int runs = 0;
-  for (const auto& e : fs::directory_iterator(fs::path(TESTBED_SOURCE_DIR) / "tests" / "stress")) {
+  for (const auto& e :
+       fs::directory_iterator(fs::path(testing_support::kSourceDir) / "tests" / "stress")) {
     RunOptions options;
     options.write = false;
     const RunResult r = RunScenario(LoadScenario(e.path().string()), options);
@@ -285,7 +287,7 @@ namespace case_test {
 
 // runs a scenario and keeps its trace in memory (full precision, before the CSV's rounding)
 TraceSink RolloutOf(const std::string& file) {
-  const auto s = LoadScenario(std::string(TESTBED_SOURCE_DIR) + "/" + file);
+  const auto s = LoadScenario(std::string(testing_support::kSourceDir) + "/" + file);
   const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
   const Plant plant = BuildPlant(s, robot, SceneFor(s, robot));
   TraceSink sink(s, robot.n);
@@ -299,8 +301,8 @@ TraceSink RolloutOf(const std::string& file) {
 // physics step between the two (it was 20 to 35 um at the circle's speed, ten times case I's
 // error).
 TEST(Trace, EveryRowsTrueTipIsTheForwardKinematicsOfItsTrueJointPositions) {
-  const controller::RobotModel robot =
-      controller::LoadUrdf(std::string(TESTBED_SOURCE_DIR) + "/models/iiwa14_pen.urdf", "pen_tip");
+  const controller::RobotModel robot = controller::LoadUrdf(
+      std::string(testing_support::kSourceDir) + "/models/iiwa14_pen.urdf", "pen_tip");
   controller::RobotData data(robot);
   for (const char* file : {"scenarios/case_4.yaml", "scenarios/case_6.yaml"}) {
     const TraceSink sink = RolloutOf(file);
@@ -351,8 +353,8 @@ namespace case_test {
 TEST(CommandLine, NoJitterRunsThePushesAsTheFileWritesThemInEveryRepetition) {
   const std::string out = (testing_support::TempPath("no_jitter")).string();
   std::filesystem::remove_all(out);
-  const std::string base =
-      std::string(TESTBED_BINARY) + " run " + Scenario("case_3.yaml") + " --out " + out;
+  const std::string base = std::string(testing_support::kTestbedBinary) + " run " +
+                           Scenario("case_3.yaml") + " --out " + out;
   ASSERT_EQ(testing_support::Shell(base + " --rep 3 --no-jitter --quiet").code, 0);
   const nlohmann::json exact =
       testing_support::ReadJson(out + "/case_III/rep_03/summary.json")["pushes"][0];
@@ -371,7 +373,7 @@ TEST(CommandLine, ResultsNeverLandWhereTheyWouldReplaceOrMixWithOthers) {
   namespace fs = std::filesystem;
   const std::string out = (testing_support::TempPath("safe_out")).string();
   fs::remove_all(out);
-  const std::string testbed = std::string(TESTBED_BINARY);
+  const std::string testbed = std::string(testing_support::kTestbedBinary);
   // no default folder: --out is required
   const testing_support::Outcome none =
       testing_support::Shell(testbed + " run " + Scenario("case_1.yaml") + " --quiet");
@@ -402,9 +404,9 @@ TEST(CommandLine, ResultsNeverLandWhereTheyWouldReplaceOrMixWithOthers) {
 }
 
 TEST(CommandLine, TheScenarioCommandPrintsEveryValueThatRuns) {
-  const testing_support::Outcome o =
-      testing_support::Shell(std::string(TESTBED_BINARY) + " scenario " + Scenario("case_3.yaml") +
-                             " --no-jitter --set interface.command_delay_periods=2");
+  const testing_support::Outcome o = testing_support::Shell(
+      std::string(testing_support::kTestbedBinary) + " scenario " + Scenario("case_3.yaml") +
+      " --no-jitter --set interface.command_delay_periods=2");
   ASSERT_EQ(o.code, 0) << o.output;
   for (const char* text : {"command_delay_periods: 2", "feedforward: exact", "time_s: 0",
                            "observer_gain_per_s: 100", "friction_scale: 1", "contact: false"}) {
@@ -451,7 +453,7 @@ TEST(Tracking, ARunThatKeptItsLimitsButDidNotDrawItsPathSaysSo) {
 TEST(Tracking, TheBatchCountsTheRunsThatDidNotTrack) {
   const std::string out = (testing_support::TempPath("tracking")).string();
   std::filesystem::remove_all(out);
-  ASSERT_EQ(testing_support::Shell(std::string(TESTBED_BINARY) + " batch " +
+  ASSERT_EQ(testing_support::Shell(std::string(testing_support::kTestbedBinary) + " batch " +
                                    Scenario("case_5.yaml") + " --reps 2 --jobs 2 --no-timeseries " +
                                    "--set tasks.0.gain_per_s=0 --out " + out + " 2>/dev/null")
                 .code,
@@ -471,7 +473,8 @@ TEST(Tracking, TheBatchCountsTheRunsThatDidNotTrack) {
 // every plant, 4 s of it (past the first push and the hand's start): pushes, a hand, the
 // realistic robot (latency, elastic joints), the pen on the board
 std::vector<sim::Scenario> EveryPlant() {
-  const std::string real = std::string(TESTBED_SOURCE_DIR) + "/scenarios/profiles/realistic.yaml";
+  const std::string real =
+      std::string(testing_support::kSourceDir) + "/scenarios/profiles/realistic.yaml";
   const std::vector<std::pair<std::string, std::vector<std::string>>> variants = {
       {"case_4.yaml", {}},
       {"human/press_maxwell.yaml", {}},

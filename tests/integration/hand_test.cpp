@@ -14,11 +14,12 @@
 #include "sim/plant/soft_contact.h"
 #include "support/linear_algebra.h"
 #include "support/process.h"
+#include "support/source_paths.h"
 
 namespace sim {
 namespace hand_test {
 
-const std::string kHuman = std::string(TESTBED_SOURCE_DIR) + "/scenarios/human/";
+const std::string kHuman = std::string(testing_support::kSourceDir) + "/scenarios/human/";
 
 RunSummary RunHuman(const std::string& file, const std::vector<std::string>& settings = {}) {
   const Scenario s = LoadScenario(kHuman + file, settings);
@@ -408,7 +409,7 @@ namespace sim {
 namespace hand_test {
 
 TEST(Board, ThePenPressesItsPreloadAndTheFrictionOpposesItsMotion) {
-  const std::string file = std::string(TESTBED_SOURCE_DIR) + "/scenarios/case_1.yaml";
+  const std::string file = std::string(testing_support::kSourceDir) + "/scenarios/case_1.yaml";
   const Scenario s = LoadScenario(file, {"board.contact=true", "simulation.duration_s=4"});
   const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
   const Plant plant = BuildPlant(s, robot, SceneFor(s, robot));
@@ -492,7 +493,7 @@ class PenLawSink : public RolloutSink {
 };
 
 TEST(Board, MuJoCosContactIsTheTipsSpringAndTheBoardsFriction) {
-  const std::string file = std::string(TESTBED_SOURCE_DIR) + "/scenarios/case_1.yaml";
+  const std::string file = std::string(testing_support::kSourceDir) + "/scenarios/case_1.yaml";
   const Scenario s = LoadScenario(file, {"board.contact=true", "simulation.duration_s=6"});
   const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
   const Plant plant = BuildPlant(s, robot, SceneFor(s, robot));
@@ -533,7 +534,7 @@ TEST(Board, TheInkIsWhereTheTipTouchesAndAGapIsALiftOff) {
 }
 
 TEST(Board, BadSettingsAreRefusedWithTheirKey) {
-  const std::string file = std::string(TESTBED_SOURCE_DIR) + "/scenarios/case_1.yaml";
+  const std::string file = std::string(testing_support::kSourceDir) + "/scenarios/case_1.yaml";
   for (const auto& [setting, key] : {std::pair{"board.friction=-0.1", "friction"},
                                      std::pair{"board.tip_stiffness_n_m=0", "tip_stiffness_n_m"},
                                      std::pair{"board.preload_m=0.05", "preload_m"},

@@ -14,6 +14,7 @@
 #include "sim/experiment/run_summary.h"
 #include "sim/experiment/trace.h"
 #include "support/process.h"
+#include "support/source_paths.h"
 
 namespace sim {
 namespace output_keys_test {
@@ -22,8 +23,8 @@ namespace fs = std::filesystem;
 using testing_support::Shell;
 using testing_support::Slurp;
 
-const std::string kSource = TESTBED_SOURCE_DIR;
-const std::string kTestbed = TESTBED_BINARY;
+const std::string kSource = testing_support::kSourceDir;
+const std::string kTestbed = testing_support::kTestbedBinary;
 
 fs::path Fresh(const std::string& name) {
   const fs::path dir = testing_support::TempPath("keys_" + name);

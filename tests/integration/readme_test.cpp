@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "support/process.h"
+#include "support/source_paths.h"
 
 namespace readme_test {
 
@@ -16,7 +17,7 @@ namespace fs = std::filesystem;
 using testing_support::Shell;
 using testing_support::Slurp;
 
-const std::string kSource = TESTBED_SOURCE_DIR;
+const std::string kSource = testing_support::kSourceDir;
 
 std::vector<std::string> QuickCommands() {
   const std::string readme = Slurp(fs::path(kSource) / "README.md");
@@ -53,8 +54,9 @@ TEST(Readme, ItsQuickCommandsRunAsWritten) {
     ASSERT_EQ(written.rfind("build/testbed ", 0), 0u) << written;
     if (written.find("--render") != std::string::npos) continue;
     // /tmp/ first: the binary's own path may lie under /tmp
-    const std::string command = Replace(Replace(written, "/tmp/", tmp.string() + "/"),
-                                        "build/testbed ", std::string(TESTBED_BINARY) + " ");
+    const std::string command =
+        Replace(Replace(written, "/tmp/", tmp.string() + "/"), "build/testbed ",
+                std::string(testing_support::kTestbedBinary) + " ");
     const auto o = Shell("cd '" + kSource + "' && " + command + " > /dev/null");
     EXPECT_EQ(o.code, 0) << written << "\n" << o.output;
     ++ran;

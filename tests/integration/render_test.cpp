@@ -18,13 +18,14 @@
 #include "sim/render/renderer.h"
 #include "sim/render/whiteboard.h"
 #include "support/process.h"
+#include "support/source_paths.h"
 
 namespace sim {
 namespace render_test {
 
 namespace fs = std::filesystem;
 
-const std::string kSource = TESTBED_SOURCE_DIR;
+const std::string kSource = testing_support::kSourceDir;
 
 std::string Slurp(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -249,7 +250,8 @@ TEST(Render, TheCaptionOfACaseNamesItsLawWithItsCoefficientsAndItsLevelsInOrder)
 }
 
 std::string RunCommand(const std::string& args) {
-  return std::string(TESTBED_BINARY) + " run " + kSource + "/scenarios/case_1.yaml --quiet " + args;
+  return std::string(testing_support::kTestbedBinary) + " run " + kSource +
+         "/scenarios/case_1.yaml --quiet " + args;
 }
 
 // (the second time with one rasterizer thread, as a batch renders runs side by side: OSMesa's

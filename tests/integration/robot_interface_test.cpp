@@ -13,11 +13,12 @@
 #include "sim/plant/plant_model.h"
 #include "sim/plant/simulated_robot.h"
 #include "support/process.h"
+#include "support/source_paths.h"
 
 namespace sim {
 namespace robot_interface_test {
 
-const std::string kSource = TESTBED_SOURCE_DIR;
+const std::string kSource = testing_support::kSourceDir;
 
 // case I with exact sensors (no noise, no quantization), and the given settings
 Scenario Quiet(std::vector<std::string> settings) {

@@ -12,13 +12,16 @@
 #include "sim/experiment/scenario_reader.h"
 #include "sim/render/whiteboard.h"
 #include "support/process.h"
+#include "support/source_paths.h"
 
 namespace sim {
 namespace robots_test {
 
 namespace fs = std::filesystem;
 
-std::string Source(const std::string& path) { return std::string(TESTBED_SOURCE_DIR) + "/" + path; }
+std::string Source(const std::string& path) {
+  return std::string(testing_support::kSourceDir) + "/" + path;
+}
 
 TEST(OtherRobot, TheSixCasesRunOnTheIiwa7WithNoCodeChange) {
   // it is another robot: its own torque limits and link lengths

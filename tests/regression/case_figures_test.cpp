@@ -6,12 +6,13 @@
 
 #include "sim/experiment/run.h"
 #include "sim/experiment/scenario_reader.h"
+#include "support/source_paths.h"
 
 namespace sim {
 namespace case_figures_test {
 
 std::string Scenario(const std::string& name) {
-  return std::string(TESTBED_SOURCE_DIR) + "/scenarios/" + name;
+  return std::string(testing_support::kSourceDir) + "/scenarios/" + name;
 }
 
 RunResult RunQuietly(const std::string& path, const std::vector<std::string>& overrides = {}) {

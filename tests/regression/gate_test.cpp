@@ -10,6 +10,7 @@
 
 #include "sim/experiment/run_summary.h"
 #include "support/process.h"
+#include "support/source_paths.h"
 
 namespace gate_test {
 
@@ -17,8 +18,8 @@ using sim::kTimingKeys;
 
 namespace fs = std::filesystem;
 
-const std::string kSource = TESTBED_SOURCE_DIR;
-const std::string kTestbed = TESTBED_BINARY;
+const std::string kSource = testing_support::kSourceDir;
+const std::string kTestbed = testing_support::kTestbedBinary;
 
 using testing_support::Outcome;
 using testing_support::Shell;

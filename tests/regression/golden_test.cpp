@@ -18,6 +18,7 @@
 
 #include "sim/experiment/run_summary.h"
 #include "support/process.h"
+#include "support/source_paths.h"
 
 namespace golden_test {
 
@@ -74,8 +75,9 @@ TEST(Golden, TheSixCasesAndTheHandsWriteTheSameTimeSeriesAndFigures) {
   fs::remove_all(out);
   const bool print = std::getenv("GOLDEN_PRINT") != nullptr;
   for (const Golden& g : kGolden) {
-    const std::string cmd = std::string(TESTBED_BINARY) + " run " + TESTBED_SOURCE_DIR +
-                            "/scenarios/" + g.file + " --rep 1 --quiet --out " + out.string();
+    const std::string cmd = std::string(testing_support::kTestbedBinary) + " run " +
+                            testing_support::kSourceDir + "/scenarios/" + g.file +
+                            " --rep 1 --quiet --out " + out.string();
     const auto o = Shell(cmd);
     ASSERT_EQ(o.code, 0) << cmd << "\n" << o.output;
     const fs::path run = out / (std::string("case_") + g.case_name) / "rep_01";

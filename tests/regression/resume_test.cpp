@@ -15,6 +15,7 @@
 
 #include "sim/experiment/run_summary.h"
 #include "support/process.h"
+#include "support/source_paths.h"
 
 extern char** environ;
 
@@ -24,12 +25,19 @@ using sim::kTimingKeys;
 
 namespace fs = std::filesystem;
 
-const std::string kScenario = std::string(TESTBED_SOURCE_DIR) + "/scenarios/case_3.yaml";
+const std::string kScenario = std::string(testing_support::kSourceDir) + "/scenarios/case_3.yaml";
 
 // starts `testbed batch` in a process group of its own
 pid_t StartBatch(const fs::path& out, const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> args = {TESTBED_BINARY, "batch", kScenario, "--reps",    "6",
-                                   "--jobs",       "1",     "--out",   out.string()};
+  std::vector<std::string> args = {testing_support::kTestbedBinary,
+                                   "batch",
+                                   kScenario,
+                                   "--reps",
+                                   "6",
+                                   "--jobs",
+                                   "1",
+                                   "--out",
+                                   out.string()};
   args.insert(args.end(), extra.begin(), extra.end());
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -133,8 +141,9 @@ TEST(Lock, ASecondBatchIntoTheSameDirectoryRefusesAndTheFirstEndsWhole) {
   fs::remove_all(out);
   const pid_t first = StartBatch(out);
   WaitFor(out, 1);  // it is under way, holding the directory
-  const testing_support::Outcome second = testing_support::Shell(
-      std::string(TESTBED_BINARY) + " batch " + kScenario + " --reps 2 --out " + out.string());
+  const testing_support::Outcome second =
+      testing_support::Shell(std::string(testing_support::kTestbedBinary) + " batch " + kScenario +
+                             " --reps 2 --out " + out.string());
   EXPECT_EQ(second.code, 2) << second.output;
   EXPECT_NE(second.output.find("another batch (pid " + std::to_string(first) + ") is writing into"),
             std::string::npos)
@@ -149,8 +158,8 @@ TEST(Lock, ASecondBatchIntoTheSameDirectoryRefusesAndTheFirstEndsWhole) {
   std::getline(table, row);
   EXPECT_EQ(row.rfind("III,6,0,", 0), 0u) << row;
   // and once the first has ended, the directory is free again
-  EXPECT_EQ(testing_support::Shell(std::string(TESTBED_BINARY) + " batch " + kScenario +
-                                   " --reps 1 --resume --out " + out.string())
+  EXPECT_EQ(testing_support::Shell(std::string(testing_support::kTestbedBinary) + " batch " +
+                                   kScenario + " --reps 1 --resume --out " + out.string())
                 .code,
             0);
 }

@@ -9,6 +9,7 @@
 
 #include "sim/experiment/run_summary.h"
 #include "support/process.h"
+#include "support/source_paths.h"
 
 namespace slurm_test {
 
@@ -16,8 +17,8 @@ namespace fs = std::filesystem;
 using testing_support::Shell;
 using testing_support::Slurp;
 
-const std::string kSource = TESTBED_SOURCE_DIR;
-const std::string kTestbed = TESTBED_BINARY;
+const std::string kSource = testing_support::kSourceDir;
+const std::string kTestbed = testing_support::kTestbedBinary;
 const std::string kCluster = kSource + "/tests/slurm/cluster.sh";
 
 // the README's recipe: from its first line to the end of its block

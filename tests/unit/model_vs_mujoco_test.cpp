@@ -8,6 +8,7 @@
 #include "controller/rigid_body.h"
 #include "sim/plant/plant_model.h"
 #include "sim/plant/scene.h"
+#include "support/source_paths.h"
 #include "test_robot.h"
 
 namespace sim {
@@ -44,7 +45,7 @@ TEST(Scene, MuJoCosEmptyVirtualFileSystemIsAllZeroBytes) {
   mj_defaultVFS(reinterpret_cast<mjVFS*>(bytes.data()));
   EXPECT_EQ(std::count(bytes.begin(), bytes.end(), 0), static_cast<long>(bytes.size()));
   // and compiles from it, one after another, work
-  const std::string urdf = std::string(TESTBED_SOURCE_DIR) + "/models/iiwa14_pen.urdf";
+  const std::string urdf = std::string(testing_support::kSourceDir) + "/models/iiwa14_pen.urdf";
   for (int i = 0; i < 3; ++i) EXPECT_EQ(ReadPlantModel(urdf, "pen_tip").n(), 7);
 }
 

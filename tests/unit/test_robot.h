@@ -6,11 +6,12 @@
 #include <string>
 
 #include "controller/robot_model.h"
+#include "support/source_paths.h"
 
 namespace testing_support {
 
 inline std::string SourcePath(const std::string& relative) {
-  return std::string(TESTBED_SOURCE_DIR) + "/" + relative;
+  return std::string(kSourceDir) + "/" + relative;
 }
 
 inline const controller::RobotModel& Iiwa() {

@@ -47,6 +47,7 @@ if(TESTBED_COMPILER_CACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   endif()
 endif()
 add_compile_options(-ffile-prefix-map=${PROJECT_SOURCE_DIR}/=)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)  # read by a test (and by editors)
 
 set(TESTBED_WARNINGS -Wall -Wextra -Wpedantic)
 if(TESTBED_STRICT_WARNINGS)

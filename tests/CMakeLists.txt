@@ -95,6 +95,13 @@ add_test(NAME Figures.ThePlotsShowWhatTheyClaim
          COMMAND ${TESTBED_PYTHON} -W ignore ${CMAKE_CURRENT_SOURCE_DIR}/figures/figures_test.py)
 set_tests_properties(Figures.ThePlotsShowWhatTheyClaim PROPERTIES LABELS unit)
 
+# a fresh clone of a commit built before compiles from the compiler cache: no compile but the
+# checkout's paths names the checkout (compile_commands.json, every object file)
+add_test(NAME Build.NoCompileButTheSourcePathsNamesTheCheckout
+         COMMAND ${TESTBED_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/build/clone_independence_test.py
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(Build.NoCompileButTheSourcePathsNamesTheCheckout PROPERTIES LABELS unit)
+
 # the mutation check's list stays applicable as the code changes: each mutant's text is in its
 # file exactly once (tools/mutants.sh runs the mutants themselves; it is too long for CI)
 add_test(NAME Mutants.EachMutantsTextIsInItsFileOnce

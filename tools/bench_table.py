@@ -50,6 +50,15 @@ def step_instructions(path):
     return total / calls if total and calls else None
 
 
+def share(what, more, less, whole, digits=0):
+    """'WHAT: x % of WHOLE', what `more` costs beyond `less` as a share of `more`. Faster with the
+    work than without it is the shared host's noise, not a figure."""
+    d = 100.0 * (more - less) / more
+    if d < 0:
+        return "%s: not measurable (%.*f %% faster with it than without: the host's noise)" % (what, digits, -d)
+    return "%s: %.*f %% of %s" % (what, digits, d, whole)
+
+
 def main(directory):
     c = medians(os.path.join(directory, "controller.json"))
     r = medians(os.path.join(directory, "render.json"))
@@ -89,17 +98,17 @@ def main(directory):
     if have(c, "BM_ClosedLoop_CaseII", "BM_ClosedLoop_CaseII_Written/timeseries:1"):
         loop, written = c["BM_ClosedLoop_CaseII"]["s"], c["BM_ClosedLoop_CaseII_Written/timeseries:1"]["s"]
         row("the same run writing its results (time series, summary, whiteboard)",
-            "%.0f ms: writing is %.0f %% of the run" % (written * 1e3, 100 * (written - loop) / written))
+            "%.0f ms: %s" % (written * 1e3, share("writing", written, loop, "the run")))
     if have(c, "BM_ClosedLoop_CaseII_Written/timeseries:1", "BM_ClosedLoop_CaseII_Written/timeseries:0"):
         written, rest = c["BM_ClosedLoop_CaseII_Written/timeseries:1"]["s"], c["BM_ClosedLoop_CaseII_Written/timeseries:0"]["s"]
         row("... and all but the time series (--no-timeseries)",
-            "%.0f ms: the time series is %.0f %% of the run" % (rest * 1e3, 100 * (written - rest) / written),
+            "%.0f ms: %s" % (rest * 1e3, share("the time series", written, rest, "the run")),
             "<= 10 %")
     if have(c, "BM_ClosedLoop_CaseII_Written/timeseries:2", "BM_ClosedLoop_CaseII_Written/timeseries:0"):
         npy, rest = c["BM_ClosedLoop_CaseII_Written/timeseries:2"]["s"], c["BM_ClosedLoop_CaseII_Written/timeseries:0"]["s"]
         row("... with the time series as timeseries.npy (--timeseries-format npy)",
-            "%.0f ms: the time series is %.1f %% of the run" % (npy * 1e3, 100 * (npy - rest) / npy),
-            "<= 5 %", (npy - rest) / npy <= 0.05)
+            "%.0f ms: %s" % (npy * 1e3, share("the time series", npy, rest, "the run", 1)),
+            "<= 5 %", None if npy < rest else (npy - rest) / npy <= 0.05)
     durations = sorted((k for k in c if k.startswith("BM_ClosedLoop_Duration/")), key=lambda k: int(k.split("/")[1]))
     if durations:
         row("cost per simulated second, runs of " +
@@ -130,12 +139,10 @@ def main(directory):
             two["s"] <= 8.0)
     if have(b, "BM_BatchSixCasesTenReps/jobs:2/timeseries:1", "BM_BatchSixCasesTenReps/jobs:2/timeseries:0"):
         two, bare = b["BM_BatchSixCasesTenReps/jobs:2/timeseries:1"]["s"], b["BM_BatchSixCasesTenReps/jobs:2/timeseries:0"]["s"]
-        row("the same batch (--jobs 2) with --no-timeseries", "%.1f s: the 60 time series are %.0f %% of "
-            "the batch" % (bare, 100 * (two - bare) / two), "<= 10 %")
+        row("the same batch (--jobs 2) with --no-timeseries", "%.1f s: %s" % (bare, share("the 60 time series", two, bare, "the batch")), "<= 10 %")
     if have(b, "BM_BatchSixCasesTenReps/jobs:2/timeseries:2", "BM_BatchSixCasesTenReps/jobs:2/timeseries:0"):
         npy, bare = b["BM_BatchSixCasesTenReps/jobs:2/timeseries:2"]["s"], b["BM_BatchSixCasesTenReps/jobs:2/timeseries:0"]["s"]
-        row("the same batch (--jobs 2) with --timeseries-format npy", "%.1f s: the 60 time series are %.0f %% of "
-            "the batch" % (npy, 100 * (npy - bare) / npy), "<= 8 s", npy <= 8.0)
+        row("the same batch (--jobs 2) with --timeseries-format npy", "%.1f s: %s" % (npy, share("the 60 time series", npy, bare, "the batch")), "<= 8 s", npy <= 8.0)
     if have(b, "BM_OneRunCaseVI", "BM_BatchPeakMemory"):
         single, batch = b["BM_OneRunCaseVI"]["peak_pss_MB"], b["BM_BatchPeakMemory"]["peak_pss_MB"]
         row("peak memory (proportional set size): one run of case VI / a batch with --jobs 2, all "

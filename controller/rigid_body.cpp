@@ -21,20 +21,46 @@ Vector6 CrossForce(const Vector6& v, const Vector6& f) {
   return out;
 }
 
-// R Rot(axis, angle): about a coordinate axis (as URDFs mostly give them) two columns mix;
-// about any other, Rodrigues' rotation
-Eigen::Matrix3d RotatedAbout(const Eigen::Matrix3d& R, const Eigen::Vector3d& axis, double angle) {
+// The small products below are written out in the order of Eigen's own evaluation of the same
+// expressions (3.4, SSE2), so that they give its values to the bit (the golden digests; a test
+// compares them with the Eigen expressions on random poses): a 3 x 3 product's or a 3 x 3
+// matrix-vector product's rows 0 and 1 as one packet, summed k = 0, 1, 2, its row 2 as a
+// coefficient, summed e0 + (e1 + e2). A matrix A is column-major with leading dimension lda.
+inline double RowSum(int row, double e0, double e1, double e2) {
+  return row < 2 ? (e0 + e1) + e2 : e0 + (e1 + e2);
+}
+
+// C = A B (3 x 3), as Eigen evaluates a product alone; the leading dimensions fixed, so that it
+// unrolls
+template <int lda, int ldb, int ldc>
+inline void Product33(const double* A, const double* B, double* C) {
+  for (int j = 0; j < 3; ++j) {
+    for (int r = 0; r < 3; ++r) {
+      C[r + j * ldc] = RowSum(r, A[r] * B[j * ldb], A[r + lda] * B[1 + j * ldb],
+                              A[r + 2 * lda] * B[2 + j * ldb]);
+    }
+  }
+}
+
+// R Rot(axis, angle) into out (3 x 3, leading dimension ldo): about a coordinate axis (as URDFs
+// mostly give them) two columns mix; about any other, Rodrigues' rotation
+void RotatedAbout(const Eigen::Matrix3d& R, const Eigen::Vector3d& axis, double angle, double* out,
+                  int ldo) {
   for (int k = 0; k < 3; ++k) {
     const int a = (k + 1) % 3, b = (k + 2) % 3;  // the plane the rotation turns
     if (axis(a) != 0.0 || axis(b) != 0.0 || std::abs(axis(k)) != 1.0) continue;
     const double s = axis(k) * std::sin(angle), c = std::cos(angle);
-    Eigen::Matrix3d out;
-    out.col(k) = R.col(k);
-    out.col(a) = c * R.col(a) + s * R.col(b);
-    out.col(b) = c * R.col(b) - s * R.col(a);
-    return out;
+    for (int r = 0; r < 3; ++r) {
+      out[r + k * ldo] = R(r, k);
+      out[r + a * ldo] = c * R(r, a) + s * R(r, b);
+      out[r + b * ldo] = c * R(r, b) - s * R(r, a);
+    }
+    return;
   }
-  return R * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+  const Eigen::Matrix3d rotated = R * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+  for (int j = 0; j < 3; ++j) {
+    for (int r = 0; r < 3; ++r) out[r + j * ldo] = rotated(r, j);
+  }
 }
 
 }  // namespace
@@ -65,28 +91,56 @@ RobotData::RobotData(const RobotModel& model)
       F(model.n + 1, Vector6::Zero()) {}
 
 void ForwardKinematics(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q) {
-  // poses and world motion axes, root to tip
+  // poses and world motion axes, root to tip: X_WB[i] = X_WB[i - 1] X_joint, as plain loops over
+  // the poses' storage (under the sanitizers, Eigen's temporaries here were a fifth of a run)
   for (int i = 1; i <= model.n; ++i) {
     const Eigen::Vector3d& axis = model.axis[i - 1];
-    Eigen::Isometry3d X_joint = model.X_parent_joint[i - 1];
-    X_joint.linear() = RotatedAbout(X_joint.linear(), axis, q(i - 1));
-    data.X_WB[i] = data.X_WB[i - 1] * X_joint;
-    const Eigen::Vector3d a = data.X_WB[i].linear() * axis;
-    const Eigen::Vector3d p = data.X_WB[i].translation();
-    data.S.col(i - 1).head<3>() = a;
-    data.S.col(i - 1).tail<3>() = p.cross(a);
+    const Eigen::Isometry3d& X_pj = model.X_parent_joint[i - 1];
+    double R_joint[9];
+    RotatedAbout(X_pj.linear(), axis, q(i - 1), R_joint, 3);
+    const double* parent = data.X_WB[i - 1].matrix().data();  // 4 x 4, column-major
+    double* X = data.X_WB[i].matrix().data();
+    Product33<4, 3, 4>(parent, R_joint, X);
+    const double* t = X_pj.translation().data();
+    for (int r = 0; r < 3; ++r) {
+      X[r + 12] =
+          RowSum(r, parent[r] * t[0], parent[r + 4] * t[1], parent[r + 8] * t[2]) + parent[r + 12];
+    }
+    double a[3];
+    for (int r = 0; r < 3; ++r) {
+      a[r] = RowSum(r, X[r] * axis(0), X[r + 4] * axis(1), X[r + 8] * axis(2));
+    }
+    const double* p = X + 12;
+    double* S = data.S.col(i - 1).data();
+    S[0] = a[0], S[1] = a[1], S[2] = a[2];
+    S[3] = p[1] * a[2] - p[2] * a[1];
+    S[4] = p[2] * a[0] - p[0] * a[2];
+    S[5] = p[0] * a[1] - p[1] * a[0];
   }
 
-  // body inertias in W
+  // body inertias in W: I_O = R I R^T + m (|c|^2 1 - c c^T) about W's origin, c the centre of mass
   for (int i = 1; i <= model.n; ++i) {
-    const Eigen::Matrix3d& R = data.X_WB[i].linear();
-    const Eigen::Vector3d c = data.X_WB[i] * model.com[i];
+    const double* X = data.X_WB[i].matrix().data();
+    const double* com = model.com[i].data();
+    double c[3];
+    for (int r = 0; r < 3; ++r) {  // X c: each row summed k = 0, 1, 2, then the translation
+      c[r] = ((X[r] * com[0] + X[r + 4] * com[1]) + X[r + 8] * com[2]) + X[r + 12];
+    }
     const double m = model.mass[i];
     SpatialInertia& I = data.I_W[i];
     I.m = m;
-    I.h = m * c;
-    I.I_O = R * model.inertia[i] * R.transpose() +
-            m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+    for (int r = 0; r < 3; ++r) I.h(r) = m * c[r];
+    // (R I) R^T: the outer product, inside the sum, coefficient by coefficient in every row
+    double RI[9];
+    Product33<4, 3, 3>(X, model.inertia[i].data(), RI);
+    const double c2 = (c[0] * c[0] + c[1] * c[1]) + c[2] * c[2];
+    double* I_O = I.I_O.data();
+    for (int j = 0; j < 3; ++j) {
+      for (int r = 0; r < 3; ++r) {
+        const double RIRt = RI[r] * X[j] + (RI[r + 3] * X[j + 4] + RI[r + 6] * X[j + 8]);
+        I_O[r + 3 * j] = RIRt + m * ((r == j ? c2 : 0.0) - c[r] * c[j]);
+      }
+    }
   }
 
   // composite inertias, tip to root

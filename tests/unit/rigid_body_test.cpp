@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "test_robot.h"
 
 namespace controller {
@@ -41,6 +43,76 @@ TEST(RigidBody, EveryJointAxisDirectionGivesTheRotationAboutIt) {
       X = X * m.X_parent_joint[i] * Eigen::AngleAxisd(q(i), axes[i]);
       EXPECT_LT((d.X_WB[i + 1].matrix() - X.matrix()).norm(), 1e-12) << "body " << i + 1;
     }
+  }
+}
+
+// The poses, motion axes and inertias as Eigen's expressions give them, the way ForwardKinematics
+// computed them before its products were written out (rotations about coordinate axes as two
+// columns mixed, others by Rodrigues' formula)
+void EigenForwardKinematics(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q) {
+  for (int i = 1; i <= model.n; ++i) {
+    const Eigen::Vector3d& axis = model.axis[i - 1];
+    Eigen::Isometry3d X_joint = model.X_parent_joint[i - 1];
+    const Eigen::Matrix3d R = X_joint.linear();
+    int k = 0;
+    while (k < 3 &&
+           (axis((k + 1) % 3) != 0.0 || axis((k + 2) % 3) != 0.0 || std::abs(axis(k)) != 1.0))
+      ++k;
+    if (k < 3) {
+      const int a = (k + 1) % 3, b = (k + 2) % 3;
+      const double s = axis(k) * std::sin(q(i - 1)), c = std::cos(q(i - 1));
+      X_joint.linear().col(a) = c * R.col(a) + s * R.col(b);
+      X_joint.linear().col(b) = c * R.col(b) - s * R.col(a);
+    } else {
+      X_joint.linear() = R * Eigen::AngleAxisd(q(i - 1), axis).toRotationMatrix();
+    }
+    data.X_WB[i] = data.X_WB[i - 1] * X_joint;
+    const Eigen::Vector3d a = data.X_WB[i].linear() * axis;
+    const Eigen::Vector3d p = data.X_WB[i].translation();
+    data.S.col(i - 1).head<3>() = a;
+    data.S.col(i - 1).tail<3>() = p.cross(a);
+  }
+  for (int i = 1; i <= model.n; ++i) {
+    const Eigen::Matrix3d& R = data.X_WB[i].linear();
+    const Eigen::Vector3d c = data.X_WB[i] * model.com[i];
+    const double m = model.mass[i];
+    data.I_W[i].m = m;
+    data.I_W[i].h = m * c;
+    data.I_W[i].I_O = R * model.inertia[i] * R.transpose() +
+                      m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+  }
+}
+
+bool SameBits(const double* a, const double* b, size_t n) {
+  return std::memcmp(a, b, n * sizeof(double)) == 0;
+}
+
+// Written out as plain loops, the kinematics and the inertias are Eigen's to the bit: on the iiwa
+// and on a chain with skewed, negative and every coordinate axis, at random configurations
+TEST(RigidBody, ForwardKinematicsIsEigensExpressionsToTheBit) {
+  RobotModel skewed = Iiwa();
+  skewed.axis = {Eigen::Vector3d::UnitX(),  -Eigen::Vector3d::UnitY(),
+                 -Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0.3, -0.5, 0.8).normalized(),
+                 Eigen::Vector3d::UnitY(),  -Eigen::Vector3d::UnitX(),
+                 Eigen::Vector3d::UnitZ()};
+  for (const RobotModel* m : {&Iiwa(), static_cast<const RobotModel*>(&skewed)}) {
+    RobotData ours(*m), eigen(*m);
+    std::mt19937_64 rng(42);
+    int differing = 0;
+    for (int trial = 0; trial < 3000; ++trial) {
+      const Eigen::VectorXd q = RandomConfiguration(*m, rng);
+      ForwardKinematics(*m, ours, q);
+      EigenForwardKinematics(*m, eigen, q);
+      bool same = SameBits(ours.S.data(), eigen.S.data(), ours.S.size());
+      for (int i = 1; i <= m->n; ++i) {
+        same = same && SameBits(ours.X_WB[i].matrix().data(), eigen.X_WB[i].matrix().data(), 16) &&
+               ours.I_W[i].m == eigen.I_W[i].m &&
+               SameBits(ours.I_W[i].h.data(), eigen.I_W[i].h.data(), 3) &&
+               SameBits(ours.I_W[i].I_O.data(), eigen.I_W[i].I_O.data(), 9);
+      }
+      differing += !same;
+    }
+    EXPECT_EQ(differing, 0) << "of 3000 configurations";
   }
 }
 

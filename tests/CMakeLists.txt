@@ -97,9 +97,14 @@ set_tests_properties(Figures.ThePlotsShowWhatTheyClaim PROPERTIES LABELS unit)
 
 # a fresh clone of a commit built before compiles from the compiler cache: no compile but the
 # checkout's paths names the checkout (compile_commands.json, every object file)
+# (under the sanitizers the commands alone: see the script)
+set(objects "")
+if(TESTBED_SANITIZE)
+  set(objects --commands-only)
+endif()
 add_test(NAME Build.NoCompileButTheSourcePathsNamesTheCheckout
          COMMAND ${TESTBED_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/build/clone_independence_test.py
-                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${objects})
 set_tests_properties(Build.NoCompileButTheSourcePathsNamesTheCheckout PROPERTIES LABELS unit)
 
 # the mutation check's list stays applicable as the code changes: each mutant's text is in its

@@ -30,6 +30,19 @@ inline double RowSum(int row, double e0, double e1, double e2) {
   return row < 2 ? (e0 + e1) + e2 : e0 + (e1 + e2);
 }
 
+// s . f of two 6-vectors (a motion axis and a force) as Eigen's packet reduction sums it: the
+// even and the odd entries apart, then the two sums
+inline double Dot6(const double* s, const double* f) {
+  return (s[0] * f[0] + (s[2] * f[2] + s[4] * f[4])) + (s[1] * f[1] + (s[3] * f[3] + s[5] * f[5]));
+}
+
+// out = a x b
+inline void Cross(const double* a, const double* b, double* out) {
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
 // C = A B (3 x 3), as Eigen evaluates a product alone; the leading dimensions fixed, so that it
 // unrolls
 template <int lda, int ldb, int ldc>
@@ -199,11 +212,15 @@ void MassMatrix(const RobotModel& model, const RobotData& data, Eigen::Ref<Eigen
 void Gravity(const RobotModel& model, const RobotData& data, Eigen::Ref<Eigen::VectorXd> g) {
   // a static arm in gravity is a fixed base accelerating upwards: tau_k = S_k^T Ic_k [0; -g],
   // with Ic [0; a] = [h x a; m a]
-  const Eigen::Vector3d a0 = -model.gravity;
+  const double a0[3] = {-model.gravity(0), -model.gravity(1), -model.gravity(2)};
   for (int k = 1; k <= model.n; ++k) {
     const SpatialInertia& I = data.Ic_W[k];
-    g(k - 1) =
-        data.S.col(k - 1).head<3>().dot(I.h.cross(a0)) + data.S.col(k - 1).tail<3>().dot(I.m * a0);
+    const double* S = data.S.col(k - 1).data();
+    double n[3];
+    Cross(I.h.data(), a0, n);
+    const double ma[3] = {I.m * a0[0], I.m * a0[1], I.m * a0[2]};
+    g(k - 1) = ((S[0] * n[0] + S[1] * n[1]) + S[2] * n[2]) +
+               ((S[3] * ma[0] + S[4] * ma[1]) + S[5] * ma[2]);
   }
 }
 
@@ -229,12 +246,30 @@ void InverseDynamics(const RobotModel& model, RobotData& data, const Eigen::Vect
 void MomentumAndCoriolis(const RobotModel& model, RobotData& data, Eigen::Ref<Eigen::VectorXd> p,
                          Eigen::Ref<Eigen::VectorXd> coriolis_T_qd) {
   // H_k = sum_{i>=k} I_i V_i, accumulated tip to root: p_k = S_k^T H_k,
-  // (C^T qd)_k = -S_k^T (V_k x* H_k)
-  Vector6 H = Vector6::Zero();
+  // (C^T qd)_k = -S_k^T (V_k x* H_k); as plain loops in the order of Eigen's evaluation of
+  // SpatialInertia's product, CrossForce and the dot products (the same values to the bit)
+  double H[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   for (int k = model.n; k >= 1; --k) {
-    H += data.I_W[k] * data.V[k];
-    p(k - 1) = data.S.col(k - 1).dot(H);
-    coriolis_T_qd(k - 1) = -data.S.col(k - 1).dot(CrossForce(data.V[k], H));
+    const SpatialInertia& I = data.I_W[k];
+    const double* w = data.V[k].data();
+    const double* v = w + 3;
+    double hv[3], hw[3];
+    Cross(I.h.data(), v, hv);
+    Cross(I.h.data(), w, hw);
+    const double* I_O = I.I_O.data();
+    for (int r = 0; r < 3; ++r) {
+      H[r] += RowSum(r, I_O[r] * w[0], I_O[r + 3] * w[1], I_O[r + 6] * w[2]) + hv[r];
+      H[r + 3] += I.m * v[r] - hw[r];
+    }
+    const double* S = data.S.col(k - 1).data();
+    p(k - 1) = Dot6(S, H);
+    // V x* H = [w x n + v x f; w x f], H = [n; f]
+    double wn[3], vf[3], cross[6];
+    Cross(w, H, wn);
+    Cross(v, H + 3, vf);
+    Cross(w, H + 3, cross + 3);
+    for (int r = 0; r < 3; ++r) cross[r] = wn[r] + vf[r];
+    coriolis_T_qd(k - 1) = -Dot6(S, cross);
   }
 }
 

@@ -83,13 +83,45 @@ void EigenForwardKinematics(const RobotModel& model, RobotData& data, const Eige
   }
 }
 
+// The momentum M qd, C^T qd and g as the Eigen expressions give them, the way MomentumAndCoriolis
+// and Gravity computed them before their sums were written out
+Vector6 EigenCrossForce(const Vector6& v, const Vector6& f) {
+  Vector6 out;
+  out.head<3>() = v.head<3>().cross(f.head<3>()) + v.tail<3>().cross(f.tail<3>());
+  out.tail<3>() = v.head<3>().cross(f.tail<3>());
+  return out;
+}
+
+void EigenMomentumCoriolisGravity(const RobotModel& model, const RobotData& data,
+                                  Eigen::VectorXd& p, Eigen::VectorXd& coriolis_T_qd,
+                                  Eigen::VectorXd& g) {
+  Vector6 H = Vector6::Zero();
+  for (int k = model.n; k >= 1; --k) {
+    const SpatialInertia& I = data.I_W[k];
+    const Eigen::Vector3d w = data.V[k].head<3>(), v = data.V[k].tail<3>();
+    Vector6 IV;
+    IV.head<3>() = I.I_O * w + I.h.cross(v);
+    IV.tail<3>() = I.m * v - I.h.cross(w);
+    H += IV;
+    p(k - 1) = data.S.col(k - 1).dot(H);
+    coriolis_T_qd(k - 1) = -data.S.col(k - 1).dot(EigenCrossForce(data.V[k], H));
+  }
+  const Eigen::Vector3d a0 = -model.gravity;
+  for (int k = 1; k <= model.n; ++k) {
+    const SpatialInertia& I = data.Ic_W[k];
+    g(k - 1) =
+        data.S.col(k - 1).head<3>().dot(I.h.cross(a0)) + data.S.col(k - 1).tail<3>().dot(I.m * a0);
+  }
+}
+
 bool SameBits(const double* a, const double* b, size_t n) {
   return std::memcmp(a, b, n * sizeof(double)) == 0;
 }
 
-// Written out as plain loops, the kinematics and the inertias are Eigen's to the bit: on the iiwa
-// and on a chain with skewed, negative and every coordinate axis, at random configurations
-TEST(RigidBody, ForwardKinematicsIsEigensExpressionsToTheBit) {
+// Written out as plain loops, the kinematics, the inertias, the momentum, C^T qd and gravity are
+// Eigen's to the bit: on the iiwa and on a chain with skewed, negative and every coordinate axis,
+// at random configurations and speeds
+TEST(RigidBody, KinematicsAndDynamicsAreEigensExpressionsToTheBit) {
   RobotModel skewed = Iiwa();
   skewed.axis = {Eigen::Vector3d::UnitX(),  -Eigen::Vector3d::UnitY(),
                  -Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0.3, -0.5, 0.8).normalized(),
@@ -99,11 +131,22 @@ TEST(RigidBody, ForwardKinematicsIsEigensExpressionsToTheBit) {
     RobotData ours(*m), eigen(*m);
     std::mt19937_64 rng(42);
     int differing = 0;
+    Eigen::VectorXd p(m->n), c(m->n), g(m->n), p_eigen(m->n), c_eigen(m->n), g_eigen(m->n);
     for (int trial = 0; trial < 3000; ++trial) {
       const Eigen::VectorXd q = RandomConfiguration(*m, rng);
+      const Eigen::VectorXd qd = RandomVector(m->n, 2.0, rng);
       ForwardKinematics(*m, ours, q);
+      ForwardVelocities(*m, ours, qd);
+      MomentumAndCoriolis(*m, ours, p, c);
+      Gravity(*m, ours, g);
       EigenForwardKinematics(*m, eigen, q);
-      bool same = SameBits(ours.S.data(), eigen.S.data(), ours.S.size());
+      eigen.Ic_W = ours.Ic_W;  // the composite inertias are sums of the body inertias compared here
+      ForwardVelocities(*m, eigen, qd);
+      EigenMomentumCoriolisGravity(*m, eigen, p_eigen, c_eigen, g_eigen);
+      bool same = SameBits(ours.S.data(), eigen.S.data(), ours.S.size()) &&
+                  SameBits(p.data(), p_eigen.data(), m->n) &&
+                  SameBits(c.data(), c_eigen.data(), m->n) &&
+                  SameBits(g.data(), g_eigen.data(), m->n);
       for (int i = 1; i <= m->n; ++i) {
         same = same && SameBits(ours.X_WB[i].matrix().data(), eigen.X_WB[i].matrix().data(), 16) &&
                ours.I_W[i].m == eigen.I_W[i].m &&

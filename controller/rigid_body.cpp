@@ -22,10 +22,12 @@ Vector6 CrossForce(const Vector6& v, const Vector6& f) {
 }
 
 // The small products below are written out in the order of Eigen's own evaluation of the same
-// expressions (3.4, SSE2), so that they give its values to the bit (the golden digests; a test
-// compares them with the Eigen expressions on random poses): a 3 x 3 product's or a 3 x 3
-// matrix-vector product's rows 0 and 1 as one packet, summed k = 0, 1, 2, its row 2 as a
-// coefficient, summed e0 + (e1 + e2). A matrix A is column-major with leading dimension lda.
+// expressions (3.4, SSE2), so that they give its values to the bit (the golden digests; the test
+// RigidBody.KinematicsAndDynamicsAreEigensExpressionsToTheBit compares them with the Eigen
+// expressions at random configurations and speeds, and fails first should another Eigen sum in
+// another order): a 3 x 3 product's or a 3 x 3 matrix-vector product's rows 0 and 1 as one
+// packet, summed k = 0, 1, 2, its row 2 as a coefficient, summed e0 + (e1 + e2). A matrix A is
+// column-major with leading dimension lda.
 inline double RowSum(int row, double e0, double e1, double e2) {
   return row < 2 ? (e0 + e1) + e2 : e0 + (e1 + e2);
 }

@@ -45,6 +45,13 @@ inline void Cross(const double* a, const double* b, double* out) {
   out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
+// out = A x (3 x 3 times 3), as Eigen evaluates a product alone
+template <int lda>
+inline void Product3(const double* A, const double* x, double* out) {
+  for (int r = 0; r < 3; ++r)
+    out[r] = RowSum(r, A[r] * x[0], A[r + lda] * x[1], A[r + 2 * lda] * x[2]);
+}
+
 // C = A B (3 x 3), as Eigen evaluates a product alone; the leading dimensions fixed, so that it
 // unrolls
 template <int lda, int ldb, int ldc>
@@ -116,21 +123,12 @@ void ForwardKinematics(const RobotModel& model, RobotData& data, const Eigen::Ve
     const double* parent = data.X_WB[i - 1].matrix().data();  // 4 x 4, column-major
     double* X = data.X_WB[i].matrix().data();
     Product33<4, 3, 4>(parent, R_joint, X);
-    const double* t = X_pj.translation().data();
-    for (int r = 0; r < 3; ++r) {
-      X[r + 12] =
-          RowSum(r, parent[r] * t[0], parent[r + 4] * t[1], parent[r + 8] * t[2]) + parent[r + 12];
-    }
-    double a[3];
-    for (int r = 0; r < 3; ++r) {
-      a[r] = RowSum(r, X[r] * axis(0), X[r + 4] * axis(1), X[r + 8] * axis(2));
-    }
-    const double* p = X + 12;
+    double* p = X + 12;
+    Product3<4>(parent, X_pj.translation().data(), p);
+    for (int r = 0; r < 3; ++r) p[r] += parent[r + 12];
     double* S = data.S.col(i - 1).data();
-    S[0] = a[0], S[1] = a[1], S[2] = a[2];
-    S[3] = p[1] * a[2] - p[2] * a[1];
-    S[4] = p[2] * a[0] - p[0] * a[2];
-    S[5] = p[0] * a[1] - p[1] * a[0];
+    Product3<4>(X, axis.data(), S);  // the world axis a, then p x a
+    Cross(p, S, S + 3);
   }
 
   // body inertias in W: I_O = R I R^T + m (|c|^2 1 - c c^T) about W's origin, c the centre of mass
@@ -258,9 +256,10 @@ void MomentumAndCoriolis(const RobotModel& model, RobotData& data, Eigen::Ref<Ei
     double hv[3], hw[3];
     Cross(I.h.data(), v, hv);
     Cross(I.h.data(), w, hw);
-    const double* I_O = I.I_O.data();
+    double Iw[3];
+    Product3<3>(I.I_O.data(), w, Iw);
     for (int r = 0; r < 3; ++r) {
-      H[r] += RowSum(r, I_O[r] * w[0], I_O[r + 3] * w[1], I_O[r + 6] * w[2]) + hv[r];
+      H[r] += Iw[r] + hv[r];
       H[r + 3] += I.m * v[r] - hw[r];
     }
     const double* S = data.S.col(k - 1).data();

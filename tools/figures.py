@@ -30,8 +30,10 @@ figures:
 import csv
 import json
 import math
+import multiprocessing
 import os
 import sys
+import warnings
 
 import numpy
 
@@ -62,14 +64,16 @@ def read_columns(path):
     if path.endswith(".npy"):
         table = numpy.load(path)
         return {name: table[name].astype(float).tolist() for name in table.dtype.names}
-    with open(path, newline="") as f:
-        reader = csv.reader(f)
-        header = next(reader)
-        columns = {name: [] for name in header}
-        for row in reader:
-            for name, value in zip(header, row):
-                columns[name].append(float(value))
-    return columns
+    with open(path) as f:
+        header = f.readline().rstrip("\n").split(",")
+        # NumPy's C parser: the same correctly rounded values as float(), a fifth of the time of
+        # the csv module's
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # no rows: an empty table, not a warning
+            table = numpy.loadtxt(f, delimiter=",", ndmin=2, dtype=float)
+    if table.size == 0:
+        return {name: [] for name in header}
+    return {name: table[:, k].tolist() for k, name in enumerate(header)}
 
 
 def save(fig, out, name):
@@ -391,6 +395,17 @@ def contact_sheet(results, renders, out, case):
     return save(fig, out, f"case_{case}_pushes")
 
 
+def draw(job):
+    """One figure of the report: (function, results, out, renders, case or None)."""
+    f, results, out, renders, case = job
+    try:
+        if f is contact_sheet:
+            return f(results, renders, out, case) is not None
+        return f(results, out, case) if case is not None else f(results, out) is not None
+    finally:
+        plt.close("all")
+
+
 def main():
     if len(sys.argv) >= 2 and sys.argv[1] in ("-h", "--help"):
         print(__doc__)
@@ -412,17 +427,19 @@ def main():
     results = sys.argv[1]
     out = os.path.join(results, "figures")
     os.makedirs(out, exist_ok=True)
-    made = []
-    for k in CASES:
-        if case_figures(results, out, k):
-            made.append(k)
-        plt.close("all")
-    for figure in (fig11_radial_error, fig12, voigt_vs_maxwell, kd_under_the_wag, hand_force):
-        figure(results, out)
-        plt.close("all")
-    for k in CASES if renders else []:
-        contact_sheet(results, renders, out, k)
-        plt.close("all")
+    # every figure on its own, the slowest first, as many at once as there are cores (each figure
+    # is drawn alone in its process, so the files are those of one process drawing them in turn)
+    tasks = [(fig11_radial_error, None)] + [(case_figures, k) for k in CASES]
+    tasks += [(contact_sheet, k) for k in (CASES if renders else [])]
+    tasks += [(f, None) for f in (fig12, voigt_vs_maxwell, kd_under_the_wag, hand_force)]
+    jobs = [(f, results, out, renders, k) for f, k in tasks]
+    workers = min(len(jobs), len(os.sched_getaffinity(0)))
+    if workers > 1:
+        with multiprocessing.get_context("fork").Pool(workers) as pool:
+            made = pool.map(draw, jobs, chunksize=1)
+    else:
+        made = [draw(job) for job in jobs]
+    made = [k for (f, k), m in zip(tasks, made) if f is case_figures and m]
     print(f"figures for cases {', '.join(made) or 'none'} in {out}")
 
 

@@ -179,6 +179,70 @@ class ContactSheet(unittest.TestCase):
             shutil.rmtree(root)
 
 
+class Reading(unittest.TestCase):
+    def test_csv_values_are_those_float_reads(self):
+        texts = ["0", "-0", "1e-45", "3.4028235e+38", "0.1", "-2.5e-07", "123456.79", "nan", "inf",
+                 "-inf", "7"]
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "timeseries.csv")
+            with open(path, "w") as f:
+                f.write("t,a\n" + "".join(f"{k},{x}\n" for k, x in enumerate(texts)))
+            columns = figures.read_columns(path)
+            self.assertEqual(list(columns), ["t", "a"])
+            self.assertEqual(columns["t"], [float(k) for k in range(len(texts))])
+            for got, text in zip(columns["a"], texts):
+                want = float(text)
+                self.assertTrue(got == want or (math.isnan(got) and math.isnan(want)), text)
+                self.assertEqual(math.copysign(1, got), math.copysign(1, want), text)
+            with open(path, "w") as f:
+                f.write("t,a\n")  # a header and no rows: empty columns
+            self.assertEqual(figures.read_columns(path), {"t": [], "a": []})
+
+
+class Report(unittest.TestCase):
+    def test_drawn_in_parallel_the_figures_are_those_drawn_in_turn(self):
+        import hashlib
+        import subprocess
+        script = os.path.join(os.path.dirname(__file__), "..", "..", "tools", "figures.py")
+        root = tempfile.mkdtemp(prefix="testbed_report_")
+        try:
+            for case in ("I", "III", "V"):
+                write_run(root, case)
+            with open(os.path.join(root, "summary.csv"), "w") as f:
+                f.write("case,circle_error_rms_m_mean,circle_error_rms_m_min,circle_error_rms_m_max\n"
+                        "I,2.8e-06,2.7e-06,2.9e-06\nIII,9.4e-06,9.0e-06,9.9e-06\n")
+            digests = []
+            for cpus in ("0", "0,1"):  # one process, then as many as the machine has (two here)
+                shutil.rmtree(os.path.join(root, "figures"), ignore_errors=True)
+                done = subprocess.run(["taskset", "-c", cpus, sys.executable, script, root],
+                                      capture_output=True, text=True)
+                self.assertEqual(done.returncode, 0, done.stderr)
+                self.assertIn("figures for cases I, III, V", done.stdout)
+                out = os.path.join(root, "figures")
+                names = sorted(os.listdir(out))
+                self.assertGreaterEqual(len(names), 2 * 13)  # 4 per case x 3, fig11, fig12: PNG and SVG
+                digests.append({n: hashlib.sha256(open(os.path.join(out, n), "rb").read()).hexdigest()
+                                for n in names})
+            self.assertEqual(digests[0], digests[1])
+        finally:
+            shutil.rmtree(root)
+
+    def test_a_figure_that_fails_fails_the_report(self):
+        import subprocess
+        script = os.path.join(os.path.dirname(__file__), "..", "..", "tools", "figures.py")
+        root = tempfile.mkdtemp(prefix="testbed_report_")
+        try:
+            write_run(root, "I")
+            write_run(root, "III")
+            with open(os.path.join(root, "case_III", "rep_00", "summary.json"), "w") as f:
+                f.write("{ not json")
+            done = subprocess.run([sys.executable, script, root], capture_output=True, text=True)
+            self.assertNotEqual(done.returncode, 0)
+            self.assertIn("JSONDecodeError", done.stderr)
+        finally:
+            shutil.rmtree(root)
+
+
 class CommandLine(unittest.TestCase):
     def test_help_prints_the_usage_and_exits_zero(self):
         import subprocess

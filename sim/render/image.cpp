@@ -72,9 +72,12 @@ void WritePng(const std::string& path, int width, int height, const uint8_t* rgb
   }
   png_init_io(png, file);
   png_set_compression_level(png, compression);
-  // one filter for every row: the Sub filter suits rendered and drawn images, and libpng's
-  // default (trying all five on each row) took 1.8 times as long for larger files
-  png_set_filter(png, 0, PNG_FILTER_SUB);
+  // no filter: on the rendered frames and the drawn boards, deflate alone is the fastest and the
+  // smallest (a 1280 x 720 frame at level 3: 7.1 ms and 122 kB, against 9.4 ms and 123 kB with
+  // the Sub filter on every row; a run's board: 1.8 ms and 17 kB against 2.6 ms and 21 kB; the
+  // report's boards at level 6: 38 ms and 75 kB against 44 ms and 100 kB), and libpng's default
+  // (trying all five filters on each row) took longer still
+  png_set_filter(png, 0, PNG_FILTER_NONE);
   png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);

@@ -73,7 +73,21 @@ DampedPseudoInverse::DampedPseudoInverse(int rows)
 DlsInfo DampedPseudoInverse::Compute(const Eigen::Ref<const Eigen::MatrixXd>& J,
                                      const DlsParams& params, Eigen::Ref<Eigen::MatrixXd> J_star) {
   // singular values of J from the eigenvalues of J J^T
-  JJt_.noalias() = J * J.transpose();
+  if (J.rows() <= 3) {
+    // written out for tasks of up to 3 rows: each entry summed k = 0, 1, ... in turn, as Eigen's
+    // coefficient-based product sums it at these sizes (the same values to the bit); the upper
+    // triangle the lower's
+    const Eigen::Index m = J.rows(), n = J.cols();
+    for (Eigen::Index c = 0; c < m; ++c) {
+      for (Eigen::Index r = c; r < m; ++r) {
+        double sum = n > 0 ? J(r, 0) * J(c, 0) : 0.0;
+        for (Eigen::Index k = 1; k < n; ++k) sum += J(r, k) * J(c, k);
+        JJt_(r, c) = JJt_(c, r) = sum;
+      }
+    }
+  } else {
+    JJt_.noalias() = J * J.transpose();
+  }
   DlsInfo info;
   if (JJt_.rows() == 1) {
     // one row: J J^T is its own eigenvalue, with eigenvector 1
@@ -97,7 +111,12 @@ DlsInfo DampedPseudoInverse::Compute(const Eigen::Ref<const Eigen::MatrixXd>& J,
     if (JJt_.rows() == 3) {
       // a position task: Eigen's steps written out (InverseByCholesky3), the same values to the bit
       const Eigen::Matrix3d W = InverseByCholesky3(JJt_);
-      J_star.noalias() = J.transpose().lazyProduct(W);
+      // J^T W, each entry (e0 + e1) + e2 as Eigen's lazy product sums it (the same values to the
+      // bit)
+      for (int c = 0; c < 3; ++c) {
+        for (Eigen::Index r = 0; r < J.cols(); ++r)
+          J_star(r, c) = (J(0, r) * W(0, c) + J(1, r) * W(1, c)) + J(2, r) * W(2, c);
+      }
       return info;
     }
     cholesky_.compute(JJt_);

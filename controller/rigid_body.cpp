@@ -64,13 +64,21 @@ inline void Product33(const double* A, const double* B, double* C) {
   }
 }
 
-// R Rot(axis, angle) into out (3 x 3, leading dimension ldo): about a coordinate axis (as URDFs
-// mostly give them) two columns mix; about any other, Rodrigues' rotation
-void RotatedAbout(const Eigen::Matrix3d& R, const Eigen::Vector3d& axis, double angle, double* out,
-                  int ldo) {
+// the coordinate axis (0, 1, 2: x, y, z, of either sign) a joint axis is, or -1
+int CoordinateAxis(const Eigen::Vector3d& axis) {
   for (int k = 0; k < 3; ++k) {
+    const int a = (k + 1) % 3, b = (k + 2) % 3;
+    if (axis(a) == 0.0 && axis(b) == 0.0 && std::abs(axis(k)) == 1.0) return k;
+  }
+  return -1;
+}
+
+// R Rot(axis, angle) into out (3 x 3, leading dimension ldo): about a coordinate axis k (as URDFs
+// mostly give them) two columns mix; about any other (k = -1), Rodrigues' rotation
+void RotatedAbout(const Eigen::Matrix3d& R, const Eigen::Vector3d& axis, int k, double angle,
+                  double* out, int ldo) {
+  if (k >= 0) {
     const int a = (k + 1) % 3, b = (k + 2) % 3;  // the plane the rotation turns
-    if (axis(a) != 0.0 || axis(b) != 0.0 || std::abs(axis(k)) != 1.0) continue;
     const double s = axis(k) * std::sin(angle), c = std::cos(angle);
     for (int r = 0; r < 3; ++r) {
       out[r + k * ldo] = R(r, k);
@@ -107,10 +115,12 @@ RobotData::RobotData(const RobotModel& model)
     : X_WB(model.n + 1, Eigen::Isometry3d::Identity()),
       S(Matrix6X::Zero(6, model.n)),
       I_W(model.n + 1),
-      Ic_W(model.n + 1),
+      subtree_W(model.n + 1),
       V(model.n + 1, Vector6::Zero()),
       A(model.n + 1, Vector6::Zero()),
-      F(model.n + 1, Vector6::Zero()) {}
+      F(model.n + 1, Vector6::Zero()) {
+  for (const Eigen::Vector3d& a : model.axis) coordinate_axis.push_back(CoordinateAxis(a));
+}
 
 void ForwardKinematics(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q) {
   // poses and world motion axes, root to tip: X_WB[i] = X_WB[i - 1] X_joint, as plain loops over
@@ -119,7 +129,7 @@ void ForwardKinematics(const RobotModel& model, RobotData& data, const Eigen::Ve
     const Eigen::Vector3d& axis = model.axis[i - 1];
     const Eigen::Isometry3d& X_pj = model.X_parent_joint[i - 1];
     double R_joint[9];
-    RotatedAbout(X_pj.linear(), axis, q(i - 1), R_joint, 3);
+    RotatedAbout(X_pj.linear(), axis, data.coordinate_axis[i - 1], q(i - 1), R_joint, 3);
     const double* parent = data.X_WB[i - 1].matrix().data();  // 4 x 4, column-major
     double* X = data.X_WB[i].matrix().data();
     Product33<4, 3, 4>(parent, R_joint, X);
@@ -156,11 +166,13 @@ void ForwardKinematics(const RobotModel& model, RobotData& data, const Eigen::Ve
     }
   }
 
-  // composite inertias, tip to root
-  data.Ic_W[model.n] = data.I_W[model.n];
+  // the subtrees' masses and moments, tip to root (the composite inertias' rotational parts only
+  // the mass matrix needs, which sums them itself)
+  data.subtree_W[model.n] = {data.I_W[model.n].m, data.I_W[model.n].h};
   for (int i = model.n - 1; i >= 1; --i) {
-    data.Ic_W[i] = data.I_W[i];
-    data.Ic_W[i] += data.Ic_W[i + 1];
+    const MassMoment& outer = data.subtree_W[i + 1];
+    data.subtree_W[i].m = data.I_W[i].m + outer.m;
+    for (int r = 0; r < 3; ++r) data.subtree_W[i].h(r) = data.I_W[i].h(r) + outer.h(r);
   }
 }
 
@@ -175,12 +187,18 @@ Eigen::Isometry3d FramePose(const RobotData& data, const FrameRef& frame) {
 
 void PointJacobian(const RobotModel& model, const RobotData& data, int body,
                    const Eigen::Vector3d& p_W, Eigen::Ref<Eigen::MatrixXd> J) {
-  // v_p = v_O + w x p for every joint that moves the body
+  // v_p = v_O + w x p for every joint that moves the body (plain loops: each entry its own
+  // sum, as Eigen's expression of it, without its per-column set-up)
+  const double* p = p_W.data();
   for (int j = 0; j < model.n; ++j) {
+    double* out = J.col(j).data();
     if (j < body) {
-      J.col(j) = data.S.col(j).tail<3>() + data.S.col(j).head<3>().cross(p_W);
+      const double* S = data.S.col(j).data();
+      double wxp[3];
+      Cross(S, p, wxp);
+      for (int r = 0; r < 3; ++r) out[r] = S[r + 3] + wxp[r];
     } else {
-      J.col(j).setZero();
+      for (int r = 0; r < 3; ++r) out[r] = 0.0;
     }
   }
 }
@@ -199,9 +217,12 @@ void FrameJacobian(const RobotModel& model, const RobotData& data, const FrameRe
 }
 
 void MassMatrix(const RobotModel& model, const RobotData& data, Eigen::Ref<Eigen::MatrixXd> M) {
-  // M_ij = S_i^T Ic_j S_j for i <= j
-  for (int j = 1; j <= model.n; ++j) {
-    const Vector6 Fj = data.Ic_W[j] * Vector6(data.S.col(j - 1));
+  // M_ij = S_i^T Ic_j S_j for i <= j, the composite inertia Ic_j = I_j + Ic_{j+1} summed tip to
+  // root
+  SpatialInertia Ic = data.I_W[model.n];
+  for (int j = model.n; j >= 1; --j) {
+    if (j < model.n) Ic += data.I_W[j];
+    const Vector6 Fj = Ic * Vector6(data.S.col(j - 1));
     for (int i = 1; i <= j; ++i) {
       M(i - 1, j - 1) = data.S.col(i - 1).dot(Fj);
       M(j - 1, i - 1) = M(i - 1, j - 1);
@@ -214,7 +235,7 @@ void Gravity(const RobotModel& model, const RobotData& data, Eigen::Ref<Eigen::V
   // with Ic [0; a] = [h x a; m a]
   const double a0[3] = {-model.gravity(0), -model.gravity(1), -model.gravity(2)};
   for (int k = 1; k <= model.n; ++k) {
-    const SpatialInertia& I = data.Ic_W[k];
+    const MassMoment& I = data.subtree_W[k];
     const double* S = data.S.col(k - 1).data();
     double n[3];
     Cross(I.h.data(), a0, n);

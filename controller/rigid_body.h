@@ -39,19 +39,28 @@ struct SpatialInertia {
   SpatialInertia& operator+=(const SpatialInertia& other);
 };
 
+// The mass m and first moment h = m c of a set of bodies (what gravity acts on).
+struct MassMoment {
+  double m = 0.0;
+  Eigen::Vector3d h = Eigen::Vector3d::Zero();
+};
+
+// The state of the model it was made from (sizes, and which joint axes are coordinate axes).
 struct RobotData {
   explicit RobotData(const RobotModel& model);
+
+  std::vector<int> coordinate_axis;  // joint i's axis as coordinate axis 0, 1, 2 (x, y, z), or -1
 
   std::vector<Eigen::Isometry3d> X_WB;  // pose of body i in W (index 0 = root)
   Matrix6X S;                           // world motion axes, 6 x n
   std::vector<SpatialInertia> I_W;      // body inertias in W
-  std::vector<SpatialInertia> Ic_W;     // composite inertias in W
+  std::vector<MassMoment> subtree_W;    // of bodies i..n, the subtree joint i carries, in W
   std::vector<Vector6> V;               // body spatial velocities (after ForwardVelocities)
   std::vector<Vector6> A;               // Newton-Euler workspace
   std::vector<Vector6> F;               // Newton-Euler workspace
 };
 
-// Poses, motion axes, world inertias and composite inertias at q.
+// Poses, motion axes, world inertias and the subtrees' masses and moments at q.
 void ForwardKinematics(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q);
 
 // Body spatial velocities at qd (needs ForwardKinematics).

@@ -88,17 +88,27 @@ void TaskPrioritySolver::Solve(const std::vector<LevelInput>& levels, const Eige
       if (i > 0) residual_[i].noalias() -= level.J * qd;  // qd is 0 before the first level
       Product(Jstar_[i], residual_[i], delta_);
       // as rank-one updates in place (Eigen's small dynamic product is slower), row k of Jbar
-      // after row k - 1 in every entry; plain loops the compiler vectorizes without Eigen's
-      // per-column alignment handling
+      // after row k - 1 in every entry: each entry read and written once, its m products taken
+      // off in turn (a one- and a three-row level written out, so that the entries' loop unrolls)
       const Eigen::Index m = Jbar_[i].rows();
       const double* jbar = Jbar_[i].data();
       const double* jstar = Jstar_[i].data();
       for (Eigen::Index j = 0; j < n_; ++j) {
         double* p = P_.col(j).data();
-        for (Eigen::Index k = 0; k < m; ++k) {
-          const double a = jbar[k + j * m];
-          const double* b = jstar + k * n_;
-          for (Eigen::Index r = 0; r < n_; ++r) p[r] -= a * b[r];
+        const double* a = jbar + j * m;
+        if (m == 1) {
+          for (Eigen::Index r = 0; r < n_; ++r) p[r] -= a[0] * jstar[r];
+        } else if (m == 3) {
+          const double* b1 = jstar + n_;
+          const double* b2 = jstar + 2 * n_;
+          for (Eigen::Index r = 0; r < n_; ++r)
+            p[r] = ((p[r] - a[0] * jstar[r]) - a[1] * b1[r]) - a[2] * b2[r];
+        } else {
+          for (Eigen::Index r = 0; r < n_; ++r) {
+            double x = p[r];
+            for (Eigen::Index k = 0; k < m; ++k) x -= a[k] * jstar[r + k * n_];
+            p[r] = x;
+          }
         }
       }
     }

@@ -147,5 +147,58 @@ TEST(DampedLeastSquares, TheThreeByThreeCholeskyInverseIsEigensToTheBit) {
   EXPECT_LT((A * InverseByCholesky3(A) - Eigen::Matrix3d::Identity()).norm(), 1e-15);
 }
 
+// Written out for 1- to 3-row tasks, J J^T and J^T W are Eigen's products to the bit: the damped
+// inverse against the Eigen expressions it was computed with before (J J^T by Eigen's product,
+// its smallest eigenvalue, the damping, then J^T (J J^T + lambda^2 I)^-1 by the LLT or, for one
+// row, J^T / (J J^T + lambda^2)), far from and near singularities
+TEST(DampedLeastSquares, OneToThreeRowTasksAreEigensExpressionsToTheBit) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const DlsParams params;  // epsilon = lambda_max = 0.04
+  int compared = 0, damped = 0;
+  for (int m = 1; m <= 3; ++m) {
+    DampedPseudoInverse dls(m);
+    Eigen::MatrixXd J(m, 7), ours(7, m);
+    for (int k = 0; k < 3000; ++k) {
+      const double scale = k % 3 == 0 ? 1e-2 : 1.0;  // small: below epsilon, damped
+      for (int i = 0; i < J.size(); ++i) J(i) = scale * u(rng);
+      if (m > 1 && k % 5 == 0)
+        J.row(m - 1) = 0.5 * J.row(0) + 1e-3 * J.row(m - 1);  // nearly singular
+      const DlsInfo info = dls.Compute(J, params, ours);
+      Eigen::MatrixXd JJt = J * J.transpose();
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(JJt, Eigen::EigenvaluesOnly);
+      const double s2 = m == 1   ? JJt(0, 0)
+                        : m == 3 ? Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>()
+                                       .computeDirect(Eigen::Matrix3d(JJt), Eigen::EigenvaluesOnly)
+                                       .eigenvalues()(0)
+                                 : std::max(0.0, eigen.eigenvalues()(0));
+      ASSERT_NEAR(info.sigma_min, std::sqrt(std::max(0.0, s2)), 1e-12);
+      // the header's damping rule
+      double lambda2 = params.lambda * params.lambda;
+      if (info.sigma_min < params.epsilon) {
+        const double ratio = info.sigma_min / params.epsilon;
+        lambda2 += (1.0 - ratio * ratio) * params.lambda_max * params.lambda_max;
+      }
+      damped += lambda2 > 0.0;
+      JJt.diagonal().array() += lambda2;
+      Eigen::MatrixXd expected(7, m);
+      if (m == 1) {
+        expected = J.transpose() * (1.0 / JJt(0, 0));
+      } else if (m == 3) {
+        expected = J.transpose().lazyProduct(testing_support::LltInverse3(JJt));
+      } else {
+        Eigen::MatrixXd W = Eigen::MatrixXd::Identity(m, m);
+        Eigen::LLT<Eigen::MatrixXd>(JJt).solveInPlace(W);
+        expected = J.transpose() * W;
+      }
+      for (int i = 0; i < expected.size(); ++i)
+        ASSERT_EQ(ours(i), expected(i)) << m << " rows, trial " << k << ", J\n" << J;
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 9000);
+  EXPECT_GT(damped, 1000);  // the damped branch was compared too
+}
+
 }  // namespace damped_least_squares_test
 }  // namespace controller

@@ -108,7 +108,7 @@ void EigenMomentumCoriolisGravity(const RobotModel& model, const RobotData& data
   }
   const Eigen::Vector3d a0 = -model.gravity;
   for (int k = 1; k <= model.n; ++k) {
-    const SpatialInertia& I = data.Ic_W[k];
+    const MassMoment& I = data.subtree_W[k];
     g(k - 1) =
         data.S.col(k - 1).head<3>().dot(I.h.cross(a0)) + data.S.col(k - 1).tail<3>().dot(I.m * a0);
   }
@@ -140,7 +140,7 @@ TEST(RigidBody, KinematicsAndDynamicsAreEigensExpressionsToTheBit) {
       MomentumAndCoriolis(*m, ours, p, c);
       Gravity(*m, ours, g);
       EigenForwardKinematics(*m, eigen, q);
-      eigen.Ic_W = ours.Ic_W;  // the composite inertias are sums of the body inertias compared here
+      eigen.subtree_W = ours.subtree_W;  // sums of the body masses and moments compared here
       ForwardVelocities(*m, eigen, qd);
       EigenMomentumCoriolisGravity(*m, eigen, p_eigen, c_eigen, g_eigen);
       bool same = SameBits(ours.S.data(), eigen.S.data(), ours.S.size()) &&

@@ -212,7 +212,7 @@ void FrameRenderer::Writer() {
     }
     cv_.notify_all();
     try {
-      WritePng(job.path, options_.width, options_.height, job.rgb.data(), 3);
+      WritePng(job.path, options_.width, options_.height, job.rgb.data(), kFramePngCompression);
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lock(mutex_);
       writer_error_ = e.what();

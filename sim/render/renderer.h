@@ -27,6 +27,9 @@
 
 namespace sim {
 
+// the frames' zlib level: a quarter of level 6's time, for files a few per cent larger
+constexpr int kFramePngCompression = 3;
+
 struct RenderOptions {
   bool enabled = false;
   std::string dir = "renders";  // frames: <dir>/case_<c>/<camera>/frame_NNNNN.png

@@ -162,7 +162,7 @@ BENCHMARK(BM_OurFrameWritten)
     ->UseRealTime()
     ->Iterations(2);
 
-// the PNG encoding of one frame alone (compression 6, as the writer thread does)
+// the PNG encoding of one frame alone (at the writer thread's level)
 void BM_PngEncode(benchmark::State& state) {
   const Scene& s = TheScene();
   const fs::path dir = bench::Scratch("png");
@@ -171,7 +171,7 @@ void BM_PngEncode(benchmark::State& state) {
   const sim::Image image = r.Capture(s.data.get(), "overview", s.pushes, s.ink);
   r.Finish();
   const std::string path = (dir / "frame.png").string();
-  for (auto _ : state) sim::WritePng(path, image);
+  for (auto _ : state) sim::WritePng(path, image, sim::kFramePngCompression);
 }
 BENCHMARK(BM_PngEncode)->Apply(SizeArgs);
 

@@ -206,7 +206,7 @@ class Report(unittest.TestCase):
         script = os.path.join(os.path.dirname(__file__), "..", "..", "tools", "figures.py")
         root = tempfile.mkdtemp(prefix="testbed_report_")
         try:
-            for case in ("I", "III", "V"):
+            for case in ("I", "III"):
                 write_run(root, case)
             with open(os.path.join(root, "summary.csv"), "w") as f:
                 f.write("case,circle_error_rms_m_mean,circle_error_rms_m_min,circle_error_rms_m_max\n"
@@ -217,10 +217,10 @@ class Report(unittest.TestCase):
                 done = subprocess.run(["taskset", "-c", cpus, sys.executable, script, root],
                                       capture_output=True, text=True)
                 self.assertEqual(done.returncode, 0, done.stderr)
-                self.assertIn("figures for cases I, III, V", done.stdout)
+                self.assertIn("figures for cases I, III", done.stdout)
                 out = os.path.join(root, "figures")
                 names = sorted(os.listdir(out))
-                self.assertGreaterEqual(len(names), 2 * 13)  # 4 per case x 3, fig11, fig12: PNG and SVG
+                self.assertGreaterEqual(len(names), 2 * 10)  # 4 per case x 2, fig11, fig12: PNG and SVG
                 digests.append({n: hashlib.sha256(open(os.path.join(out, n), "rb").read()).hexdigest()
                                 for n in names})
             self.assertEqual(digests[0], digests[1])

@@ -80,6 +80,18 @@ void TaskPrioritySolver::Solve(const std::vector<LevelInput>& levels, const Eige
       // P -= Jbar* Jbar
       if (i == 0) {
         Jbar_[i] = level.J;
+      } else if (dims_[i] == 1) {
+        // a one-row level (the wag): each entry of J P summed k = 0, 1, ... from the first
+        // product, as Eigen's coefficient-based product sums a row vector's (the same values to
+        // the bit, as a probe against Eigen 3.4 found; a joint's own row is a unit row, whose
+        // products any order sums exactly), without its set-up
+        const double* j_row = level.J.data();
+        for (Eigen::Index c = 0; c < n_; ++c) {
+          const double* p = P_.col(c).data();
+          double sum = j_row[0] * p[0];
+          for (Eigen::Index k = 1; k < n_; ++k) sum += j_row[k] * p[k];
+          Jbar_[i](0, c) = sum;
+        }
       } else {
         Jbar_[i].noalias() = level.J * P_;
       }

@@ -20,9 +20,10 @@ struct Stack {
   std::vector<LevelInput> in;
 };
 
-// circle-like stack on the iiwa at a random posture: tip position, joint 1, joint space
+// circle-like stack on the iiwa at a random posture: tip position, joint 1 (or, any_row, a random
+// one-row task), joint space
 Stack Solve(TaskPrioritySolver& solver, const RobotModel& m, std::mt19937_64& rng,
-            Eigen::VectorXd lower, Eigen::VectorXd upper) {
+            Eigen::VectorXd lower, Eigen::VectorXd upper, bool any_row = false) {
   RobotData data(m);
   ForwardKinematics(m, data, RandomConfiguration(m, rng));
   Stack s;
@@ -32,6 +33,7 @@ Stack Solve(TaskPrioritySolver& solver, const RobotModel& m, std::mt19937_64& rn
   s.J1 = J6.topRows<3>();
   s.J2 = Eigen::MatrixXd::Zero(1, m.n);
   s.J2(0, 0) = 1.0;
+  if (any_row) s.J2 = RandomVector(m.n, 1.0, rng).transpose();
   s.in[0].J = s.J1;
   s.in[0].xd = RandomVector(3, 0.1, rng);
   s.in[1].J = s.J2;
@@ -45,12 +47,12 @@ Stack Solve(TaskPrioritySolver& solver, const RobotModel& m, std::mt19937_64& rn
 // 50 random postures and task velocities of the stack {tip position, joint 1, joint space},
 // solved with the exact inverse and no limits
 template <typename Check>
-void ForRandomStacks(unsigned seed, Check check) {
+void ForRandomStacks(unsigned seed, Check check, bool any_row = false) {
   const RobotModel& m = Iiwa();
   std::mt19937_64 rng(seed);
   const Eigen::VectorXd big = Eigen::VectorXd::Constant(m.n, 1e9);
   TaskPrioritySolver solver(m.n, {3, 1, 0}, DlsParams{0.0, 0.0, 1e-12});
-  for (int trial = 0; trial < 50; ++trial) check(Solve(solver, m, rng, -big, big), solver);
+  for (int trial = 0; trial < 50; ++trial) check(Solve(solver, m, rng, -big, big, any_row), solver);
 }
 
 TEST(TaskPriority, ProjectorsAreIdempotentAndAnnihilateTheHigherTasks) {
@@ -62,6 +64,23 @@ TEST(TaskPriority, ProjectorsAreIdempotentAndAnnihilateTheHigherTasks) {
     EXPECT_LT((P2 * P2 - P2).norm(), 1e-10);  // P^2 = P
     EXPECT_LT((P2 - P2.transpose()).norm(), 1e-10);
   });
+}
+
+// the same with a second level of any one row (the wag's is a unit row, which hides a wrong J P)
+TEST(TaskPriority, AnyOneRowSecondLevelIsProjectedAndLeavesTheMainTaskUntouched) {
+  ForRandomStacks(
+      13,
+      [](const Stack& s, const TaskPrioritySolver& solver) {
+        const Eigen::MatrixXd& P2 = solver.last_level_projector();
+        Eigen::MatrixXd JA(4, s.J1.cols());
+        JA << s.J1, s.J2;
+        EXPECT_LT((JA * P2).norm(), 1e-10);
+        EXPECT_LT((P2 * P2 - P2).norm(), 1e-10);
+        const Eigen::MatrixXd& partial = solver.partial_solutions();
+        EXPECT_LT((s.J1 * (s.qd - partial.col(0))).norm(), 1e-9);
+        EXPECT_LT((s.J2 * (s.qd - partial.col(1))).norm(), 1e-9);
+      },
+      true);
 }
 
 TEST(TaskPriority, LowerLevelsLeaveHigherOnesUntouchedWithTheExactInverse) {

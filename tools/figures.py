@@ -434,8 +434,14 @@ def main():
     tasks += [(f, None) for f in (fig12, voigt_vs_maxwell, kd_under_the_wag, hand_force)]
     jobs = [(f, results, out, renders, k) for f, k in tasks]
     workers = min(len(jobs), len(os.sched_getaffinity(0)))
+    pool = None
     if workers > 1:
-        with multiprocessing.get_context("fork").Pool(workers) as pool:
+        try:
+            pool = multiprocessing.get_context("fork").Pool(workers)
+        except OSError as e:  # no shared memory for the pool's locks (some containers): in turn
+            print(f"figures.py: drawing the figures in turn ({e})", file=sys.stderr)
+    if pool is not None:
+        with pool:
             made = pool.map(draw, jobs, chunksize=1)
     else:
         made = [draw(job) for job in jobs]

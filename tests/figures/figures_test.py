@@ -227,6 +227,31 @@ class Report(unittest.TestCase):
         finally:
             shutil.rmtree(root)
 
+    def test_without_a_pool_the_figures_are_drawn_in_turn(self):
+        import contextlib
+        import io
+        from unittest import mock
+        root = tempfile.mkdtemp(prefix="testbed_report_")
+        try:
+            write_run(root, "I")
+            with open(os.path.join(root, "summary.csv"), "w") as f:
+                f.write("case,circle_error_rms_m_mean,circle_error_rms_m_min,circle_error_rms_m_max\n"
+                        "I,2.8e-06,2.7e-06,2.9e-06\n")
+
+            def no_pool(method):
+                raise OSError(38, "Function not implemented")
+
+            said = io.StringIO()
+            with mock.patch.object(figures.multiprocessing, "get_context", no_pool), \
+                    mock.patch.object(figures.os, "sched_getaffinity", lambda pid: {0, 1}), \
+                    mock.patch.object(sys, "argv", ["figures.py", root]), contextlib.redirect_stderr(said), \
+                    contextlib.redirect_stdout(io.StringIO()):
+                figures.main()
+            self.assertIn("in turn", said.getvalue())
+            self.assertTrue(os.path.exists(os.path.join(root, "figures", "case_I_error.png")))
+        finally:
+            shutil.rmtree(root)
+
     def test_a_figure_that_fails_fails_the_report(self):
         import subprocess
         script = os.path.join(os.path.dirname(__file__), "..", "..", "tools", "figures.py")

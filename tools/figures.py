@@ -396,12 +396,10 @@ def contact_sheet(results, renders, out, case):
 
 
 def draw(job):
-    """One figure of the report: (function, results, out, renders, case or None)."""
-    f, results, out, renders, case = job
+    """One figure of the report: (function, its arguments); whether it drew anything."""
+    f, args = job
     try:
-        if f is contact_sheet:
-            return f(results, renders, out, case) is not None
-        return f(results, out, case) if case is not None else f(results, out) is not None
+        return bool(f(*args))
     finally:
         plt.close("all")
 
@@ -429,10 +427,9 @@ def main():
     os.makedirs(out, exist_ok=True)
     # every figure on its own, the slowest first, as many at once as there are cores (each figure
     # is drawn alone in its process, so the files are those of one process drawing them in turn)
-    tasks = [(fig11_radial_error, None)] + [(case_figures, k) for k in CASES]
-    tasks += [(contact_sheet, k) for k in (CASES if renders else [])]
-    tasks += [(f, None) for f in (fig12, voigt_vs_maxwell, kd_under_the_wag, hand_force)]
-    jobs = [(f, results, out, renders, k) for f, k in tasks]
+    jobs = [(fig11_radial_error, (results, out))] + [(case_figures, (results, out, k)) for k in CASES]
+    jobs += [(contact_sheet, (results, renders, out, k)) for k in (CASES if renders else [])]
+    jobs += [(f, (results, out)) for f in (fig12, voigt_vs_maxwell, kd_under_the_wag, hand_force)]
     workers = min(len(jobs), len(os.sched_getaffinity(0)))
     pool = None
     if workers > 1:
@@ -445,7 +442,7 @@ def main():
             made = pool.map(draw, jobs, chunksize=1)
     else:
         made = [draw(job) for job in jobs]
-    made = [k for (f, k), m in zip(tasks, made) if f is case_figures and m]
+    made = [args[2] for (f, args), drew in zip(jobs, made) if f is case_figures and drew]
     print(f"figures for cases {', '.join(made) or 'none'} in {out}")
 
 

@@ -5,9 +5,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh libbenchmark-dev liborocos-kdl-dev valgrind
-cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DTESTBED_BUILD_TESTS=OFF \
-  -DTESTBED_BUILD_BENCHMARKS=ON >/dev/null
-cmake --build build-bench -j"$(nproc)" -- --no-print-directory --quiet
+tools/build.sh build-bench -DCMAKE_BUILD_TYPE=Release -DTESTBED_BUILD_TESTS=OFF \
+  -DTESTBED_BUILD_BENCHMARKS=ON
 mkdir -p build-bench/bench
 for b in controller render batch; do
   echo "== ${b}_bench"

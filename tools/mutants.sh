@@ -34,8 +34,8 @@ tools/setup.sh >/dev/null
 rm -rf "$work/src" "$work/build"
 mkdir -p "$work/src"
 git ls-files -z --cached --others --exclude-standard | tar --null -T - -cf - | tar -xf - -C "$work/src"
-cmake -S "$work/src" -B "$work/build" -DCMAKE_BUILD_TYPE=Release -DTESTBED_BUILD_TESTS=ON >/dev/null
-cmake --build "$work/build" -j"$(nproc)" -- --quiet >"$work/build.log" 2>&1
+"$work/src/tools/build.sh" "$work/build" -DCMAKE_BUILD_TYPE=Release -DTESTBED_BUILD_TESTS=ON \
+  >"$work/build.log" 2>&1
 
 killed=0 survived=0 broken=0 n=0
 report=""

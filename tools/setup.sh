@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(cmake g++ make pkg-config
+packages=(cmake g++ make ninja-build pkg-config
   libmujoco-dev libqhull-dev libeigen3-dev liburdfdom-dev libtinyxml-dev
   libosmesa6-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev libpng-dev
   parallel python3-matplotlib clang-format ffmpeg slurm-wlm munge ccache "$@")
@@ -22,5 +22,4 @@ if ((${#missing[@]})); then
     "${missing[@]}" >/dev/null
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTESTBED_BUILD_TESTS=ON >/dev/null
-cmake --build build -j"$(nproc)" -- --no-print-directory --quiet
+tools/build.sh build -DCMAKE_BUILD_TYPE=Release -DTESTBED_BUILD_TESTS=ON

@@ -83,7 +83,8 @@ Hands::Hands(const mjModel* m, std::vector<HandSpec> specs)
       jacp_(3, m->nv),
       direction_jac_(3, m->nv) {
   for (size_t k = 0; k < specs_.size(); ++k) {
-    bodies_.push_back(LinkBody(m, specs_[k].body, k));
+    // (a scene with hands keeps every link a body: scene.h)
+    bodies_.push_back(LinkBody(m, specs_[k].body, k).body);
     const int geom = mj_name2id(m, mjOBJ_GEOM, HandName(k).c_str());
     if (SceneHand(m, k) < 0 || geom < 0 || m->geom_type[geom] != mjGEOM_SPHERE ||
         m->geom_size[3 * geom] != specs_[k].radius_m) {

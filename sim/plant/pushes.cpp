@@ -27,18 +27,15 @@ void PushSpec::Validate() const {
     throw ParameterError("force_n", "expected a force of at most 2000 N");
 }
 
-int LinkBody(const mjModel* m, const std::string& name, size_t k) {
-  const int id = mj_name2id(m, mjOBJ_BODY, name.c_str());
-  if (id <= 0 || m->body_mocapid[id] >= 0) {  // (a mocap body is a hand, not a link)
+LinkFrame LinkBody(const mjModel* m, const std::string& name, size_t k) {
+  const LinkFrame link = FindLink(m, name);
+  if (link.body < 0 || m->body_mocapid[link.body] >= 0) {  // (a mocap body is a hand)
     std::string links;
-    for (int b = 1; b < m->nbody; ++b) {
-      if (m->body_mocapid[b] < 0)
-        links += (links.empty() ? "" : ", ") + std::string(mj_id2name(m, mjOBJ_BODY, b));
-    }
+    for (const std::string& l : LinkNames(m)) links += (links.empty() ? "" : ", ") + l;
     throw ParameterError(std::to_string(k) + ".body",
                          "'" + name + "' is not a link of the robot; links: " + links);
   }
-  return id;
+  return link;
 }
 
 void ApplyPointForce(const mjModel* m, mjData* d, int b, const Eigen::Vector3d& point,
@@ -56,14 +53,11 @@ void ApplyPointForce(const mjModel* m, mjData* d, int b, const Eigen::Vector3d& 
 
 Pushes::Pushes(const mjModel* m, std::vector<PushSpec> specs)
     : model_(m), specs_(std::move(specs)), jacp_(3, m->nv) {
-  for (size_t k = 0; k < specs_.size(); ++k) bodies_.push_back(LinkBody(m, specs_[k].body, k));
+  for (size_t k = 0; k < specs_.size(); ++k) links_.push_back(LinkBody(m, specs_[k].body, k));
 }
 
 Eigen::Vector3d Pushes::PointOfApplication(const mjData* d, size_t k) const {
-  const int b = bodies_[k];
-  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(d->xmat + 9 * b);
-  const Eigen::Vector3d x(d->xpos + 3 * b);
-  return x + R * specs_[k].point_m;
+  return links_[k].position(d) + links_[k].rotation(d) * specs_[k].point_m;
 }
 
 std::vector<AppliedForce> Pushes::Active(const mjData* d) const {
@@ -83,7 +77,7 @@ void Pushes::Apply(mjData* d, Eigen::VectorXd& tau_ext, Eigen::Vector3d& total) 
   for (size_t k = 0; k < specs_.size(); ++k) {
     const double a = specs_[k].Profile(d->time);
     if (a == 0.0) continue;
-    const int b = bodies_[k];
+    const int b = links_[k].body;
     const Eigen::Vector3d F = a * specs_[k].force_n;
     ApplyPointForce(model_, d, b, PointOfApplication(d, k), F, jacp_, tau_ext);
     total += F;

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/plant/scene.h"
+
 namespace sim {
 
 enum class PushProfile { kHalfSine, kConstant };
@@ -31,9 +33,10 @@ struct AppliedForce {
   Eigen::Vector3d force;  // N, W
 };
 
-// The body of a link a scenario's list entry k names; throws controller::ParameterError
-// ("<k>.body", listing the links) when the scene has none.
-int LinkBody(const mjModel* m, const std::string& name, size_t k);
+// The link a scenario's list entry k names (the base's is carried by the world, body 0: a force
+// on it moves nothing); throws controller::ParameterError ("<k>.body", listing the links) when
+// the scene has none.
+LinkFrame LinkBody(const mjModel* m, const std::string& name, size_t k);
 
 using Jacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>;  // mj_jac's layout
 
@@ -59,7 +62,7 @@ class Pushes {
 
   const mjModel* model_;
   std::vector<PushSpec> specs_;
-  std::vector<int> bodies_;
+  std::vector<LinkFrame> links_;
   Jacobian jacp_;
 };
 

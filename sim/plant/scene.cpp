@@ -136,22 +136,113 @@ struct CollisionGeom {
   int body;
 };
 
-// writes body b of the imported robot and its subtree; its collision geoms that a joint moves
-// into `collision`
-void WriteBody(const mjModel* m, int b, const PlantModel& plant, const SceneParams& params,
-               int depth, std::ostringstream& out, std::vector<CollisionGeom>& collision) {
+// a body's frame relative to the body that carries it in the scene
+struct Offset {
+  mjtNum pos[3] = {0, 0, 0};
+  mjtNum quat[4] = {1, 0, 0, 0};
+  bool identity = true;
+};
+
+// `offset` followed by the pose (pos, quat) given in its frame
+Offset Then(const Offset& offset, const mjtNum* pos, const mjtNum* quat) {
+  Offset out;
+  if (offset.identity) {
+    mju_copy3(out.pos, pos);
+    mju_copy4(out.quat, quat);
+  } else {
+    mju_rotVecQuat(out.pos, pos, offset.quat);
+    mju_addTo3(out.pos, offset.pos);
+    mju_mulQuat(out.quat, offset.quat, quat);
+  }
+  out.identity = false;
+  return out;
+}
+
+// a body of the imported robot and where it sits in the scene body that carries it
+struct Member {
+  int body;
+  Offset offset;
+};
+
+// whether body c of the imported robot is folded into the body of its parent: a link fixed to
+// its parent (no joint), in a scene that folds
+bool Folds(const mjModel* m, int c, bool fuse) { return fuse && m->body_jntnum[c] == 0; }
+
+// Body b and the bodies folded into it, each with its frame in b's
+void CollectMembers(const mjModel* m, int b, const Offset& offset, bool fuse,
+                    std::vector<Member>& members) {
+  members.push_back({b, offset});
+  for (int c = b + 1; c < m->nbody; ++c) {
+    if (m->body_parentid[c] == b && Folds(m, c, fuse)) {
+      CollectMembers(m, c, Then(offset, m->body_pos + 3 * c, m->body_quat + 4 * c), fuse, members);
+    }
+  }
+}
+
+// the inertial element of members (each with its mass scale), in the frame of the first: the
+// first's own as the URDF gives it when it carries no other, else their sum about their centre
+// of mass, by its principal axes
+void WriteInertial(const mjModel* m, const std::vector<Member>& members, const PlantModel& plant,
+                   const std::string& pad, std::ostringstream& out) {
+  const int b = members.front().body;
+  if (members.size() == 1) {
+    if (m->body_mass[b] > 0.0) {
+      const double scale = MassScale(m, b, plant);
+      double inertia[3];
+      for (int k = 0; k < 3; ++k) inertia[k] = scale * m->body_inertia[3 * b + k];
+      out << pad << "  <inertial pos=\"" << Nums(m->body_ipos + 3 * b, 3) << "\" quat=\""
+          << Nums(m->body_iquat + 4 * b, 4) << "\" mass=\"" << Num(scale * m->body_mass[b])
+          << "\" diaginertia=\"" << Nums(inertia, 3) << "\"/>\n";
+    }
+    return;
+  }
+  double mass = 0.0;
+  Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
+  for (const Member& x : members) {
+    const double mi = MassScale(m, x.body, plant) * m->body_mass[x.body];
+    const Offset c = Then(x.offset, m->body_ipos + 3 * x.body, m->body_iquat + 4 * x.body);
+    mass += mi;
+    first_moment += mi * Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]);
+  }
+  if (!(mass > 0.0)) return;
+  const Eigen::Vector3d com = first_moment / mass;
+  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+  for (const Member& x : members) {
+    const double scale = MassScale(m, x.body, plant);
+    const double mi = scale * m->body_mass[x.body];
+    if (!(mi > 0.0)) continue;
+    const Offset c = Then(x.offset, m->body_ipos + 3 * x.body, m->body_iquat + 4 * x.body);
+    mjtNum R[9];
+    mju_quat2Mat(R, c.quat);
+    const Eigen::Matrix3d Rc = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R);
+    const Eigen::Vector3d principal(m->body_inertia[3 * x.body], m->body_inertia[3 * x.body + 1],
+                                    m->body_inertia[3 * x.body + 2]);
+    const Eigen::Vector3d r = Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]) - com;
+    I += Rc * (scale * principal).asDiagonal() * Rc.transpose() +
+         mi * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+  }
+  // its principal axes and moments (MuJoCo's own for a fullinertia are good to about 1e-7 only)
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(I);
+  Eigen::Matrix3d axes = principal.eigenvectors();
+  if (axes.determinant() < 0.0) axes.col(2) = -axes.col(2);
+  const Eigen::Quaterniond q(axes);
+  const double quat[4] = {q.w(), q.x(), q.y(), q.z()};
+  out << pad << "  <inertial pos=\"" << Vec(com) << "\" quat=\"" << Nums(quat, 4) << "\" mass=\""
+      << Num(mass) << "\" diaginertia=\"" << Vec(principal.eigenvalues()) << "\"/>\n";
+}
+
+void WriteBody(const mjModel* m, int b, const Offset& offset, const PlantModel& plant,
+               const SceneParams& params, bool fuse, int depth, std::ostringstream& out,
+               std::vector<CollisionGeom>& collision);
+
+// the joints, geoms and sites of body b, carried by a scene body in which b's frame is `offset`
+// (b's own body: the identity), and the bodies that joints move below it
+void WriteMember(const mjModel* m, const Member& x, const PlantModel& plant,
+                 const SceneParams& params, bool fuse, int depth, std::ostringstream& out,
+                 std::vector<CollisionGeom>& collision) {
+  const int b = x.body;
   const std::string pad(2 * depth, ' ');
   const char* name = mj_id2name(m, mjOBJ_BODY, b);
-  out << pad << "<body name=\"" << name << "\" pos=\"" << Nums(m->body_pos + 3 * b, 3)
-      << "\" quat=\"" << Nums(m->body_quat + 4 * b, 4) << "\">\n";
-  if (m->body_mass[b] > 0.0) {
-    const double scale = MassScale(m, b, plant);
-    double inertia[3];
-    for (int k = 0; k < 3; ++k) inertia[k] = scale * m->body_inertia[3 * b + k];
-    out << pad << "  <inertial pos=\"" << Nums(m->body_ipos + 3 * b, 3) << "\" quat=\""
-        << Nums(m->body_iquat + 4 * b, 4) << "\" mass=\"" << Num(scale * m->body_mass[b])
-        << "\" diaginertia=\"" << Nums(inertia, 3) << "\"/>\n";
-  }
   for (int j = m->body_jntadr[b]; j >= 0 && j < m->body_jntadr[b] + m->body_jntnum[b]; ++j) {
     if (m->jnt_type[j] != mjJNT_HINGE) {
       throw std::runtime_error(plant.urdf + ": only revolute joints are supported");
@@ -171,6 +262,11 @@ void WriteBody(const mjModel* m, int b, const PlantModel& plant, const ScenePara
     out << " armature=\"" << Num(armature) << "\"";
     if (damping > 0.0) out << " damping=\"" << Num(damping) << "\"";
     out << "/>\n";
+  }
+  // a link folded into the body that carries it keeps its name and frame as a site
+  if (!x.offset.identity) {
+    out << pad << "  <site name=\"" << name << "\" pos=\"" << Nums(x.offset.pos, 3) << "\" quat=\""
+        << Nums(x.offset.quat, 4) << "\" group=\"" << kLinkSiteGroup << "\"/>\n";
   }
   for (int g = m->body_geomadr[b]; g >= 0 && g < m->body_geomadr[b] + m->body_geomnum[b]; ++g) {
     const char* type = nullptr;
@@ -204,18 +300,20 @@ void WriteBody(const mjModel* m, int b, const PlantModel& plant, const ScenePara
     // it: MuJoCo 2.2 collides cylinders by MPR, whose depths against the hands' spheres were
     // off by up to a third; a sphere and a capsule it collides exactly
     if (collides && m->geom_type[g] == mjGEOM_CYLINDER) type = "capsule";
+    const Offset pose = Then(x.offset, m->geom_pos + 3 * g, m->geom_quat + 4 * g);
     out << pad << "  <geom";
     if (collides) {
       const std::string geom = CollisionGeomName(name, g - m->body_geomadr[b]);
       out << " name=\"" << geom << "\"";
       // the hands touch what a joint moves (the base's spring would be rigid: hands.h)
       if (MovingJoint(m, b, plant) >= 0) collision.push_back({geom, b});
+    } else {
+      out << " name=\"" << VisualGeomName(name, g - m->body_geomadr[b]) << "\"";
     }
     out << " type=\"" << type << "\" size=\"" << Nums(m->geom_size + 3 * g, nsize) << "\" pos=\""
-        << Nums(m->geom_pos + 3 * g, 3) << "\" quat=\"" << Nums(m->geom_quat + 4 * g, 4)
-        << "\" rgba=\"" << Nums(m->geom_rgba + 4 * g, 4)
-        << "\" contype=\"0\" conaffinity=\"0\" group=\"" << (collides ? kCollisionGroup : 1)
-        << "\" mass=\"0\"/>\n";
+        << Nums(pose.pos, 3) << "\" quat=\"" << Nums(pose.quat, 4) << "\" rgba=\""
+        << Nums(m->geom_rgba + 4 * g, 4) << "\" contype=\"0\" conaffinity=\"0\" group=\""
+        << (collides ? kCollisionGroup : 1) << "\" mass=\"0\"/>\n";
   }
   if (params.pen_tip_radius_m > 0.0 && plant.tool_link == name) {
     // the felt tip (board_contact.h): a sphere on the pen's axis, the tip its end, toward the
@@ -224,13 +322,33 @@ void WriteBody(const mjModel* m, int b, const PlantModel& plant, const ScenePara
     mju_negQuat(inverse, m->body_quat + 4 * b);
     mju_rotVecQuat(parent, m->body_pos + 3 * b, inverse);
     const Eigen::Vector3d axis = -Eigen::Vector3d(parent[0], parent[1], parent[2]).normalized();
+    const Eigen::Vector3d local = params.pen_tip_radius_m * axis;
+    const mjtNum none[4] = {1, 0, 0, 0};
+    const Offset pose = Then(x.offset, local.data(), none);
     out << pad << "  <geom name=\"" << kPenTipGeom << "\" type=\"sphere\" size=\""
-        << Num(params.pen_tip_radius_m) << "\" pos=\"" << Vec(params.pen_tip_radius_m * axis)
+        << Num(params.pen_tip_radius_m) << "\" pos=\"" << Nums(pose.pos, 3)
         << "\" contype=\"0\" conaffinity=\"0\" group=\"" << kCollisionGroup << "\" mass=\"0\"/>\n";
   }
   for (int c = b + 1; c < m->nbody; ++c) {
-    if (m->body_parentid[c] == b) WriteBody(m, c, plant, params, depth + 1, out, collision);
+    if (m->body_parentid[c] == b && !Folds(m, c, fuse)) {
+      WriteBody(m, c, x.offset, plant, params, fuse, depth + 1, out, collision);
+    }
   }
+}
+
+// writes body b of the imported robot (its pose `offset` followed by its own) and its subtree;
+// its collision geoms that a joint moves into `collision`
+void WriteBody(const mjModel* m, int b, const Offset& offset, const PlantModel& plant,
+               const SceneParams& params, bool fuse, int depth, std::ostringstream& out,
+               std::vector<CollisionGeom>& collision) {
+  const std::string pad(2 * depth, ' ');
+  const Offset pose = Then(offset, m->body_pos + 3 * b, m->body_quat + 4 * b);
+  out << pad << "<body name=\"" << mj_id2name(m, mjOBJ_BODY, b) << "\" pos=\"" << Nums(pose.pos, 3)
+      << "\" quat=\"" << Nums(pose.quat, 4) << "\">\n";
+  std::vector<Member> members;
+  CollectMembers(m, b, Offset{}, fuse, members);
+  WriteInertial(m, members, plant, pad, out);
+  for (const Member& x : members) WriteMember(m, x, plant, params, fuse, depth, out, collision);
   out << pad << "</body>\n";
 }
 
@@ -284,8 +402,38 @@ std::string WithContactParameters(std::string xml, const mjModel* m) {
 
 std::string HandName(size_t k) { return "hand_" + std::to_string(k); }
 
+LinkFrame FindLink(const mjModel* m, const std::string& name) {
+  LinkFrame frame;
+  const int body = mj_name2id(m, mjOBJ_BODY, name.c_str());
+  if (body >= 0) {
+    frame.body = body;
+    return frame;
+  }
+  const int site = mj_name2id(m, mjOBJ_SITE, name.c_str());
+  if (site >= 0 && m->site_group[site] == kLinkSiteGroup) {
+    frame.body = m->site_bodyid[site];
+    frame.site = site;
+  }
+  return frame;
+}
+
+std::vector<std::string> LinkNames(const mjModel* m) {
+  std::vector<std::string> names;
+  for (int b = 1; b < m->nbody; ++b) {
+    if (m->body_mocapid[b] < 0) names.push_back(mj_id2name(m, mjOBJ_BODY, b));
+  }
+  for (int s = 0; s < m->nsite; ++s) {
+    if (m->site_group[s] == kLinkSiteGroup) names.push_back(mj_id2name(m, mjOBJ_SITE, s));
+  }
+  return names;
+}
+
 std::string CollisionGeomName(const std::string& body, int index) {
   return body + "_collision_" + std::to_string(index);
+}
+
+std::string VisualGeomName(const std::string& body, int index) {
+  return body + "_visual_" + std::to_string(index);
 }
 
 std::shared_ptr<const mjModel> ImportUrdf(const std::string& urdf_path) {
@@ -319,8 +467,18 @@ std::string ComposeSceneXml(const PlantModel& plant, const SceneParams& params) 
   // the robot, imported from the URDF (written first: the contact pairs need its geoms' names)
   std::ostringstream robot;
   std::vector<CollisionGeom> collision;
+  // where nothing touches the robot, a link rigidly fixed to another (the base to the world, the
+  // tool's links to the last) is folded into it: MuJoCo's pipeline works body by body, and the
+  // 12 links of the iiwa with its pen are 7 bodies (scene.h)
+  const bool fuse = params.hands.empty() && params.pen_tip_radius_m <= 0.0;
   for (int b = 1; b < m->nbody; ++b) {
-    if (m->body_parentid[b] == 0) WriteBody(m, b, plant, params, 2, robot, collision);
+    if (m->body_parentid[b] != 0) continue;
+    if (Folds(m, b, fuse)) {
+      WriteMember(m, {b, Then(Offset{}, m->body_pos + 3 * b, m->body_quat + 4 * b)}, plant, params,
+                  fuse, 1, robot, collision);
+    } else {
+      WriteBody(m, b, Offset{}, plant, params, fuse, 2, robot, collision);
+    }
   }
   // each hand's pairs: its link's geoms, and those of the links not adjacent to it
   const size_t hands = params.hands.size();

@@ -4,11 +4,12 @@
 // The robot part is not kept by hand. MuJoCo 2.2 imports the URDF (with fusestatic off, so the
 // tool links and the pen tip stay bodies of their own, and visuals kept), and the imported
 // model's bodies, inertias, joints, visual and collision geoms are written out as MJCF at full
-// precision
-// (MuJoCo's own mj_saveLastXML rounds to 6 digits, which would make the two models disagree by
-// 1e-6). The rotor inertias of the URDF's transmissions, which MuJoCo's URDF importer ignores,
-// become the joints' armature. Joint damping and friction are not given to MuJoCo: the emulated
-// drives apply them (simulated_robot.h), so the link-side joint torque is known exactly.
+// precision (MuJoCo's own mj_saveLastXML rounds to 6 digits, which would make the two models
+// disagree by 1e-6). Links fixed to another are folded into its body (LinkFrame, below): one
+// rigid body, its inertia their sum, simulated as before at a fraction of the cost. The rotor
+// inertias of the URDF's transmissions, which MuJoCo's URDF importer ignores, become the joints'
+// armature. Joint damping and friction are not given to MuJoCo: the emulated drives apply them
+// (simulated_robot.h), so the link-side joint torque is known exactly.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -26,12 +27,41 @@ namespace sim {
 // links' surfaces, which only the hands touch (hands.h)
 constexpr int kCollisionGroup = 3;
 
+// the site group of the links folded into the body of another (ComposeSceneXml): not drawn
+constexpr int kLinkSiteGroup = 5;
+
+// A link of the robot in a scene. A link that a joint moves is a body of its own; a link rigidly
+// fixed to another (the base to the world, the tool's links to the last link) is part of that
+// body, where a site of its name keeps its frame, unless something touches the robot: hands (they
+// touch each link's own collision geometry) or the pen on the board. MuJoCo softens a contact by
+// the inverse inertia of the body it touches at its centre of mass, that of the body a fixed link
+// is welded to (soft_contact.h), and folding moves that centre: such scenes keep every link a body,
+// and their contacts as they were.
+struct LinkFrame {
+  int body = -1;  // the scene's body that carries the link (-1: no such link, 0: the world)
+  int site = -1;  // the link's site in that body, or -1: the link is the body
+  Eigen::Vector3d position(const mjData* d) const {
+    return Eigen::Vector3d(site >= 0 ? d->site_xpos + 3 * site : d->xpos + 3 * body);
+  }
+  Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rotation(const mjData* d) const {
+    return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+        site >= 0 ? d->site_xmat + 9 * site : d->xmat + 9 * body);
+  }
+};
+
+// the link `name` of scene m (body -1: none)
+LinkFrame FindLink(const mjModel* m, const std::string& name);
+// the names of the scene's links (its bodies but the hands', and its links' sites)
+std::vector<std::string> LinkNames(const mjModel* m);
+
 // where a hand's body waits before it starts and after it is done: below the floor, out of view
 constexpr double kHandParkingZ = -5.0;
 
-// the scene's names of hand k's body and sphere (hands.h), and of a link's collision geom
+// the scene's names of hand k's body and sphere (hands.h), and of a link's collision and visual
+// geoms
 std::string HandName(size_t k);
 std::string CollisionGeomName(const std::string& body, int index);
+std::string VisualGeomName(const std::string& body, int index);
 
 struct SceneParams {
   double timestep_s = 0.0005;

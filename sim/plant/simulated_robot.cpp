@@ -90,7 +90,7 @@ SimulatedRobot::SimulatedRobot(const mjModel* m, const PlantModel& plant,
       ff_(Eigen::VectorXd::Zero(plant.n())),
       pushes_(m, std::move(pushes)),
       hands_(m, std::move(hands)),
-      board_(m, settings.board, mj_name2id(m, mjOBJ_BODY, plant.tool_link.c_str())),
+      board_(m, settings.board, FindLink(m, plant.tool_link).body),
       rng_(noise_seed),
       tau_ext_(Eigen::VectorXd::Zero(n_)),
       tau_joint_(Eigen::VectorXd::Zero(n_)),
@@ -103,8 +103,8 @@ SimulatedRobot::SimulatedRobot(const mjModel* m, const PlantModel& plant,
                              std::to_string(n_) + " joints");
   }
   substeps_ = static_cast<int>(std::lround(period_ / m->opt.timestep));
-  tip_body_ = mj_name2id(m, mjOBJ_BODY, plant.tool_link.c_str());
-  if (tip_body_ < 0) throw std::runtime_error("the scene has no body '" + plant.tool_link + "'");
+  tip_ = FindLink(m, plant.tool_link);
+  if (tip_.body < 0) throw std::runtime_error("the scene has no link '" + plant.tool_link + "'");
   if (interface_.feedforward == Feedforward::kOwnModel &&
       (own_model_ == nullptr || own_model_->nv != n_)) {
     throw std::runtime_error("the servo's feedforward from its own model needs that model, with " +
@@ -194,9 +194,7 @@ void SimulatedRobot::Measure(controller::Measurement* out) {
   }
 }
 
-Eigen::Vector3d SimulatedRobot::tip_position() const {
-  return Eigen::Map<const Eigen::Vector3d>(data_->xpos + 3 * tip_body_);
-}
+Eigen::Vector3d SimulatedRobot::tip_position() const { return tip_.position(data_.get()); }
 
 bool SimulatedRobot::Advance(const controller::Command& received) {
   auto fail = [this](const char* kind, const std::string& what) {

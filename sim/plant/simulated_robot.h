@@ -176,7 +176,7 @@ class SimulatedRobot {
   Pushes pushes_;
   Hands hands_;
   BoardContact board_;
-  int tip_body_ = -1;
+  LinkFrame tip_;
   std::mt19937_64 rng_;
   Eigen::VectorXd tau_ext_, tau_joint_, tau_motor_, tau_friction_, tau_contacts_;
   Eigen::Vector3d push_force_ = Eigen::Vector3d::Zero();

@@ -99,9 +99,9 @@ TEST(Render, ThePenTipAppearsWhereTheCameraProjectsItAndTheFrameIsNotBlank) {
   options.cameras = {"side", "overview", "top"};
   FrameRenderer renderer(f.model.get(), options, "I",
                          (testing_support::TempPath("render_unit")).string());
-  const int tip = mj_name2id(f.model.get(), mjOBJ_BODY, "pen_tip");
-  const int marker = f.model->body_geomadr[mj_name2id(f.model.get(), mjOBJ_BODY, "marker")];
-  const Eigen::Vector3d p_tip(f.data->xpos + 3 * tip);
+  const int marker = mj_name2id(f.model.get(), mjOBJ_GEOM, VisualGeomName("marker", 0).c_str());
+  ASSERT_GE(marker, 0);
+  const Eigen::Vector3d p_tip = FindLink(f.model.get(), "pen_tip").position(f.data.get());
   for (const std::string camera : {"side", "overview", "top"}) {
     // the marker's pixels from a segmentation image: its lowest row is the pen tip
     const Image seg = renderer.Capture(f.data.get(), camera, {}, InkTrail(0.0), true);

@@ -219,10 +219,16 @@ TEST(ModelMismatch, ScalesTheLinksTheToolAndTheFriction) {
   };
   EXPECT_NEAR(mass(b, "iiwa_link_2") / mass(a, "iiwa_link_2"), 1.1, 1e-12);
   EXPECT_NEAR(mass(b, "iiwa_link_1") / mass(a, "iiwa_link_1"), 1.0, 1e-12);
-  EXPECT_NEAR(mass(b, "iiwa_link_7") / mass(a, "iiwa_link_7"), 0.9, 1e-12);
-  EXPECT_NEAR(mass(b, "pen_holder") / mass(a, "pen_holder"), 1.2, 1e-12);
-  EXPECT_NEAR(mass(b, "media_flange") / mass(a, "media_flange"), 1.2, 1e-12);
-  EXPECT_NEAR(mass(b, "iiwa_link_0") / mass(a, "iiwa_link_0"), 1.0, 1e-12);
+  // the tool's links are folded into the last link's body (scene.h): the link's mass scaled by
+  // 0.9, the tool's by 1.2
+  const std::shared_ptr<const mjModel> urdf = ImportUrdf(base.plant.urdf);
+  auto link = [&](const char* body) {
+    return urdf->body_mass[mj_name2id(urdf.get(), mjOBJ_BODY, body)];
+  };
+  const double tool = link("media_flange") + link("pen_holder") + link("marker") + link("pen_tip");
+  EXPECT_GT(tool, 0.4);
+  EXPECT_NEAR(mass(a, "iiwa_link_7"), link("iiwa_link_7") + tool, 1e-12);
+  EXPECT_NEAR(mass(b, "iiwa_link_7"), 0.9 * link("iiwa_link_7") + 1.2 * tool, 1e-12);
   for (int i = 0; i < 7; ++i) {
     EXPECT_NEAR(b.model.joints[i].damping, 1.5 * a.model.joints[i].damping, 1e-12);
     EXPECT_NEAR(b.model.joints[i].friction, 1.5 * a.model.joints[i].friction, 1e-12);

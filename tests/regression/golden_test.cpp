@@ -56,14 +56,20 @@ struct Golden {
 // C^T qd, rotations about coordinate axes, the projector by rank-one updates) changed values at
 // rounding only: compared file by file with the version before, at most 0.15 % of the time
 // series' values differ, by about one unit in the last place of their single precision, and
-// every figure of summary.json agrees to 5e-11 (relative).
+// every figure of summary.json agrees to 5e-11 (relative). The links fixed to another folded
+// into its body (scene.h: 12 links, 7 bodies; the same rigid bodies, the last link's inertia the
+// sum of the tool's) changed values at rounding only: case I's time series is the same bytes, the
+// others' differ in at most 0.17 % of their values, by about one unit in the last place of their
+// single precision (most of them joint 3's torques of the pushes, zero but for rounding), and
+// every figure of summary.json agrees to 5e-11 (relative, those above 1e-10). The hands' scenes
+// keep every link a body: the same bytes.
 constexpr Golden kGolden[] = {
-    {"case_1.yaml", "I", 0x5771cca160a15b28ULL, 0x99bc90e3a492eb12ULL},
-    {"case_2.yaml", "II", 0x88375bd0d9ae7195ULL, 0xdbcbaec9dcdca824ULL},
-    {"case_3.yaml", "III", 0x2c585bd6e2e54a95ULL, 0x3afe7352d5b64d08ULL},
-    {"case_4.yaml", "IV", 0xea2679aed017ae55ULL, 0x8dc2eb90ac0c477bULL},
-    {"case_5.yaml", "V", 0xf917deef0505dcfcULL, 0x28f4d77c56a8ed7fULL},
-    {"case_6.yaml", "VI", 0x828fa1335f9a7f88ULL, 0xcc03ceebea15c32eULL},
+    {"case_1.yaml", "I", 0x5771cca160a15b28ULL, 0x3cb56727cdc6b0dfULL},
+    {"case_2.yaml", "II", 0x8c0058c62a535d01ULL, 0xb5c8999a64904e8cULL},
+    {"case_3.yaml", "III", 0xd2198af391e9b743ULL, 0xe62f46fe8f6abaabULL},
+    {"case_4.yaml", "IV", 0xb804943779987a72ULL, 0x31d99c8a2d11629fULL},
+    {"case_5.yaml", "V", 0x67c79525b4f422dbULL, 0x9ff884f4d6f94ad1ULL},
+    {"case_6.yaml", "VI", 0x72167ff0f25ba8e9ULL, 0xcbb686a8e5e4e2f6ULL},
     // the hands (mocap bodies in MuJoCo's contacts): added with the period's closing mj_step1
     // (which the next physics step then skips unless a hand moves), which left them identical
     {"human/press_maxwell.yaml", "press_maxwell", 0xb1833ebd397fa21cULL, 0xb39798231906cf49ULL},

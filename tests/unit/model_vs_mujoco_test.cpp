@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <random>
 
 #include "controller/rigid_body.h"
 #include "sim/plant/plant_model.h"
 #include "sim/plant/scene.h"
+#include "support/process.h"
 #include "support/source_paths.h"
 #include "test_robot.h"
 
@@ -33,7 +35,7 @@ TEST(ModelVsMuJoCo, SceneLoadsWithoutWarningsWithTheRobotCamerasAndBoard) {
     EXPECT_GE(mj_name2id(m.get(), mjOBJ_CAMERA, camera), 0) << camera;
   }
   EXPECT_GE(mj_name2id(m.get(), mjOBJ_GEOM, "whiteboard"), 0);
-  EXPECT_GE(mj_name2id(m.get(), mjOBJ_BODY, "pen_tip"), 0);
+  EXPECT_GE(FindLink(m.get(), "pen_tip").body, 0);
   EXPECT_NEAR(m->actuator_ctrlrange[2 * 5 + 1], 40.0, 1e-12);
   EXPECT_NEAR(m->dof_armature[0], Iiwa().armature(0), 1e-12);
 }
@@ -106,7 +108,7 @@ TEST(ModelVsMuJoCo, KinematicsAndDynamicsAgreeAtSeededStates) {
   const ModelPtr m = Scene();
   DataPtr d(mj_makeData(m.get()));
   controller::RobotData data(robot);
-  const int tip = mj_name2id(m.get(), mjOBJ_BODY, "pen_tip");
+  const LinkFrame tip = FindLink(m.get(), "pen_tip");
   std::mt19937_64 rng(2022);
   Eigen::MatrixXd J(6, 7), M(7, 7);
   Eigen::VectorXd bias(7);
@@ -121,10 +123,10 @@ TEST(ModelVsMuJoCo, KinematicsAndDynamicsAgreeAtSeededStates) {
     controller::ForwardKinematics(robot, data, q);
     controller::ForwardVelocities(robot, data, qd);
     const Eigen::Vector3d p = controller::FramePose(data, robot.tool).translation();
-    EXPECT_LT((p - Eigen::Vector3d(d->xpos + 3 * tip)).norm(), 1e-9);
+    EXPECT_LT((p - tip.position(d.get())).norm(), 1e-9);
 
     controller::FrameJacobian(robot, data, robot.tool, J);
-    mj_jac(m.get(), d.get(), jacp.data(), jacr.data(), d->xpos + 3 * tip, tip);
+    mj_jac(m.get(), d.get(), jacp.data(), jacr.data(), tip.position(d.get()).data(), tip.body);
     EXPECT_LT((J.topRows<3>() - jacp).norm(), 1e-9);
     EXPECT_LT((J.bottomRows<3>() - jacr).norm(), 1e-9);
 
@@ -136,6 +138,123 @@ TEST(ModelVsMuJoCo, KinematicsAndDynamicsAgreeAtSeededStates) {
     controller::InverseDynamics(robot, data, qd, Eigen::VectorXd::Zero(7), true, bias);
     const Eigen::Map<const Eigen::VectorXd> bias_mj(d->qfrc_bias, 7);
     EXPECT_LT((bias - bias_mj).norm() / bias_mj.norm(), 1e-8);
+  }
+}
+
+// Where nothing touches the robot, the links fixed to another (the base, the flange, the pen
+// holder, the marker, the pen tip) are folded into its body, each a site of its name at its frame,
+// the body's inertia their sum: the same rigid bodies as the scene that keeps every link a body
+// (a hand's, the pen's on the board), the same frames, mass matrix and bias forces to rounding.
+TEST(ModelVsMuJoCo, LinksFixedToAnotherAreFoldedIntoItsBodyWithTheSameDynamics) {
+  const PlantModel plant = ReadPlantModel(SourcePath("models/iiwa14_pen.urdf"), "pen_tip");
+  SceneParams with_hand;
+  with_hand.hands = {{0.04, "iiwa_link_4"}};
+  const ModelPtr folded = Scene();
+  const ModelPtr kept = CompileXml(ComposeSceneXml(plant, with_hand), "scene");
+  EXPECT_EQ(folded->nbody, 8);     // the world and the 7 links that joints move
+  EXPECT_EQ(kept->nbody, 12 + 2);  // the world, the 12 links, the hand
+  const std::vector<const char*> fixed = {"iiwa_link_0", "media_flange", "pen_holder", "marker",
+                                          "pen_tip"};
+  for (const char* link : fixed) {
+    EXPECT_EQ(mj_name2id(folded.get(), mjOBJ_BODY, link), -1) << link;
+    EXPECT_GE(FindLink(folded.get(), link).site, 0) << link;
+    EXPECT_EQ(FindLink(kept.get(), link).site, -1) << link;
+  }
+  EXPECT_EQ(FindLink(folded.get(), "iiwa_link_0").body, 0);
+  EXPECT_EQ(FindLink(folded.get(), "marker").body,
+            mj_name2id(folded.get(), mjOBJ_BODY, "iiwa_link_7"));
+
+  EXPECT_EQ(FindLink(folded.get(), "iiwa_link_9").body, -1);
+  EXPECT_NEAR(folded->body_mass[FindLink(folded.get(), "marker").body],
+              kept->body_mass[mj_name2id(kept.get(), mjOBJ_BODY, "iiwa_link_7")] +
+                  kept->body_mass[mj_name2id(kept.get(), mjOBJ_BODY, "media_flange")] +
+                  kept->body_mass[mj_name2id(kept.get(), mjOBJ_BODY, "pen_holder")] +
+                  kept->body_mass[mj_name2id(kept.get(), mjOBJ_BODY, "marker")] +
+                  kept->body_mass[mj_name2id(kept.get(), mjOBJ_BODY, "pen_tip")],
+              1e-12);
+  SceneParams on_board;
+  on_board.pen_tip_radius_m = 0.0025;
+  EXPECT_EQ(CompileXml(ComposeSceneXml(plant, on_board), "scene")->nbody, 12 + 1);
+
+  const DataPtr a(mj_makeData(folded.get())), b(mj_makeData(kept.get()));
+  std::mt19937_64 rng(7);
+  Eigen::Matrix<double, 7, 7, Eigen::RowMajor> Ma, Mb;
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::VectorXd q = RandomConfiguration(Iiwa(), rng);
+    const Eigen::VectorXd qd = RandomVector(7, 2.0, rng);
+    for (mjData* d : {a.get(), b.get()}) {
+      for (int i = 0; i < 7; ++i) d->qpos[i] = q(i), d->qvel[i] = qd(i);
+    }
+    mj_forward(folded.get(), a.get());
+    mj_forward(kept.get(), b.get());
+    for (const char* link : fixed) {
+      const LinkFrame fa = FindLink(folded.get(), link), fb = FindLink(kept.get(), link);
+      EXPECT_LT((fa.position(a.get()) - fb.position(b.get())).norm(), 1e-14) << link;
+      EXPECT_LT((fa.rotation(a.get()) - fb.rotation(b.get())).norm(), 1e-14) << link;
+    }
+    mj_fullM(folded.get(), Ma.data(), a->qM);
+    mj_fullM(kept.get(), Mb.data(), b->qM);
+    EXPECT_LT((Ma - Mb).norm() / Mb.norm(), 1e-13);
+    const Eigen::Map<const Eigen::VectorXd> ba(a->qfrc_bias, 7), bb(b->qfrc_bias, 7);
+    EXPECT_LT((ba - bb).norm() / bb.norm(), 1e-13);
+  }
+}
+
+// The same on a chain whose fixed links are turned and offset from one another (the iiwa's tool
+// links only move along the last axis): two joints, then two fixed links, each with a mass.
+TEST(ModelVsMuJoCo, TurnedFixedLinksAreFoldedWithTheirFramesAndInertia) {
+  auto link = [](const std::string& name, double mass, const std::string& com) {
+    return "<link name='" + name + "'><inertial><origin xyz='" + com + "' rpy='0.3 -0.2 0.5'/>" +
+           "<mass value='" + std::to_string(mass) + "'/><inertia ixx='0.02' iyy='0.03' " +
+           "izz='0.015' ixy='0.001' ixz='-0.002' iyz='0.0005'/></inertial><collision><geometry>" +
+           "<box size='0.05 0.05 0.2'/></geometry></collision></link>";
+  };
+  auto joint = [](const std::string& name, const std::string& type, const std::string& parent,
+                  const std::string& child, const std::string& origin) {
+    return "<joint name='" + name + "' type='" + type + "'><parent link='" + parent +
+           "'/><child link='" + child + "'/><origin " + origin + "/><axis xyz='0 0 1'/>" +
+           (type == "revolute"
+                ? "<limit lower='-2' upper='2' effort='100' velocity='2'/><dynamics damping='0.1'/>"
+                : "") +
+           "</joint>";
+  };
+  const std::string urdf =
+      "<robot name='turned'>" + link("base", 2.0, "0 0 0.05") + link("a", 1.5, "0.02 0 0.1") +
+      link("b", 1.0, "0 0.03 0.12") + link("holder", 0.4, "0.01 0.02 0.03") +
+      link("tool", 0.2, "0 0 0.04") +
+      joint("j1", "revolute", "base", "a", "xyz='0 0 0.1' rpy='0 0 0'") +
+      joint("j2", "revolute", "a", "b", "xyz='0 0.05 0.2' rpy='1.2 0 0.3'") +
+      joint("f1", "fixed", "b", "holder", "xyz='0.03 -0.02 0.25' rpy='0.4 0.7 -0.2'") +
+      joint("f2", "fixed", "holder", "tool", "xyz='0.01 0.05 0.08' rpy='-0.6 0.1 0.9'") +
+      "</robot>";
+  const std::string path = testing_support::TempPath("turned.urdf").string();
+  std::ofstream(path) << urdf;
+  const PlantModel plant = ReadPlantModel(path, "tool");
+  SceneParams drawn, with_hand;
+  with_hand.hands = {{0.04, "b"}};
+  const ModelPtr folded = CompileXml(ComposeSceneXml(plant, drawn), "scene");
+  const ModelPtr kept = CompileXml(ComposeSceneXml(plant, with_hand), "scene");
+  EXPECT_EQ(folded->nbody, 3);
+  const DataPtr a(mj_makeData(folded.get())), b(mj_makeData(kept.get()));
+  Eigen::Matrix<double, 2, 2, Eigen::RowMajor> Ma, Mb;
+  for (int trial = 0; trial < 20; ++trial) {
+    for (mjData* d : {a.get(), b.get()}) {
+      d->qpos[0] = std::sin(1.0 + trial), d->qpos[1] = std::cos(2.0 * trial);
+      d->qvel[0] = 0.3 * trial - 2.0, d->qvel[1] = 1.5 - 0.2 * trial;
+    }
+    mj_forward(folded.get(), a.get());
+    mj_forward(kept.get(), b.get());
+    for (const char* name : {"holder", "tool"}) {
+      const LinkFrame fa = FindLink(folded.get(), name), fb = FindLink(kept.get(), name);
+      ASSERT_GE(fa.site, 0) << name;
+      EXPECT_LT((fa.position(a.get()) - fb.position(b.get())).norm(), 1e-14) << name;
+      EXPECT_LT((fa.rotation(a.get()) - fb.rotation(b.get())).norm(), 1e-14) << name;
+    }
+    mj_fullM(folded.get(), Ma.data(), a->qM);
+    mj_fullM(kept.get(), Mb.data(), b->qM);
+    EXPECT_LT((Ma - Mb).norm() / Mb.norm(), 1e-13);
+    const Eigen::Map<const Eigen::Vector2d> ba(a->qfrc_bias), bb(b->qfrc_bias);
+    EXPECT_LT((ba - bb).norm() / bb.norm(), 1e-13);
   }
 }
 

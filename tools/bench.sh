@@ -2,8 +2,17 @@
 # Builds and runs the benchmarks (tests/benchmarks/), then prints the budgets of the README's
 # "Performance" table from their figures. Writes build-bench/bench/{controller,render,batch}.json.
 # Takes about 6 minutes; run it on a quiet machine. Arguments go to every benchmark binary.
+#   tools/bench.sh [--long] [BENCHMARK_ARGS...]
+# --long also times, after the benchmarks, the main job (tools/paper.sh after its build) and CI
+# (.ci/run, build included) each on a fresh clone in a temporary directory, with the compiler cache
+# as this machine has it (about 20 minutes more): build-bench/bench/long.json.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+long=0
+if [[ "${1:-}" == --long ]]; then
+  long=1
+  shift
+fi
 tools/setup.sh libbenchmark-dev liborocos-kdl-dev valgrind
 tools/build.sh build-bench -DCMAKE_BUILD_TYPE=Release -DTESTBED_BUILD_TESTS=OFF \
   -DTESTBED_BUILD_BENCHMARKS=ON
@@ -19,4 +28,29 @@ valgrind --tool=callgrind --callgrind-out-file=build-bench/bench/step.callgrind 
   --dump-instr=no --collect-atstart=no --toggle-collect='controller::Controller::Step*' \
   build-bench/controller_bench --benchmark_filter='BM_ControllerStep_CaseVI$' --benchmark_min_time=0.2 \
   >/dev/null 2>&1
+rm -f build-bench/bench/long.json
+if ((long)); then
+  # seconds of a command, and the compiler cache's hits and misses during it
+  cache() { ccache --print-stats 2>/dev/null | awk '/^(direct|preprocessed)_cache_hit/ {h += $2}
+    /^cache_miss/ {m = $2} END {print h + 0, m + 0}'; }
+  timed() {
+    local before after start
+    before=$(cache)
+    start=$(date +%s%N)
+    "$@" >/dev/null 2>&1
+    after=$(cache)
+    printf '%s %s %s' "$((($(date +%s%N) - start) / 1000000))e-3" "$before" "$after"
+  }
+  clones=$(mktemp -d)
+  trap 'rm -rf "$clones"' EXIT
+  echo "== tools/paper.sh on a fresh clone, after its build"
+  git clone -q . "$clones/paper"
+  (cd "$clones/paper" && tools/setup.sh >/dev/null)
+  read -r paper _ <<<"$(cd "$clones/paper" && timed tools/paper.sh)"
+  echo "== .ci/run on a fresh clone"
+  git clone -q . "$clones/ci"
+  read -r ci hits0 misses0 hits1 misses1 <<<"$(cd "$clones/ci" && timed env CI=true bash .ci/run)"
+  printf '{"paper_s": %s, "ci_s": %s, "ci_cache_hits": %d, "ci_cache_misses": %d}\n' "$paper" "$ci" \
+    $((hits1 - hits0)) $((misses1 - misses0)) >build-bench/bench/long.json
+fi
 /usr/bin/python3 tools/bench_table.py build-bench/bench

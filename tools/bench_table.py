@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Prints the performance budgets from the benchmarks' JSON files (tools/bench.sh).
 
-Usage: bench_table.py DIR   (DIR holds controller.json, render.json, batch.json, step.callgrind)
+Usage: bench_table.py DIR   (DIR holds controller.json, render.json, batch.json, step.callgrind and,
+after tools/bench.sh --long, long.json)
 Every figure is the median over the benchmark's repetitions; ratios are of medians measured in
 the same run.
 """
@@ -148,11 +149,28 @@ def main(directory):
         row("peak memory (proportional set size): one run of case VI / a batch with --jobs 2, all "
             "its processes", "%.0f MB / %.0f MB: %.2fx" % (single, batch, batch / single), "<= 100 MB / <= 2x")
 
+    long_path = os.path.join(directory, "long.json")
+    if os.path.exists(long_path):
+        with open(long_path) as f:
+            long = json.load(f)
+        row("tools/paper.sh on a fresh clone, after its build", minutes(long["paper_s"]), "<= 2 min",
+            long["paper_s"] <= 120)
+        row(".ci/run on a fresh clone, build included",
+            "%s (the compiler cache: %d hits, %d misses)" % (
+                minutes(long["ci_s"]), long["ci_cache_hits"], long["ci_cache_misses"]),
+            "<= 8 min", long["ci_s"] <= 480)
+
     print("\n| what | measured (median) | budget | |\n|---|---|---|---|")
     for what, figure, budget, met in rows:
         print("| %s | %s | %s | %s |" % (what, figure, budget, met))
-    print("\n(not benchmarked here: tools/paper.sh on a fresh clone, budget <= 2 min after the build; "
-          ".ci/run on a fresh clone, budget <= 8 min: the README's Performance section gives them as measured)")
+    if not os.path.exists(long_path):
+        print("\n(not timed in this run: tools/paper.sh, budget <= 2 min after the build, and .ci/run, "
+              "budget <= 8 min, each on a fresh clone: tools/bench.sh --long)")
+
+
+def minutes(seconds):
+    """'6 min 15 s'"""
+    return "%d min %02d s" % divmod(round(seconds), 60)
 
 
 if __name__ == "__main__":

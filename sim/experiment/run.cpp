@@ -85,6 +85,7 @@ SceneParams SceneFor(const Scenario& s, const controller::RobotModel& robot) {
   scene.rotor_on_link = !s.interface.elastic();  // elastic joints: the rotors are the drives'
   scene.link_damping = s.interface.joint_damping;
   for (const HandSpec& h : s.hands) scene.hands.push_back({h.radius_m, h.body});
+  for (const PushSpec& p : s.pushes) scene.link_sites.push_back(p.body);
   if (s.board.contact) scene.pen_tip_radius_m = s.board.tip_radius_m;
   // the board's surface at the tip's start; with contact, the preload above it
   scene.board_center =

@@ -2,6 +2,7 @@
 
 #include <sys/mman.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -263,8 +264,11 @@ void WriteMember(const mjModel* m, const Member& x, const PlantModel& plant,
     if (damping > 0.0) out << " damping=\"" << Num(damping) << "\"";
     out << "/>\n";
   }
-  // a link folded into the body that carries it keeps its name and frame as a site
-  if (!x.offset.identity) {
+  // a folded link whose frame is read keeps its name and frame as a site
+  const bool read = plant.tool_link == name ||
+                    std::find(params.link_sites.begin(), params.link_sites.end(), name) !=
+                        params.link_sites.end();
+  if (!x.offset.identity && read) {
     out << pad << "  <site name=\"" << name << "\" pos=\"" << Nums(x.offset.pos, 3) << "\" quat=\""
         << Nums(x.offset.quat, 4) << "\" group=\"" << kLinkSiteGroup << "\"/>\n";
   }
@@ -419,6 +423,12 @@ LinkFrame FindLink(const mjModel* m, const std::string& name) {
 
 std::vector<std::string> LinkNames(const mjModel* m) {
   std::vector<std::string> names;
+  const int text = mj_name2id(m, mjOBJ_TEXT, kLinksText);
+  if (text >= 0) {  // the robot's links as the scene lists them, folded or not
+    std::istringstream words(std::string(m->text_data + m->text_adr[text]));
+    for (std::string w; words >> w;) names.push_back(w);
+    return names;
+  }
   for (int b = 1; b < m->nbody; ++b) {
     if (m->body_mocapid[b] < 0) names.push_back(mj_id2name(m, mjOBJ_BODY, b));
   }
@@ -572,6 +582,12 @@ std::string ComposeSceneXml(const PlantModel& plant, const SceneParams& params) 
         << "    </body>\n";
   }
   out << "  </worldbody>\n";
+  // the robot's links by name, those folded into another's body too (LinkNames)
+  std::string links;
+  for (int b = 1; b < m->nbody; ++b)
+    links += (links.empty() ? "" : " ") + std::string(mj_id2name(m, mjOBJ_BODY, b));
+  out << "  <custom>\n    <text name=\"" << kLinksText << "\" data=\"" << links
+      << "\"/>\n  </custom>\n";
   if (pairs > 0 || pen) {
     out << "  <contact>\n" << kUncalibratedPairs;
     // the pen on the board: friction and stiffness set by board_contact.h (CalibrateBoardContact)

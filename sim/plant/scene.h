@@ -51,8 +51,10 @@ struct LinkFrame {
 
 // the link `name` of scene m (body -1: none)
 LinkFrame FindLink(const mjModel* m, const std::string& name);
-// the names of the scene's links (its bodies but the hands', and its links' sites)
+// the names of the robot's links in scene m (a custom text of the scene lists them: a folded link
+// keeps a site only where its frame is read)
 std::vector<std::string> LinkNames(const mjModel* m);
+inline const char* kLinksText = "robot_links";
 
 // where a hand's body waits before it starts and after it is done: below the floor, out of view
 constexpr double kHandParkingZ = -5.0;
@@ -92,6 +94,10 @@ struct SceneParams {
   // > 0: the pen touches the board (board_contact.h): a sphere of this radius whose lowest point
   // is the tool's origin, paired with the board (with friction), the scene's other contact
   double pen_tip_radius_m = 0.0;
+  // the links folded into another's body that keep their frame as a site (LinkFrame), besides
+  // the tool's link: those whose frames are read (the pushes'). MuJoCo places every site at each
+  // step (four more sites: 4 % of its work)
+  std::vector<std::string> link_sites;
 };
 
 struct ModelDeleter {

@@ -6,8 +6,10 @@
 #include <fstream>
 #include <random>
 
+#include "controller/parameter_error.h"
 #include "controller/rigid_body.h"
 #include "sim/plant/plant_model.h"
+#include "sim/plant/pushes.h"
 #include "sim/plant/scene.h"
 #include "support/process.h"
 #include "support/source_paths.h"
@@ -147,9 +149,10 @@ TEST(ModelVsMuJoCo, KinematicsAndDynamicsAgreeAtSeededStates) {
 // (a hand's, the pen's on the board), the same frames, mass matrix and bias forces to rounding.
 TEST(ModelVsMuJoCo, LinksFixedToAnotherAreFoldedIntoItsBodyWithTheSameDynamics) {
   const PlantModel plant = ReadPlantModel(SourcePath("models/iiwa14_pen.urdf"), "pen_tip");
-  SceneParams with_hand;
+  SceneParams read, with_hand;
+  read.link_sites = {"iiwa_link_0", "media_flange", "pen_holder", "marker"};
   with_hand.hands = {{0.04, "iiwa_link_4"}};
-  const ModelPtr folded = Scene();
+  const ModelPtr folded = CompileXml(ComposeSceneXml(plant, read), "scene");
   const ModelPtr kept = CompileXml(ComposeSceneXml(plant, with_hand), "scene");
   EXPECT_EQ(folded->nbody, 8);     // the world and the 7 links that joints move
   EXPECT_EQ(kept->nbody, 12 + 2);  // the world, the 12 links, the hand
@@ -175,6 +178,11 @@ TEST(ModelVsMuJoCo, LinksFixedToAnotherAreFoldedIntoItsBodyWithTheSameDynamics) 
   SceneParams on_board;
   on_board.pen_tip_radius_m = 0.0025;
   EXPECT_EQ(CompileXml(ComposeSceneXml(plant, on_board), "scene")->nbody, 12 + 1);
+  // a folded link whose frame is not read has no site; the tool's always has one
+  const ModelPtr plain = Scene();
+  EXPECT_EQ(plain->nsite, 1);
+  EXPECT_GE(FindLink(plain.get(), "pen_tip").site, 0);
+  EXPECT_EQ(FindLink(plain.get(), "marker").body, -1);
 
   const DataPtr a(mj_makeData(folded.get())), b(mj_makeData(kept.get()));
   std::mt19937_64 rng(7);
@@ -198,6 +206,48 @@ TEST(ModelVsMuJoCo, LinksFixedToAnotherAreFoldedIntoItsBodyWithTheSameDynamics) 
     const Eigen::Map<const Eigen::VectorXd> ba(a->qfrc_bias, 7), bb(b->qfrc_bias, 7);
     EXPECT_LT((ba - bb).norm() / bb.norm(), 1e-13);
   }
+}
+
+// A push on a folded link (the pen holder) acts where it acts on the link's own body: the same
+// point, the same joint torques, the same accelerations
+TEST(ModelVsMuJoCo, APushOnAFoldedLinkIsThePushOnItsOwnBody) {
+  const PlantModel plant = ReadPlantModel(SourcePath("models/iiwa14_pen.urdf"), "pen_tip");
+  SceneParams read, with_hand;
+  read.link_sites = {"pen_holder"};
+  with_hand.hands = {{0.04, "iiwa_link_4"}};
+  const ModelPtr folded = CompileXml(ComposeSceneXml(plant, read), "scene");
+  const ModelPtr kept = CompileXml(ComposeSceneXml(plant, with_hand), "scene");
+  PushSpec push;
+  push.body = "pen_holder";
+  push.point_m = Eigen::Vector3d(0.01, -0.02, 0.03);
+  push.force_n = Eigen::Vector3d(20.0, -35.0, 10.0);
+  push.start_s = 0.0;
+  push.duration_s = 1.0;
+  push.profile = PushProfile::kConstant;
+  Pushes on_folded(folded.get(), {push}), on_kept(kept.get(), {push});
+  const DataPtr a(mj_makeData(folded.get())), b(mj_makeData(kept.get()));
+  for (mjData* d : {a.get(), b.get()}) {
+    for (int i = 0; i < 7; ++i) d->qpos[i] = 0.3 * std::sin(i + 1.0), d->qvel[i] = 0.1 * i;
+    d->time = 0.5;
+  }
+  mj_forward(folded.get(), a.get());
+  mj_forward(kept.get(), b.get());
+  Eigen::VectorXd tau_a(7), tau_b(7);
+  Eigen::Vector3d total_a, total_b;
+  on_folded.Apply(a.get(), tau_a, total_a);
+  on_kept.Apply(b.get(), tau_b, total_b);
+  EXPECT_LT((on_folded.Active(a.get())[0].point - on_kept.Active(b.get())[0].point).norm(), 1e-14);
+  EXPECT_GT(tau_b.norm(), 1.0);
+  EXPECT_LT((tau_a - tau_b).norm(), 1e-12 * tau_b.norm());
+  mj_forward(folded.get(), a.get());
+  mj_forward(kept.get(), b.get());
+  const Eigen::Map<const Eigen::VectorXd> qacc_a(a->qacc, 7), qacc_b(b->qacc, 7);
+  EXPECT_LT((qacc_a - qacc_b).norm(), 1e-10 * qacc_b.norm());
+  EXPECT_GT(qacc_b.norm(), 0.0);
+  // a folded link no push names has no frame to push at
+  const ModelPtr plain = Scene();
+  const std::vector<PushSpec> pushes = {push};
+  EXPECT_THROW(Pushes(plain.get(), pushes), controller::ParameterError);
 }
 
 // The same on a chain whose fixed links are turned and offset from one another (the iiwa's tool
@@ -231,6 +281,7 @@ TEST(ModelVsMuJoCo, TurnedFixedLinksAreFoldedWithTheirFramesAndInertia) {
   std::ofstream(path) << urdf;
   const PlantModel plant = ReadPlantModel(path, "tool");
   SceneParams drawn, with_hand;
+  drawn.link_sites = {"holder"};
   with_hand.hands = {{0.04, "b"}};
   const ModelPtr folded = CompileXml(ComposeSceneXml(plant, drawn), "scene");
   const ModelPtr kept = CompileXml(ComposeSceneXml(plant, with_hand), "scene");

@@ -483,9 +483,11 @@ std::string ComposeSceneXml(const PlantModel& plant, const SceneParams& params) 
   const bool fuse = params.hands.empty() && params.pen_tip_radius_m <= 0.0;
   for (int b = 1; b < m->nbody; ++b) {
     if (m->body_parentid[b] != 0) continue;
-    if (Folds(m, b, fuse)) {
-      WriteMember(m, {b, Then(Offset{}, m->body_pos + 3 * b, m->body_quat + 4 * b)}, plant, params,
-                  fuse, 1, robot, collision);
+    if (Folds(m, b, fuse)) {  // into the world: no inertia
+      std::vector<Member> members;
+      CollectMembers(m, b, Then(Offset{}, m->body_pos + 3 * b, m->body_quat + 4 * b), fuse,
+                     members);
+      for (const Member& x : members) WriteMember(m, x, plant, params, fuse, 1, robot, collision);
     } else {
       WriteBody(m, b, Offset{}, plant, params, fuse, 2, robot, collision);
     }
@@ -603,14 +605,9 @@ std::string ComposeSceneXml(const PlantModel& plant, const SceneParams& params) 
     }
     out << "  </contact>\n";
   }
-  out << "  <actuator>\n";
-  for (const PlantJoint& joint : plant.joints) {
-    const double e = joint.effort;
-    out << "    <motor name=\"motor_" << joint.name << "\" joint=\"" << joint.name
-        << "\" gear=\"1\" ctrllimited=\"true\" ctrlrange=\"" << Num(-e) << " " << Num(e)
-        << "\"/>\n";
-  }
-  out << "  </actuator>\n</mujoco>\n";
+  // no actuators: the drives apply their torques as the joints' applied forces, their limits
+  // their own (simulated_robot.h)
+  out << "</mujoco>\n";
   return out.str();
 }
 

@@ -1,5 +1,6 @@
 // The MuJoCo scene: the robot generated from the same URDF the controller reads, plus a table,
-// the whiteboard, lights, named cameras and one torque motor per joint.
+// the whiteboard, lights and named cameras. No actuators: the simulated drives apply their torques
+// as the joints' applied forces (simulated_robot.h; MuJoCo's actuation stage was 8 % of its work).
 //
 // The robot part is not kept by hand. MuJoCo 2.2 imports the URDF (with fusestatic off, so the
 // tool links and the pen tip stay bodies of their own, and visuals kept), and the imported

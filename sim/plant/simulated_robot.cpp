@@ -97,10 +97,10 @@ SimulatedRobot::SimulatedRobot(const mjModel* m, const PlantModel& plant,
       tau_motor_(Eigen::VectorXd::Zero(n_)),
       tau_friction_(Eigen::VectorXd::Zero(n_)),
       tau_contacts_(Eigen::VectorXd::Zero(m->nv)) {
-  if (m->nv != n_ || m->nu != n_) {
+  if (m->nv != n_ || m->nu != 0) {
     throw std::runtime_error("the scene has " + std::to_string(m->nv) + " joints and " +
-                             std::to_string(m->nu) + " motors; the plant's URDF has " +
-                             std::to_string(n_) + " joints");
+                             std::to_string(m->nu) + " actuators; the plant's URDF has " +
+                             std::to_string(n_) + " joints, which its drives move");
   }
   substeps_ = static_cast<int>(std::lround(period_ / m->opt.timestep));
   tip_ = FindLink(m, plant.tool_link);
@@ -285,12 +285,10 @@ bool SimulatedRobot::Advance(const controller::Command& received) {
       tau_motor_(i) = demand;
       if (elastic) {
         // the link feels the spring (the sensor's torque), not the motor
-        data_->ctrl[i] = 0.0;
         // (the spring's damping of the link's own speed is MuJoCo's joint damping, implicit)
         data_->qfrc_applied[i] = stiffness_(i) * (theta_(i) - q) + spring_damping_(i) * thetad_(i);
       } else {
-        data_->ctrl[i] = tau_motor_(i);
-        data_->qfrc_applied[i] = tau_friction_(i);
+        data_->qfrc_applied[i] = tau_motor_(i) + tau_friction_(i);
       }
     }
 

@@ -61,19 +61,22 @@ struct Golden {
 // sum of the tool's) changed values at rounding only: case I's time series is the same bytes, the
 // others' differ in at most 0.17 % of their values, by about one unit in the last place of their
 // single precision (most of them joint 3's torques of the pushes, zero but for rounding), and
-// every figure of summary.json agrees to 5e-11 (relative, those above 1e-10). The hands' scenes
-// keep every link a body: the same bytes.
+// every figure of summary.json agrees to 5e-11 (relative, those above 1e-10); the hands' scenes
+// keep every link a body. The drives' torques applied as the joints' forces, not through MuJoCo's
+// motors (their sum with the friction in another order), changed values at rounding only: with
+// the folding, case I's time series is still the same bytes, the others' differ in at most 0.17 %
+// of their values (the hands' and the board's 0.001 %), every figure within 6e-11.
 constexpr Golden kGolden[] = {
-    {"case_1.yaml", "I", 0x5771cca160a15b28ULL, 0x3cb56727cdc6b0dfULL},
-    {"case_2.yaml", "II", 0x8c0058c62a535d01ULL, 0xb5c8999a64904e8cULL},
-    {"case_3.yaml", "III", 0xd2198af391e9b743ULL, 0xe62f46fe8f6abaabULL},
-    {"case_4.yaml", "IV", 0xb804943779987a72ULL, 0x31d99c8a2d11629fULL},
-    {"case_5.yaml", "V", 0x67c79525b4f422dbULL, 0x9ff884f4d6f94ad1ULL},
-    {"case_6.yaml", "VI", 0x72167ff0f25ba8e9ULL, 0xcbb686a8e5e4e2f6ULL},
+    {"case_1.yaml", "I", 0x5771cca160a15b28ULL, 0x1de40085153d3f19ULL},
+    {"case_2.yaml", "II", 0x8c0058c62a535d01ULL, 0x7e06c0a2fbea4d86ULL},
+    {"case_3.yaml", "III", 0xfd95d99b7b7941b1ULL, 0xe234931e6f3eda8fULL},
+    {"case_4.yaml", "IV", 0xd884683bb8769d6dULL, 0xc1510df731fd2c0dULL},
+    {"case_5.yaml", "V", 0x5637ea2f9a44bb53ULL, 0x8c6f156971ae7380ULL},
+    {"case_6.yaml", "VI", 0x6c13d60111990546ULL, 0xfa9c99f6d1e1d176ULL},
     // the hands (mocap bodies in MuJoCo's contacts): added with the period's closing mj_step1
     // (which the next physics step then skips unless a hand moves), which left them identical
-    {"human/press_maxwell.yaml", "press_maxwell", 0xb1833ebd397fa21cULL, 0xb39798231906cf49ULL},
-    {"human/impact_voigt.yaml", "impact_voigt", 0x5dcd8bfe21f39916ULL, 0xe8131902d983e304ULL},
+    {"human/press_maxwell.yaml", "press_maxwell", 0x0b7e3329df9dcacfULL, 0xe0db9e252c226f35ULL},
+    {"human/impact_voigt.yaml", "impact_voigt", 0x5dcd8bfe21f39916ULL, 0x146e209428e0edcaULL},
 };
 
 TEST(Golden, TheSixCasesAndTheHandsWriteTheSameTimeSeriesAndFigures) {

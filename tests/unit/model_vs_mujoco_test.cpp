@@ -32,13 +32,12 @@ ModelPtr Scene() {
 TEST(ModelVsMuJoCo, SceneLoadsWithoutWarningsWithTheRobotCamerasAndBoard) {
   const ModelPtr m = Scene();
   EXPECT_EQ(m->nv, 7);
-  EXPECT_EQ(m->nu, 7);
+  EXPECT_EQ(m->nu, 0);  // the drives apply their torques (simulated_robot.h)
   for (const char* camera : {"overview", "side", "top"}) {
     EXPECT_GE(mj_name2id(m.get(), mjOBJ_CAMERA, camera), 0) << camera;
   }
   EXPECT_GE(mj_name2id(m.get(), mjOBJ_GEOM, "whiteboard"), 0);
   EXPECT_GE(FindLink(m.get(), "pen_tip").body, 0);
-  EXPECT_NEAR(m->actuator_ctrlrange[2 * 5 + 1], 40.0, 1e-12);
   EXPECT_NEAR(m->dof_armature[0], Iiwa().armature(0), 1e-12);
 }
 
@@ -55,7 +54,7 @@ TEST(Scene, MuJoCosEmptyVirtualFileSystemIsAllZeroBytes) {
 
 // A scene no one renders is compiled without what only frames need (the textures, the visuals,
 // the floor and the table, the lights and the cameras): the same physics, step for step, to the
-// bit, under the motors and under a push.
+// bit, under joint torques and under a push.
 TEST(ModelVsMuJoCo, TheSceneNoOneDrawsSimulatesTheSame) {
   SceneParams bare;
   bare.drawn = false;
@@ -72,7 +71,7 @@ TEST(ModelVsMuJoCo, TheSceneNoOneDrawsSimulatesTheSame) {
   const DataPtr a(mj_makeData(drawn.get())), b(mj_makeData(plain.get()));
   for (mjData* d : {a.get(), b.get()}) {
     const mjModel* m = d == a.get() ? drawn.get() : plain.get();
-    for (int i = 0; i < m->nu; ++i) d->ctrl[i] = 3.0 * std::sin(i + 1.0);
+    for (int i = 0; i < m->nv; ++i) d->qfrc_applied[i] = 3.0 * std::sin(i + 1.0);
     const int elbow = mj_name2id(m, mjOBJ_BODY, "iiwa_link_4");
     for (int k = 0; k < 2000; ++k) {
       d->xfrc_applied[6 * elbow + 1] = k < 500 ? 40.0 : 0.0;
@@ -251,13 +250,16 @@ TEST(ModelVsMuJoCo, APushOnAFoldedLinkIsThePushOnItsOwnBody) {
 }
 
 // The same on a chain whose fixed links are turned and offset from one another (the iiwa's tool
-// links only move along the last axis): two joints, then two fixed links, each with a mass.
+// links only move along the last axis): a fixed mount on the base, two joints, then two fixed
+// links, each with a mass.
 TEST(ModelVsMuJoCo, TurnedFixedLinksAreFoldedWithTheirFramesAndInertia) {
   auto link = [](const std::string& name, double mass, const std::string& com) {
     return "<link name='" + name + "'><inertial><origin xyz='" + com + "' rpy='0.3 -0.2 0.5'/>" +
            "<mass value='" + std::to_string(mass) + "'/><inertia ixx='0.02' iyy='0.03' " +
-           "izz='0.015' ixy='0.001' ixz='-0.002' iyz='0.0005'/></inertial><collision><geometry>" +
-           "<box size='0.05 0.05 0.2'/></geometry></collision></link>";
+           "izz='0.015' ixy='0.001' ixz='-0.002' iyz='0.0005'/></inertial>" +
+           (name == "b" ? "<collision><geometry><box size='0.05 0.05 0.2'/></geometry></collision>"
+                        : "") +
+           "</link>";
   };
   auto joint = [](const std::string& name, const std::string& type, const std::string& parent,
                   const std::string& child, const std::string& origin) {
@@ -269,10 +271,11 @@ TEST(ModelVsMuJoCo, TurnedFixedLinksAreFoldedWithTheirFramesAndInertia) {
            "</joint>";
   };
   const std::string urdf =
-      "<robot name='turned'>" + link("base", 2.0, "0 0 0.05") + link("a", 1.5, "0.02 0 0.1") +
-      link("b", 1.0, "0 0.03 0.12") + link("holder", 0.4, "0.01 0.02 0.03") +
-      link("tool", 0.2, "0 0 0.04") +
-      joint("j1", "revolute", "base", "a", "xyz='0 0 0.1' rpy='0 0 0'") +
+      "<robot name='turned'>" + link("base", 2.0, "0 0 0.05") + link("mount", 0.5, "0 0 0.02") +
+      link("a", 1.5, "0.02 0 0.1") + link("b", 1.0, "0 0.03 0.12") +
+      link("holder", 0.4, "0.01 0.02 0.03") + link("tool", 0.2, "0 0 0.04") +
+      joint("f0", "fixed", "base", "mount", "xyz='0.1 0 0.05' rpy='0 0 0.8'") +
+      joint("j1", "revolute", "mount", "a", "xyz='0 0 0.1' rpy='0.2 0 0'") +
       joint("j2", "revolute", "a", "b", "xyz='0 0.05 0.2' rpy='1.2 0 0.3'") +
       joint("f1", "fixed", "b", "holder", "xyz='0.03 -0.02 0.25' rpy='0.4 0.7 -0.2'") +
       joint("f2", "fixed", "holder", "tool", "xyz='0.01 0.05 0.08' rpy='-0.6 0.1 0.9'") +
@@ -281,11 +284,13 @@ TEST(ModelVsMuJoCo, TurnedFixedLinksAreFoldedWithTheirFramesAndInertia) {
   std::ofstream(path) << urdf;
   const PlantModel plant = ReadPlantModel(path, "tool");
   SceneParams drawn, with_hand;
-  drawn.link_sites = {"holder"};
+  drawn.link_sites = {"mount", "holder"};
   with_hand.hands = {{0.04, "b"}};
   const ModelPtr folded = CompileXml(ComposeSceneXml(plant, drawn), "scene");
   const ModelPtr kept = CompileXml(ComposeSceneXml(plant, with_hand), "scene");
-  EXPECT_EQ(folded->nbody, 3);
+  EXPECT_EQ(folded->nbody, 3);  // the world (with the base and the mount), a, b
+  ASSERT_EQ(folded->nv, 2);
+  ASSERT_EQ(kept->nv, 2);
   const DataPtr a(mj_makeData(folded.get())), b(mj_makeData(kept.get()));
   Eigen::Matrix<double, 2, 2, Eigen::RowMajor> Ma, Mb;
   for (int trial = 0; trial < 20; ++trial) {
@@ -295,7 +300,7 @@ TEST(ModelVsMuJoCo, TurnedFixedLinksAreFoldedWithTheirFramesAndInertia) {
     }
     mj_forward(folded.get(), a.get());
     mj_forward(kept.get(), b.get());
-    for (const char* name : {"holder", "tool"}) {
+    for (const char* name : {"mount", "holder", "tool"}) {
       const LinkFrame fa = FindLink(folded.get(), name), fb = FindLink(kept.get(), name);
       ASSERT_GE(fa.site, 0) << name;
       EXPECT_LT((fa.position(a.get()) - fb.position(b.get())).norm(), 1e-14) << name;

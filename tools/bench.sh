@@ -30,27 +30,28 @@ valgrind --tool=callgrind --callgrind-out-file=build-bench/bench/step.callgrind 
   >/dev/null 2>&1
 rm -f build-bench/bench/long.json
 if ((long)); then
-  # seconds of a command, and the compiler cache's hits and misses during it
+  # a command's seconds and exit status, and the compiler cache's hits and misses during it
   cache() { ccache --print-stats 2>/dev/null | awk '/^(direct|preprocessed)_cache_hit/ {h += $2}
     /^cache_miss/ {m = $2} END {print h + 0, m + 0}'; }
   timed() {
-    local before after start
+    local before after start status=0
     before=$(cache)
     start=$(date +%s%N)
-    "$@" >/dev/null 2>&1
+    "$@" >/dev/null 2>&1 || status=$?
     after=$(cache)
-    printf '%s %s %s' "$((($(date +%s%N) - start) / 1000000))e-3" "$before" "$after"
+    printf '%s %s %s %s' "$((($(date +%s%N) - start) / 1000000))e-3" "$status" "$before" "$after"
   }
   clones=$(mktemp -d)
   trap 'rm -rf "$clones"' EXIT
   echo "== tools/paper.sh on a fresh clone, after its build"
   git clone -q . "$clones/paper"
   (cd "$clones/paper" && tools/setup.sh >/dev/null)
-  read -r paper _ <<<"$(cd "$clones/paper" && timed tools/paper.sh)"
+  read -r paper paper_status _ <<<"$(cd "$clones/paper" && timed tools/paper.sh)"
   echo "== .ci/run on a fresh clone"
   git clone -q . "$clones/ci"
-  read -r ci hits0 misses0 hits1 misses1 <<<"$(cd "$clones/ci" && timed env CI=true bash .ci/run)"
-  printf '{"paper_s": %s, "ci_s": %s, "ci_cache_hits": %d, "ci_cache_misses": %d}\n' "$paper" "$ci" \
-    $((hits1 - hits0)) $((misses1 - misses0)) >build-bench/bench/long.json
+  read -r ci ci_status hits0 misses0 hits1 misses1 <<<"$(cd "$clones/ci" && timed env CI=true bash .ci/run)"
+  printf '{"paper_s": %s, "paper_status": %d, "ci_s": %s, "ci_status": %d, "ci_cache_hits": %d, "ci_cache_misses": %d}\n' \
+    "$paper" "$paper_status" "$ci" "$ci_status" $((hits1 - hits0)) $((misses1 - misses0)) \
+    >build-bench/bench/long.json
 fi
 /usr/bin/python3 tools/bench_table.py build-bench/bench

@@ -153,12 +153,15 @@ def main(directory):
     if os.path.exists(long_path):
         with open(long_path) as f:
             long = json.load(f)
-        row("tools/paper.sh on a fresh clone, after its build", minutes(long["paper_s"]), "<= 2 min",
-            long["paper_s"] <= 120)
+        def ended(key):
+            status = long.get(key + "_status", 0)
+            return "" if status == 0 else " **and failed** (exit %d)" % status
+        row("tools/paper.sh on a fresh clone, after its build", minutes(long["paper_s"]) + ended("paper"),
+            "<= 2 min", long["paper_s"] <= 120 and long.get("paper_status", 0) == 0)
         row(".ci/run on a fresh clone, build included",
-            "%s (the compiler cache: %d hits, %d misses)" % (
-                minutes(long["ci_s"]), long["ci_cache_hits"], long["ci_cache_misses"]),
-            "<= 8 min", long["ci_s"] <= 480)
+            "%s (the compiler cache: %d hits, %d misses)%s" % (
+                minutes(long["ci_s"]), long["ci_cache_hits"], long["ci_cache_misses"], ended("ci")),
+            "<= 8 min", long["ci_s"] <= 480 and long.get("ci_status", 0) == 0)
 
     print("\n| what | measured (median) | budget | |\n|---|---|---|---|")
     for what, figure, budget, met in rows:

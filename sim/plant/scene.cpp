@@ -197,30 +197,36 @@ void WriteInertial(const mjModel* m, const std::vector<Member>& members, const P
     }
     return;
   }
+  // each member's mass, centre of mass and inertia about it, in the first's frame
+  struct Part {
+    double mass;
+    Eigen::Vector3d com;
+    Eigen::Matrix3d inertia;
+  };
+  std::vector<Part> parts;
   double mass = 0.0;
   Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
   for (const Member& x : members) {
-    const double mi = MassScale(m, x.body, plant) * m->body_mass[x.body];
-    const Offset c = Then(x.offset, m->body_ipos + 3 * x.body, m->body_iquat + 4 * x.body);
-    mass += mi;
-    first_moment += mi * Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]);
-  }
-  if (!(mass > 0.0)) return;
-  const Eigen::Vector3d com = first_moment / mass;
-  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
-  for (const Member& x : members) {
     const double scale = MassScale(m, x.body, plant);
     const double mi = scale * m->body_mass[x.body];
-    if (!(mi > 0.0)) continue;
     const Offset c = Then(x.offset, m->body_ipos + 3 * x.body, m->body_iquat + 4 * x.body);
+    const Eigen::Vector3d com(c.pos[0], c.pos[1], c.pos[2]);
+    mass += mi;
+    first_moment += mi * com;
+    if (!(mi > 0.0)) continue;
     mjtNum R[9];
     mju_quat2Mat(R, c.quat);
     const Eigen::Matrix3d Rc = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R);
     const Eigen::Vector3d principal(m->body_inertia[3 * x.body], m->body_inertia[3 * x.body + 1],
                                     m->body_inertia[3 * x.body + 2]);
-    const Eigen::Vector3d r = Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]) - com;
-    I += Rc * (scale * principal).asDiagonal() * Rc.transpose() +
-         mi * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+    parts.push_back({mi, com, Rc * (scale * principal).asDiagonal() * Rc.transpose()});
+  }
+  if (!(mass > 0.0)) return;
+  const Eigen::Vector3d com = first_moment / mass;
+  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+  for (const Part& x : parts) {  // each about the common centre of mass (parallel axes)
+    const Eigen::Vector3d r = x.com - com;
+    I += x.inertia + x.mass * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
   }
   // its principal axes and moments (MuJoCo's own for a fullinertia are good to about 1e-7 only)
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(I);
@@ -424,17 +430,9 @@ LinkFrame FindLink(const mjModel* m, const std::string& name) {
 std::vector<std::string> LinkNames(const mjModel* m) {
   std::vector<std::string> names;
   const int text = mj_name2id(m, mjOBJ_TEXT, kLinksText);
-  if (text >= 0) {  // the robot's links as the scene lists them, folded or not
-    std::istringstream words(std::string(m->text_data + m->text_adr[text]));
-    for (std::string w; words >> w;) names.push_back(w);
-    return names;
-  }
-  for (int b = 1; b < m->nbody; ++b) {
-    if (m->body_mocapid[b] < 0) names.push_back(mj_id2name(m, mjOBJ_BODY, b));
-  }
-  for (int s = 0; s < m->nsite; ++s) {
-    if (m->site_group[s] == kLinkSiteGroup) names.push_back(mj_id2name(m, mjOBJ_SITE, s));
-  }
+  if (text < 0) return names;  // not a scene of ComposeSceneXml's
+  std::istringstream words(std::string(m->text_data + m->text_adr[text]));
+  for (std::string w; words >> w;) names.push_back(w);
   return names;
 }
 
@@ -479,7 +477,7 @@ std::string ComposeSceneXml(const PlantModel& plant, const SceneParams& params) 
   std::vector<CollisionGeom> collision;
   // where nothing touches the robot, a link rigidly fixed to another (the base to the world, the
   // tool's links to the last) is folded into it: MuJoCo's pipeline works body by body, and the
-  // 12 links of the iiwa with its pen are 7 bodies (scene.h)
+  // 12 links of the iiwa with its pen are 7 bodies besides the world (scene.h)
   const bool fuse = params.hands.empty() && params.pen_tip_radius_m <= 0.0;
   for (int b = 1; b < m->nbody; ++b) {
     if (m->body_parentid[b] != 0) continue;

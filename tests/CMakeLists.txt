@@ -57,6 +57,7 @@ testbed_add_test(controller_tests unit
 
 testbed_add_test(sim_tests unit
   unit/model_vs_mujoco_test.cpp
+  unit/damage_test.cpp
   unit/scenario_test.cpp
   unit/trace_test.cpp
   unit/figures_test.cpp

@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
   std::string profile;
   bool update = false, resume = false;
   // rendering
-  bool render = false, render_all = false, mp4 = false;
+  bool render = false, render_all = false, mp4 = false, render_whole = false;
   std::string cameras = "overview", size = "1280x720", render_dir = "renders";
   double fps = 30.0;
   auto add_render_options = [&](CLI::App* cmd) {
@@ -70,6 +70,9 @@ int main(int argc, char** argv) {
     cmd->add_option("--size", size, "frame size WIDTHxHEIGHT (default 1280x720)");
     cmd->add_option("--render-dir", render_dir, "where frames go (default renders)");
     cmd->add_flag("--mp4", mp4, "also assemble an MP4 per camera (needs ffmpeg)");
+    cmd->add_flag("--render-whole", render_whole,
+                  "draw every frame whole (slower, the same frames: by default a frame redraws "
+                  "only what changed since the one before)");
   };
   uint64_t seed = 0;
   int rep = 0, reps = 10, jobs = 1;
@@ -198,11 +201,13 @@ int main(int argc, char** argv) {
     render_options.fps = fps;
     render_options.dir = render_dir;
     render_options.mp4 = mp4;
+    render_options.redraw_changed_only = !render_whole;
   }
   std::vector<std::string> render_args = {
       "--cameras", cameras, "--fps",        std::to_string(fps),
       "--size",    size,    "--render-dir", std::filesystem::absolute(render_dir).string()};
   if (mp4) render_args.push_back("--mp4");
+  if (render_whole) render_args.push_back("--render-whole");
 
   if (*keys) {
     std::cout << sim::OutputKeysMarkdown();

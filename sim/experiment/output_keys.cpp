@@ -26,6 +26,9 @@ const std::vector<KeyInfo> kSummaryKeys = {
      "wall time of the simulation: the run and its push-free reference, rendering apart"},
     {"realtime_factor", "1", "duration_s / wall_time_s"},
     {"render_wall_time_s", "s", "wall time of the frames: context, rendering and PNGs (0: none)"},
+    {"render_redrawn_share", "1",
+     "share of the frames' pixels whose scene was drawn again, the others kept from the frame "
+     "before (1: every frame drawn whole; 0: no frames)"},
 };
 
 const std::vector<KeyInfo> kPushKeys = {

@@ -238,6 +238,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   summary.wall_time_s = wall;
   summary.realtime_factor = wall > 0.0 ? summary.duration_s / wall : 0.0;
   summary.render_wall_time_s = render_wall;
+  summary.render_redrawn_share = renderer ? renderer->redrawn_share() : 0.0;
 
   // files, all or nothing
   result.directory = RunDirectory(options.out_dir, s.case_name, options.rep).string();

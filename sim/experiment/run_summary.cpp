@@ -236,6 +236,7 @@ std::vector<std::pair<std::string, double>> RunSummary::Numbers() const {
   out.emplace_back("wall_time_s", wall_time_s);
   out.emplace_back("realtime_factor", realtime_factor);
   out.emplace_back("render_wall_time_s", render_wall_time_s);
+  out.emplace_back("render_redrawn_share", render_redrawn_share);
   return out;
 }
 
@@ -247,7 +248,7 @@ std::optional<double> RunSummary::Number(const std::string& key) const {
 }
 
 const std::vector<std::string> kTimingKeys = {"wall_time_s", "realtime_factor",
-                                              "render_wall_time_s"};
+                                              "render_wall_time_s", "render_redrawn_share"};
 
 std::string SummaryJson(const RunSummary& s) {
   json j;
@@ -281,6 +282,7 @@ std::string SummaryJson(const RunSummary& s) {
     j["wall_time_s"] = s.wall_time_s;
     j["realtime_factor"] = s.realtime_factor;
     j["render_wall_time_s"] = s.render_wall_time_s;
+    j["render_redrawn_share"] = s.render_redrawn_share;
   }
   return j.dump(2) + "\n";
 }
@@ -318,6 +320,7 @@ RunSummary ReadRunSummary(const std::string& path) {
     s.wall_time_s = j.at("wall_time_s").get<double>();
     s.realtime_factor = j.at("realtime_factor").get<double>();
     s.render_wall_time_s = j.value("render_wall_time_s", 0.0);
+    s.render_redrawn_share = j.value("render_redrawn_share", 0.0);
   } catch (const json::exception& e) {
     throw std::runtime_error(path + ": not a run's summary.json: " + e.what());
   }

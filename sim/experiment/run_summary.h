@@ -98,6 +98,8 @@ struct RunSummary {
   // timing: the simulation's wall time (the run and its push-free reference, rendering apart)
   // and its real-time factor; the rendering's own wall time (its context, frames and PNGs)
   double wall_time_s = 0.0, realtime_factor = 0.0, render_wall_time_s = 0.0;
+  // the share of the frames' pixels drawn again (1: every frame drawn whole; 0: no frames)
+  double render_redrawn_share = 0.0;
 
   bool ok() const { return status == "ok"; }
   bool tracked() const { return tracking == "ok"; }
@@ -106,7 +108,8 @@ struct RunSummary {
   std::optional<double> Number(const std::string& key) const;
 };
 
-// the keys of summary.json that differ between two runs of the same scenario and seed
+// the keys of summary.json that differ between two runs of the same scenario and seed: the
+// timing, and how its frames were drawn
 extern const std::vector<std::string> kTimingKeys;
 
 std::string SummaryJson(const RunSummary& summary);  // the file's text

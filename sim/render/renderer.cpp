@@ -3,11 +3,14 @@
 #include <GL/osmesa.h>
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
+
+#include "sim/render/damage.h"
 
 namespace fs = std::filesystem;
 
@@ -64,6 +67,33 @@ void AddPolyline(mjvScene& scn, const std::vector<Eigen::Vector3d>& points, doub
   }
 }
 
+// a bound of the rectangle mjr_overlay covers at the top left with two columns of lines (its
+// text and the dark box behind it), in window pixels from the bottom left: MuJoCo 2.2 draws each
+// column in a box 5 + its widest line + 8 pixels wide, 5 + its lines' heights and 5 between them
+// high, 5 pixels from the frame's top and left edges, the second column 2 pixels into the first's
+PixelRect OverlayBound(const std::string& labels, const std::string& values, const mjrContext& con,
+                       int width, int height) {
+  constexpr int kPad = 5, kMargin = 4;
+  auto box = [&con](const std::string& text, int* h) {
+    int w = 0, line = 0, lines = 1;
+    for (const char ch : text) {
+      if (ch == '\n') {
+        ++lines, line = 0;
+        continue;
+      }
+      const int c = static_cast<unsigned char>(ch);
+      line += c < 127 ? con.charWidth[c] : con.charHeight;
+      w = std::max(w, line);
+    }
+    *h = kPad + lines * con.charHeight + (lines - 1) * kPad;
+    return kPad + w + 8;
+  };
+  int h_labels = 0, h_values = 0;
+  const int w = kPad + box(labels, &h_labels) - 2 + box(values, &h_values) + kMargin;
+  const int h = kPad + 1 + std::max(h_labels, h_values) + kMargin;
+  return PixelRect{0, height - h, w, height}.Intersected({0, 0, width, height});
+}
+
 }  // namespace
 
 struct FrameRenderer::Gl {
@@ -73,6 +103,8 @@ struct FrameRenderer::Gl {
   mjvOption option;
   mjvCamera camera;
   mjrContext render;
+  SceneDamage damage;
+  Backdrop backdrop;  // the scene under the text
 };
 
 FrameRenderer::FrameRenderer(const mjModel* m, const RenderOptions& options,
@@ -120,6 +152,7 @@ FrameRenderer::~FrameRenderer() {
   }
   cv_.notify_all();
   if (writer_.joinable()) writer_.join();
+  gl_->backdrop.Release();
   mjr_freeContext(&gl_->render);
   mjv_freeScene(&gl_->scene);
   if (copy_ != nullptr) mj_deleteData(copy_);
@@ -131,7 +164,7 @@ int FrameRenderer::CameraId(const std::string& name) const {
 }
 
 void FrameRenderer::Draw(const mjData* d, int camera, const std::vector<PushArrow>& pushes,
-                         const InkTrail& ink, double circle_error, bool overlay) {
+                         const InkTrail& ink, double circle_error, bool overlay, bool in_part) {
   // the scene from a copy of the state
   mj_copyData(copy_, model_, d);
   gl_->camera.type = mjCAMERA_FIXED;
@@ -162,20 +195,39 @@ void FrameRenderer::Draw(const mjData* d, int camera, const std::vector<PushArro
     g->category = mjCAT_DECOR;
   }
 
-  // render, then the text
+  // the text
+  std::string labels = "case", values = case_name_;
+  for (const auto& [label, value] : caption_) labels += "\n" + label, values += "\n" + value;
+  char now[64];
+  std::snprintf(now, sizeof(now), "\n%.3f s\n%.1f um", d->time, circle_error * 1e6);
+  labels += "\ntime\ncircle error";
+  values += now;
+
+  // the scene where it changed since the last frame (all of it, but for a sequence of one
+  // camera), the text over it, the pixels
   const mjrRect viewport{0, 0, options_.width, options_.height};
-  mjr_render(viewport, &scn, &gl_->render);
+  const PixelRect text =
+      overlay ? OverlayBound(labels, values, gl_->render, options_.width, options_.height)
+              : PixelRect{};
+  const std::vector<PixelRect> changed = RenderScene(&scn, text, in_part);
   if (overlay) {
-    std::string labels = "case", values = case_name_;
-    for (const auto& [label, value] : caption_) labels += "\n" + label, values += "\n" + value;
-    char now[64];
-    std::snprintf(now, sizeof(now), "\n%.3f s\n%.1f um", d->time, circle_error * 1e6);
-    labels += "\ntime\ncircle error";
-    values += now;
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels.c_str(), values.c_str(),
                 &gl_->render);
   }
-  mjr_readPixels(rgb_.data(), nullptr, viewport, &gl_->render);
+  for (const PixelRect& rect : changed) {
+    if (rect.empty()) continue;
+    const int w = rect.x1 - rect.x0;
+    if (w == options_.width && rect.y1 - rect.y0 == options_.height) {
+      mjr_readPixels(rgb_.data(), nullptr, viewport, &gl_->render);
+      continue;
+    }
+    part_.resize(static_cast<size_t>(w) * (rect.y1 - rect.y0) * 3);
+    mjr_readPixels(part_.data(), nullptr, {rect.x0, rect.y0, w, rect.y1 - rect.y0}, &gl_->render);
+    for (int y = rect.y0; y < rect.y1; ++y) {
+      std::copy_n(part_.data() + static_cast<size_t>(y - rect.y0) * w * 3, w * 3,
+                  rgb_.data() + (static_cast<size_t>(y) * options_.width + rect.x0) * 3);
+    }
+  }
 
   // rows bottom-up to top-down
   const size_t row = static_cast<size_t>(options_.width) * 3;
@@ -184,10 +236,52 @@ void FrameRenderer::Draw(const mjData* d, int camera, const std::vector<PushArro
   }
 }
 
+std::vector<PixelRect> FrameRenderer::RenderScene(mjvScene* scn, const PixelRect& text,
+                                                  bool in_part) {
+  const mjrRect viewport{0, 0, options_.width, options_.height};
+  const PixelRect whole{0, 0, options_.width, options_.height};
+  mjrContext& con = gl_->render;
+  drawn_pixels_ += whole.area();
+  // a part: what changed, and the scene under the text where the last frame's cannot be put back
+  if (in_part && options_.redraw_changed_only) {
+    SceneDamage& damage = gl_->damage;
+    const PixelRect changed =
+        damage.WithWholeLines(damage.Update(*scn, con, options_.width, options_.height));
+    if (!(changed == whole)) {
+      std::vector<PixelRect> out{changed};
+      auto redraw = [&](const PixelRect& rect) {
+        const RedrawOnly only(rect, con.offFBO, damage.moved(), con.shadowSize);
+        mjr_render(viewport, scn, &con);
+        redrawn_pixels_ += rect.area();
+      };
+      if (!changed.empty()) redraw(changed);
+      if (text.empty()) return out;
+      if (changed.Intersected(text).empty() && gl_->backdrop.Restore(text, con.offFBO)) {
+        out.push_back(text);
+      } else {
+        out.push_back(damage.WithWholeLines(text));
+        redraw(out.back());
+        gl_->backdrop.Save(text, con.offFBO, con.offColor, options_.width, options_.height);
+      }
+      return out;
+    }
+  } else {
+    gl_->damage.Reset();
+  }
+  mjr_render(viewport, scn, &con);
+  redrawn_pixels_ += whole.area();
+  if (!text.empty()) {
+    gl_->backdrop.Save(text, con.offFBO, con.offColor, options_.width, options_.height);
+  } else {
+    gl_->backdrop.Forget();
+  }
+  return {whole};
+}
+
 void FrameRenderer::Render(const mjData* d, double circle_error,
                            const std::vector<PushArrow>& pushes, const InkTrail& ink) {
   for (const std::string& name : options_.cameras) {
-    Draw(d, CameraId(name), pushes, ink, circle_error, true);
+    Draw(d, CameraId(name), pushes, ink, circle_error, true, options_.cameras.size() == 1);
     char file[32];
     std::snprintf(file, sizeof(file), "frame_%05d.png", frame_);
     Job job{(fs::path(out_dir_) / name / file).string(), flipped_};
@@ -251,7 +345,7 @@ Image FrameRenderer::Capture(const mjData* d, const std::string& camera,
   if (id < 0) throw std::runtime_error("the scene has no camera '" + camera + "'");
   gl_->scene.flags[mjRND_SEGMENT] = segmentation;
   gl_->scene.flags[mjRND_IDCOLOR] = segmentation;
-  Draw(d, id, pushes, ink, 0.0, !segmentation);
+  Draw(d, id, pushes, ink, 0.0, !segmentation, false);
   gl_->scene.flags[mjRND_SEGMENT] = 0;
   gl_->scene.flags[mjRND_IDCOLOR] = 0;
   Image image;

@@ -22,6 +22,7 @@
 #include <thread>
 #include <vector>
 
+#include "sim/render/gl_clip.h"
 #include "sim/render/image.h"
 #include "sim/render/ink.h"
 
@@ -37,6 +38,9 @@ struct RenderOptions {
   int width = 1280, height = 720;
   double fps = 30.0;
   bool mp4 = false;  // also assemble <camera>.mp4 with ffmpeg
+  // redraw of each frame only the part that may differ from the frame before (the same bytes as
+  // the whole frame: sim/render/damage.h); false: every frame drawn whole
+  bool redraw_changed_only = true;
 };
 
 struct PushArrow {
@@ -65,6 +69,11 @@ class FrameRenderer {
   Eigen::Vector2d Project(const mjData* d, const std::string& camera,
                           const Eigen::Vector3d& p) const;
   int frames() const { return frame_; }
+  // the share of the frames' pixels whose scene was drawn again, the others kept from the frame
+  // before (1: every frame drawn whole)
+  double redrawn_share() const {
+    return drawn_pixels_ > 0 ? static_cast<double>(redrawn_pixels_) / drawn_pixels_ : 1.0;
+  }
 
   // the overlay's lines after the case: (label, value), e.g. ("law", "Maxwell: Md 2, ...")
   void SetCaption(std::vector<std::pair<std::string, std::string>> caption) {
@@ -78,8 +87,12 @@ class FrameRenderer {
     std::string path;
     std::vector<uint8_t> rgb;
   };
+  // in_part: the frame follows one of the same camera, and only what changed need be redrawn
   void Draw(const mjData* d, int camera, const std::vector<PushArrow>& pushes, const InkTrail& ink,
-            double circle_error, bool overlay);
+            double circle_error, bool overlay, bool in_part);
+  // renders the scene (whole, or where it changed and under the text `text`); the rectangles of
+  // the frame that changed
+  std::vector<PixelRect> RenderScene(mjvScene* scn, const PixelRect& text, bool in_part);
   void Writer();
   int CameraId(const std::string& name) const;
 
@@ -91,8 +104,9 @@ class FrameRenderer {
   struct Gl;
   std::unique_ptr<Gl> gl_;
   mjData* copy_ = nullptr;
-  std::vector<uint8_t> rgb_, flipped_;
+  std::vector<uint8_t> rgb_, flipped_, part_;
   int frame_ = 0;
+  long redrawn_pixels_ = 0, drawn_pixels_ = 0;
 
   std::mutex mutex_;
   std::condition_variable cv_;

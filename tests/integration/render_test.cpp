@@ -300,6 +300,56 @@ TEST(Render, RenderingTwiceGivesTheSameBytesAndNeverChangesTheSimulation) {
   EXPECT_NEAR(rendered.realtime_factor, 0.4 / rendered.wall_time_s, 1e-6);
 }
 
+// A frame redraws only what changed since the frame before (sim/render/damage.h): the arm, its
+// shadow, the ink, the arrows, the hands, the text. Every frame is the frame drawn whole, to the
+// byte: case VI (the wag, a push's arrow from 2.72 s, the ink growing, the arm's shadow on the
+// table and the board) and a hand pressing the elbow (a translucent sphere and its shadow).
+TEST(Render, AFrameRedrawnWhereItChangedIsTheFrameDrawnWhole) {
+  struct Run {
+    std::string scenario, settings;
+    int frames;
+  };
+  // at 1280 x 720 the text lies apart from the arm (its backdrop is put back), at 640 x 360 they
+  // overlap (the scene under the text is drawn again)
+  const std::vector<Run> runs = {
+      {"case_6.yaml",
+       "--set simulation.duration_s=3.4 --set circle.duration_s=17.3 --size 1280x720", 34},
+      {"human/press_maxwell.yaml", "--set simulation.duration_s=3.0 --size 640x360", 30}};
+  for (const Run& r : runs) {
+    SCOPED_TRACE(r.scenario);
+    const fs::path dir = testing_support::TempPath("render_in_part");
+    fs::remove_all(dir);
+    for (const char* way : {"part", "whole"}) {
+      const auto run = testing_support::Shell(
+          std::string(testing_support::kTestbedBinary) + " run " + kSource + "/scenarios/" +
+          r.scenario + " --quiet " + r.settings + " --render --fps 10 --out " +
+          (dir / way / "results").string() + " --render-dir " + (dir / way / "renders").string() +
+          (std::string(way) == "whole" ? " --render-whole" : ""));
+      ASSERT_EQ(run.code, 0) << run.output;
+    }
+    int frames = 0;
+    for (const auto& e : fs::recursive_directory_iterator(dir / "part" / "renders")) {
+      if (e.path().extension() != ".png") continue;
+      ++frames;
+      const fs::path whole =
+          dir / "whole" / "renders" / fs::relative(e.path(), dir / "part" / "renders");
+      EXPECT_TRUE(Slurp(e.path()) == Slurp(whole)) << e.path() << " differs from " << whole;
+    }
+    EXPECT_EQ(frames, r.frames);
+    const auto summary = [&](const char* way) {
+      for (const auto& e : fs::recursive_directory_iterator(dir / way / "results")) {
+        if (e.path().filename() == "summary.json") return ReadRunSummary(e.path().string());
+      }
+      return RunSummary{};
+    };
+    EXPECT_EQ(summary("whole").render_redrawn_share, 1.0);
+    // the part redrawn: the first frame whole, then the arm and the text (a third of the frame)
+    const double share = summary("part").render_redrawn_share;
+    EXPECT_GT(share, 0.05);
+    EXPECT_LT(share, 0.6);
+  }
+}
+
 // Fig. 11: each case on a board of its own, so that no case's ink hides another's
 // --mp4: a video of each camera beside its frames, one video frame per PNG (tools/setup.sh
 // installs ffmpeg)

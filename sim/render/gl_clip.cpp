@@ -1,0 +1,258 @@
+#include "sim/render/gl_clip.h"
+
+#include <GL/osmesa.h>
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <type_traits>
+
+namespace sim {
+
+PixelRect PixelRect::United(const PixelRect& o) const {
+  if (empty()) return o;
+  if (o.empty()) return *this;
+  return {std::min(x0, o.x0), std::min(y0, o.y0), std::max(x1, o.x1), std::max(y1, o.y1)};
+}
+
+PixelRect PixelRect::Intersected(const PixelRect& o) const {
+  return {std::max(x0, o.x0), std::max(y0, o.y0), std::min(x1, o.x1), std::min(y1, o.y1)};
+}
+
+namespace {
+
+using GetProc = OSMESAproc (*)(const char*);
+
+// OSMesa's own function (the renderer has loaded the library before MuJoCo asks for any)
+GetProc RealGetProc() {
+  static const GetProc real = [] {
+    for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"}) {
+      if (void* lib = dlopen(name, RTLD_NOW | RTLD_NOLOAD)) {
+        return reinterpret_cast<GetProc>(dlsym(lib, "OSMesaGetProcAddress"));
+      }
+    }
+    return static_cast<GetProc>(nullptr);
+  }();
+  return real;
+}
+
+// OSMesa's own GL functions that this unit calls
+struct Real {
+  void (*enable)(GLenum) = nullptr;
+  void (*disable)(GLenum) = nullptr;
+  void (*scissor)(GLint, GLint, GLsizei, GLsizei) = nullptr;
+  void (*get_floats)(GLenum, GLfloat*) = nullptr;
+  PFNGLBINDFRAMEBUFFERPROC bind_framebuffer = nullptr;
+  PFNGLGENFRAMEBUFFERSPROC gen_framebuffers = nullptr;
+  PFNGLDELETEFRAMEBUFFERSPROC delete_framebuffers = nullptr;
+  PFNGLGENRENDERBUFFERSPROC gen_renderbuffers = nullptr;
+  PFNGLDELETERENDERBUFFERSPROC delete_renderbuffers = nullptr;
+  PFNGLBINDRENDERBUFFERPROC bind_renderbuffer = nullptr;
+  PFNGLGETRENDERBUFFERPARAMETERIVPROC renderbuffer_parameter = nullptr;
+  PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC storage = nullptr;
+  PFNGLFRAMEBUFFERRENDERBUFFERPROC attach = nullptr;
+  PFNGLCHECKFRAMEBUFFERSTATUSPROC status = nullptr;
+  PFNGLBLITFRAMEBUFFERPROC blit = nullptr;
+};
+
+const Real& RealGl() {
+  static const Real real = [] {
+    Real r;
+    const GetProc get = RealGetProc();
+    if (get == nullptr) return r;
+    auto load = [get](const char* name, auto* f) {
+      *f = reinterpret_cast<std::remove_pointer_t<decltype(f)>>(get(name));
+    };
+    load("glEnable", &r.enable);
+    load("glDisable", &r.disable);
+    load("glScissor", &r.scissor);
+    load("glGetFloatv", &r.get_floats);
+    load("glBindFramebuffer", &r.bind_framebuffer);
+    load("glGenFramebuffers", &r.gen_framebuffers);
+    load("glDeleteFramebuffers", &r.delete_framebuffers);
+    load("glGenRenderbuffers", &r.gen_renderbuffers);
+    load("glDeleteRenderbuffers", &r.delete_renderbuffers);
+    load("glBindRenderbuffer", &r.bind_renderbuffer);
+    load("glGetRenderbufferParameteriv", &r.renderbuffer_parameter);
+    load("glRenderbufferStorageMultisample", &r.storage);
+    load("glFramebufferRenderbuffer", &r.attach);
+    load("glChecGL_FRAMEBUFFERStatus", &r.status);
+    load("glBlitFramebuffer", &r.blit);
+    return r;
+  }();
+  return real;
+}
+
+// the open scope of this thread: its rectangle, the frame's buffer, whether that buffer is bound
+struct Clip {
+  bool open = false;
+  PixelRect rect;     // the frame's
+  PixelRect current;  // the bound buffer's: the frame's or the shadow map's
+  GLuint frame_buffer = 0;
+  const std::vector<Capsule>* casters = nullptr;
+  int shadow_size = 0;
+};
+thread_local Clip clip;
+std::atomic<bool> intercepting{false};
+
+void ScissorOn(const PixelRect& r) {
+  RealGl().enable(GL_SCISSOR_TEST);
+  RealGl().scissor(r.x0, r.y0, std::max(0, r.x1 - r.x0), std::max(0, r.y1 - r.y0));
+}
+
+// texels of the shadow map (MuJoCo draws it in the viewport (1, 1, size - 2, size - 2)) to draw
+// again: around the casters' projections under the current projection and view; the whole map
+// where one is not in front
+constexpr int kShadowMarginTexels = 2;
+PixelRect ShadowTexels() {
+  const int size = clip.shadow_size;
+  const PixelRect whole{0, 0, size, size};
+  float projection[16], view[16];
+  RealGl().get_floats(GL_PROJECTION_MATRIX, projection);
+  RealGl().get_floats(GL_MODELVIEW_MATRIX, view);
+  PixelRect texels;
+  for (const Capsule& c : *clip.casters) {
+    float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+    for (const float* end : {c.a, c.b}) {
+      for (int corner = 0; corner < 8; ++corner) {
+        const float p[4] = {end[0] + (corner & 1 ? c.radius : -c.radius),
+                            end[1] + (corner & 2 ? c.radius : -c.radius),
+                            end[2] + (corner & 4 ? c.radius : -c.radius), 1.0f};
+        float e[4], q[4];  // eye and clip coordinates (column-major matrices)
+        for (int i = 0; i < 4; ++i)
+          e[i] = view[i] * p[0] + view[4 + i] * p[1] + view[8 + i] * p[2] + view[12 + i] * p[3];
+        for (int i = 0; i < 4; ++i) {
+          q[i] = projection[i] * e[0] + projection[4 + i] * e[1] + projection[8 + i] * e[2] +
+                 projection[12 + i] * e[3];
+        }
+        if (!(q[3] > 1e-6f)) return whole;
+        const float x = 1.0f + (q[0] / q[3] + 1.0f) * 0.5f * (size - 2);
+        const float y = 1.0f + (q[1] / q[3] + 1.0f) * 0.5f * (size - 2);
+        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      }
+    }
+    const PixelRect r{static_cast<int>(std::floor(x0)) - kShadowMarginTexels,
+                      static_cast<int>(std::floor(y0)) - kShadowMarginTexels,
+                      static_cast<int>(std::ceil(x1)) + kShadowMarginTexels,
+                      static_cast<int>(std::ceil(y1)) + kShadowMarginTexels};
+    texels = texels.United(r.Intersected(whole));
+  }
+  return texels;
+}
+
+void WrappedDisable(GLenum cap) {
+  if (cap == GL_SCISSOR_TEST && clip.open) return;
+  RealGl().disable(cap);
+}
+
+void WrappedScissor(GLint x, GLint y, GLsizei w, GLsizei h) {
+  if (!clip.open) return RealGl().scissor(x, y, w, h);
+  const PixelRect r = PixelRect{x, y, x + w, y + h}.Intersected(clip.current);
+  RealGl().scissor(r.x0, r.y0, std::max(0, r.x1 - r.x0), std::max(0, r.y1 - r.y0));
+}
+
+void WrappedBindFramebuffer(GLenum target, GLuint buffer) {
+  RealGl().bind_framebuffer(target, buffer);
+  if (!clip.open || target == GL_READ_FRAMEBUFFER) return;
+  clip.current = buffer == clip.frame_buffer ? clip.rect : ShadowTexels();
+  ScissorOn(clip.current);
+}
+
+}  // namespace
+
+RedrawOnly::RedrawOnly(const PixelRect& rect, unsigned frame_buffer,
+                       const std::vector<Capsule>& casters, int shadow_size) {
+  clip.open = true;
+  clip.rect = clip.current = rect;
+  clip.frame_buffer = frame_buffer;
+  clip.casters = &casters;
+  clip.shadow_size = shadow_size;
+  RealGl().bind_framebuffer(GL_FRAMEBUFFER, frame_buffer);
+  ScissorOn(clip.rect);
+}
+
+RedrawOnly::~RedrawOnly() {
+  clip.open = false;
+  clip.casters = nullptr;
+  RealGl().bind_framebuffer(GL_FRAMEBUFFER, clip.frame_buffer);
+  RealGl().disable(GL_SCISSOR_TEST);
+}
+
+namespace {
+
+void Blit(GLuint from, GLuint to, const PixelRect& r) {
+  RealGl().bind_framebuffer(GL_READ_FRAMEBUFFER, from);
+  RealGl().bind_framebuffer(GL_DRAW_FRAMEBUFFER, to);
+  RealGl().blit(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+}  // namespace
+
+Backdrop::~Backdrop() { Release(); }
+
+void Backdrop::Release() {
+  if (frame_buffer_ != 0) RealGl().delete_framebuffers(1, &frame_buffer_);
+  if (color_ != 0) RealGl().delete_renderbuffers(1, &color_);
+  frame_buffer_ = color_ = 0;
+  valid_ = false;
+}
+
+bool Backdrop::Save(const PixelRect& rect, unsigned frame_buffer, unsigned color_renderbuffer,
+                    int width, int height) {
+  const Real& gl = RealGl();
+  valid_ = false;
+  if (gl.blit == nullptr || rect.empty()) return false;
+  if (frame_buffer_ == 0 || width != width_ || height != height_) {
+    // a colour buffer of the frame's format, size and samples
+    GLint format = 0, samples = 0;
+    gl.bind_renderbuffer(GL_RENDERBUFFER, color_renderbuffer);
+    gl.renderbuffer_parameter(GL_RENDERBUFFER, GL_RENDERBUFFER_INTERNAL_FORMAT, &format);
+    gl.renderbuffer_parameter(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &samples);
+    if (color_ == 0) gl.gen_renderbuffers(1, &color_);
+    gl.bind_renderbuffer(GL_RENDERBUFFER, color_);
+    gl.storage(GL_RENDERBUFFER, samples, format, width, height);
+    if (frame_buffer_ == 0) gl.gen_framebuffers(1, &frame_buffer_);
+    RealGl().bind_framebuffer(GL_FRAMEBUFFER, frame_buffer_);
+    gl.attach(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
+    const bool complete = gl.status(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    RealGl().bind_framebuffer(GL_FRAMEBUFFER, frame_buffer);
+    if (!complete) return false;
+    width_ = width, height_ = height;
+  }
+  Blit(frame_buffer, frame_buffer_, rect);
+  RealGl().bind_framebuffer(GL_FRAMEBUFFER, frame_buffer);
+  saved_ = rect;
+  valid_ = true;
+  return true;
+}
+
+bool Backdrop::Restore(const PixelRect& rect, unsigned frame_buffer) const {
+  if (!valid_ || !(rect == saved_)) return false;
+  Blit(frame_buffer_, frame_buffer, rect);
+  RealGl().bind_framebuffer(GL_FRAMEBUFFER, frame_buffer);
+  return true;
+}
+
+bool Intercepting() { return intercepting.load(); }
+
+}  // namespace sim
+
+// MuJoCo's lookup of the GL functions (see the header); exported from the executable by the link
+// option that CMakeLists.txt gives the render layer
+extern "C" __attribute__((visibility("default"))) OSMESAproc OSMesaGetProcAddress(
+    const char* name) {
+  using sim::intercepting;
+  const sim::GetProc real = sim::RealGetProc();
+  if (real == nullptr) return nullptr;
+  if (std::strcmp(name, "glDisable") == 0) {
+    intercepting = true;
+    return reinterpret_cast<OSMESAproc>(&sim::WrappedDisable);
+  }
+  if (std::strcmp(name, "glScissor") == 0)
+    return reinterpret_cast<OSMESAproc>(&sim::WrappedScissor);
+  if (std::strcmp(name, "glBindFramebuffer") == 0)
+    return reinterpret_cast<OSMESAproc>(&sim::WrappedBindFramebuffer);
+  return real(name);
+}

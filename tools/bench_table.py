@@ -131,6 +131,10 @@ def main(directory):
         row("a rendered run (case VI, 3 s, %d frames at 1280x720) against the bare render of its frames"
             % frames, "%.1f s vs %.1f s: %.2fx (the run alone: %.2f s)" % (
                 run, bare, run / bare, r["BM_UnrenderedRun"]["s"]), "<= 1.3x")
+    if have(r, "BM_RenderedRun", "BM_RenderedRunWhole"):
+        part, whole = r["BM_RenderedRun"]["s"], r["BM_RenderedRunWhole"]["s"]
+        row("the same run, each frame redrawn where it changed / drawn whole (--render-whole)",
+            "%.1f s / %.1f s: %.2fx faster" % (part, whole, whole / part))
     if have(b, "BM_BatchSixCasesTenReps/jobs:1/timeseries:1", "BM_BatchSixCasesTenReps/jobs:2/timeseries:1"):
         one, two = b["BM_BatchSixCasesTenReps/jobs:1/timeseries:1"], b["BM_BatchSixCasesTenReps/jobs:2/timeseries:1"]
         row("batch, six cases x ten repetitions: --jobs 1 / --jobs 2",

@@ -6,8 +6,9 @@
 //   - our frame as a run makes it: FrameRenderer::Render (with the overlay) and its PNG on the
 //     writer thread, timed up to the last file written;
 //   - the PNG encoding alone;
-// and a rendered run (case VI, 3 s at 30 frames/s) against the bare time of its frames, which
-// tools/bench.sh reads from these figures. They report; they do not fail.
+// and a rendered run (case VI, 3 s at 30 frames/s) against the bare time of its frames and against
+// the same run with every frame drawn whole, which tools/bench.sh reads from these figures. They
+// report; they do not fail.
 #include <GL/osmesa.h>
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
@@ -181,7 +182,8 @@ sim::Scenario ShortCaseSix() {
   return sim::LoadScenario(kSource + "/scenarios/case_6.yaml", {"simulation.duration_s=3"});
 }
 
-void BM_RenderedRun(benchmark::State& state) {
+// whole: every frame drawn whole (--render-whole), else only where it changed (the default)
+void RenderedRun(benchmark::State& state, bool whole) {
   const sim::Scenario s = ShortCaseSix();
   int frames = 0;
   for (auto _ : state) {
@@ -190,6 +192,7 @@ void BM_RenderedRun(benchmark::State& state) {
     sim::RunOptions o;
     o.write = false;
     o.render = Options(1280, 720, dir / "renders");
+    o.render.redraw_changed_only = !whole;
     state.ResumeTiming();
     const sim::RunResult r = sim::RunScenario(s, o);
     benchmark::DoNotOptimize(r.summary.figures.circle_error_rms_m);
@@ -202,7 +205,10 @@ void BM_RenderedRun(benchmark::State& state) {
   }
   state.counters["frames"] = frames;
 }
+void BM_RenderedRun(benchmark::State& state) { RenderedRun(state, false); }
+void BM_RenderedRunWhole(benchmark::State& state) { RenderedRun(state, true); }
 BENCHMARK(BM_RenderedRun)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+BENCHMARK(BM_RenderedRunWhole)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
 void BM_UnrenderedRun(benchmark::State& state) {
   const sim::Scenario s = ShortCaseSix();

@@ -303,7 +303,8 @@ TEST(Render, RenderingTwiceGivesTheSameBytesAndNeverChangesTheSimulation) {
 // A frame redraws only what changed since the frame before (sim/render/damage.h): the arm, its
 // shadow, the ink, the arrows, the hands, the text. Every frame is the frame drawn whole, to the
 // byte: case VI (the wag, a push's arrow from 2.72 s, the ink growing, the arm's shadow on the
-// table and the board) and a hand pressing the elbow (a translucent sphere and its shadow).
+// table and the board), a hand pressing the elbow (a translucent sphere and its shadow), and
+// case V with the pen on the board from the top camera.
 TEST(Render, AFrameRedrawnWhereItChangedIsTheFrameDrawnWhole) {
   struct Run {
     std::string scenario, settings;
@@ -314,7 +315,11 @@ TEST(Render, AFrameRedrawnWhereItChangedIsTheFrameDrawnWhole) {
   const std::vector<Run> runs = {
       {"case_6.yaml",
        "--set simulation.duration_s=3.4 --set circle.duration_s=17.3 --size 1280x720", 34},
-      {"human/press_maxwell.yaml", "--set simulation.duration_s=3.0 --size 640x360", 30}};
+      {"human/press_maxwell.yaml", "--set simulation.duration_s=3.0 --size 640x360", 30},
+      // the pen on the board (its ink where it touches), seen from above
+      {"case_5.yaml",
+       "--set simulation.duration_s=2.0 --set board.contact=true --cameras top --size 640x360",
+       20}};
   for (const Run& r : runs) {
     SCOPED_TRACE(r.scenario);
     const fs::path dir = testing_support::TempPath("render_in_part");
@@ -343,10 +348,11 @@ TEST(Render, AFrameRedrawnWhereItChangedIsTheFrameDrawnWhole) {
       return RunSummary{};
     };
     EXPECT_EQ(summary("whole").render_redrawn_share, 1.0);
-    // the part redrawn: the first frame whole, then the arm and the text (a third of the frame)
+    // the part redrawn: the first frame whole, then the arm and its shadow (a fifth to a third of
+    // the frame at 1280 x 720; at 640 x 360 the text is as large and lies over the arm)
     const double share = summary("part").render_redrawn_share;
     EXPECT_GT(share, 0.05);
-    EXPECT_LT(share, 0.6);
+    EXPECT_LT(share, 0.75);
   }
 }
 

@@ -49,10 +49,7 @@ Bound BoundOf(const mjvGeom& g, const mjrContext& con) {
       bound.radius = std::max({s0, s1, s2});
       break;
     case mjGEOM_CAPSULE:
-      bound.a = pos - s2 * z, bound.b = pos + s2 * z;
-      bound.radius = s0;
-      break;
-    case mjGEOM_CYLINDER:
+    case mjGEOM_CYLINDER:  // the axis, size[2] each way, size[0] around
       bound.a = pos - s2 * z, bound.b = pos + s2 * z;
       bound.radius = s0;
       break;
@@ -121,14 +118,32 @@ class Projection {
 };
 
 // the scene's shadow-casting lights' directions; false where a shadow cannot be bounded
+// (one light at most: MuJoCo draws every light's shadow map into the same buffer, so with two
+// the texels kept from the last frame would be the other light's)
 bool ShadowDirections(const mjvScene& scn, std::vector<Vec>* dirs) {
   if (!scn.flags[mjRND_SHADOW]) return true;
   for (int i = 0; i < scn.nlight; ++i) {
     const mjvLight& l = scn.lights[i];
     if (!l.castshadow) continue;
+    if (!dirs->empty()) return false;  // a second one
     const Vec dir = Vec(l.dir[0], l.dir[1], l.dir[2]).normalized();
     if (!l.directional || !(dir.z() < -1e-3f)) return false;
     dirs->push_back(dir);
+  }
+  return true;
+}
+
+// what a geom's bound does not hold: a mirror image (a reflective plane or box), skins (their
+// vertices move within geoms that stay the same), labels (text beside the geom)
+bool Bounded(const mjvScene& scn) {
+  if (scn.nskin > 0) return false;
+  for (int i = 0; i < scn.ngeom; ++i) {
+    const mjvGeom& g = scn.geoms[i];
+    if (g.label[0] != 0) return false;
+    if (scn.flags[mjRND_REFLECTION] && g.reflectance > 0.0f &&
+        (g.type == mjGEOM_PLANE || g.type == mjGEOM_BOX)) {
+      return false;
+    }
   }
   return true;
 }
@@ -193,15 +208,31 @@ bool Footprint(const Projection& projection, const Vec& a, const Vec& b, float r
     }
   }
   const float m = kPixelMargin + pixels;
-  const PixelRect around{static_cast<int>(std::floor(std::max(x0 - m, -1.0f))),
-                         static_cast<int>(std::floor(std::max(y0 - m, -1.0f))),
-                         static_cast<int>(std::ceil(std::min(x1 + m, width + 1.0f))),
-                         static_cast<int>(std::ceil(std::min(y1 + m, height + 1.0f)))};
+  if (!std::isfinite(x0 + y0 + x1 + y1 + m)) return false;
+  // (clamped to just beyond the frame before the casts)
+  auto x = [width](float v) { return std::clamp(v, -1.0f, width + 1.0f); };
+  auto y = [height](float v) { return std::clamp(v, -1.0f, height + 1.0f); };
+  const PixelRect around{
+      static_cast<int>(std::floor(x(x0 - m))), static_cast<int>(std::floor(y(y0 - m))),
+      static_cast<int>(std::ceil(x(x1 + m))), static_cast<int>(std::ceil(y(y1 + m)))};
   *rect = around.Intersected({0, 0, width, height});
   return true;
 }
 
 }  // namespace
+
+SceneDamage::Settings SceneDamage::SettingsOf(const mjvScene& scn) {
+  Settings s;
+  std::memset(&s, 0, sizeof(s));  // (compared byte by byte)
+  std::memcpy(s.flags, scn.flags, sizeof(s.flags));
+  s.enabletransform = scn.enabletransform;
+  std::memcpy(s.translate, scn.translate, sizeof(s.translate));
+  std::memcpy(s.rotate, scn.rotate, sizeof(s.rotate));
+  s.scale = scn.scale;
+  s.framewidth = scn.framewidth;
+  std::memcpy(s.framergb, scn.framergb, sizeof(s.framergb));
+  return s;
+}
 
 PixelRect SceneDamage::WithWholeLines(PixelRect rect) const {
   if (rect.empty()) return rect;
@@ -224,9 +255,11 @@ PixelRect SceneDamage::Update(const mjvScene& scn, const mjrContext& con, int wi
   const std::vector<mjvLight> lights(scn.lights, scn.lights + scn.nlight);
   const std::vector<mjvGeom> geoms(scn.geoms, scn.geoms + scn.ngeom);
 
+  const Settings settings = SettingsOf(scn);
   bool bounded = valid_ && SameCamera(camera, camera_) && lights.size() == lights_.size() &&
                  std::equal(lights.begin(), lights.end(), lights_.begin(), SameLight) &&
-                 !scn.stereo;
+                 !scn.stereo && std::memcmp(&settings, &settings_, sizeof(settings)) == 0 &&
+                 Bounded(scn);
   std::vector<Vec> shadows;
   bounded = bounded && ShadowDirections(scn, &shadows);
   // the lowest point of either frame's geoms, where every shadow has landed
@@ -302,6 +335,7 @@ PixelRect SceneDamage::Update(const mjvScene& scn, const mjrContext& con, int wi
   }
 
   valid_ = true;
+  settings_ = settings;
   camera_ = camera;
   lights_ = lights;
   geoms_ = geoms;

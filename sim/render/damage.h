@@ -10,9 +10,10 @@
 // these, a few pixels wider (multisampling, line widths).
 //
 // The whole frame is damaged where this cannot be bounded: the first frame, a moved camera or
-// light, a light that casts shadows from a point (only directional ones are bounded), a tilted
-// plane, a geom without a bound (meshes of no model geom, height fields, skins) or a bound
-// reaching behind the camera.
+// light, other settings of the scene (its flags, transform, frame), a light that casts shadows
+// from a point or a second one casting shadows (only one directional light is bounded), a tilted
+// plane, a reflective plane or box, skins, labels, a geom without a bound (meshes of no model
+// geom, height fields) or a bound reaching behind the camera.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -39,7 +40,18 @@ class SceneDamage {
   void Reset() { valid_ = false; }
 
  private:
+  // the scene's own settings a frame depends on, beside its camera, lights and geoms
+  struct Settings {
+    mjtByte flags[mjNRNDFLAG];
+    mjtByte enabletransform;
+    float translate[3], rotate[4], scale;
+    int framewidth;
+    float framergb[3];
+  };
+  static Settings SettingsOf(const mjvScene& scn);
+
   bool valid_ = false;
+  Settings settings_{};
   mjvGLCamera camera_{};
   std::vector<mjvLight> lights_;
   std::vector<mjvGeom> geoms_;

@@ -55,6 +55,8 @@ struct Real {
   PFNGLFRAMEBUFFERRENDERBUFFERPROC attach = nullptr;
   PFNGLCHECKFRAMEBUFFERSTATUSPROC status = nullptr;
   PFNGLBLITFRAMEBUFFERPROC blit = nullptr;
+  bool complete = false;  // every one found (OSMesa gives a name it does not know a stub that
+                          // does nothing: render_test checks that the backdrop is put back)
 };
 
 const Real& RealGl() {
@@ -78,8 +80,12 @@ const Real& RealGl() {
     load("glGetRenderbufferParameteriv", &r.renderbuffer_parameter);
     load("glRenderbufferStorageMultisample", &r.storage);
     load("glFramebufferRenderbuffer", &r.attach);
-    load("glChecGL_FRAMEBUFFERStatus", &r.status);
+    load("glCheckFramebufferStatus", &r.status);
     load("glBlitFramebuffer", &r.blit);
+    r.complete = r.enable && r.disable && r.scissor && r.get_floats && r.bind_framebuffer &&
+                 r.gen_framebuffers && r.delete_framebuffers && r.gen_renderbuffers &&
+                 r.delete_renderbuffers && r.bind_renderbuffer && r.renderbuffer_parameter &&
+                 r.storage && r.attach && r.status && r.blit;
     return r;
   }();
   return real;
@@ -90,7 +96,7 @@ struct Clip {
   bool open = false;
   PixelRect rect;     // the frame's
   PixelRect current;  // the bound buffer's: the frame's or the shadow map's
-  GLuint frame_buffer = 0;
+  GLuint frame_buffer = 0, shadow_buffer = 0;
   const std::vector<Capsule>* casters = nullptr;
   int shadow_size = 0;
 };
@@ -130,13 +136,16 @@ PixelRect ShadowTexels() {
         if (!(q[3] > 1e-6f)) return whole;
         const float x = 1.0f + (q[0] / q[3] + 1.0f) * 0.5f * (size - 2);
         const float y = 1.0f + (q[1] / q[3] + 1.0f) * 0.5f * (size - 2);
+        if (!std::isfinite(x) || !std::isfinite(y)) return whole;
         x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
       }
     }
-    const PixelRect r{static_cast<int>(std::floor(x0)) - kShadowMarginTexels,
-                      static_cast<int>(std::floor(y0)) - kShadowMarginTexels,
-                      static_cast<int>(std::ceil(x1)) + kShadowMarginTexels,
-                      static_cast<int>(std::ceil(y1)) + kShadowMarginTexels};
+    // (clamped to just beyond the map before the casts)
+    auto texel = [size](float v) { return std::clamp(v, -1.0f, size + 1.0f); };
+    const PixelRect r{static_cast<int>(std::floor(texel(x0))) - kShadowMarginTexels,
+                      static_cast<int>(std::floor(texel(y0))) - kShadowMarginTexels,
+                      static_cast<int>(std::ceil(texel(x1))) + kShadowMarginTexels,
+                      static_cast<int>(std::ceil(texel(y1))) + kShadowMarginTexels};
     texels = texels.United(r.Intersected(whole));
   }
   return texels;
@@ -156,17 +165,24 @@ void WrappedScissor(GLint x, GLint y, GLsizei w, GLsizei h) {
 void WrappedBindFramebuffer(GLenum target, GLuint buffer) {
   RealGl().bind_framebuffer(target, buffer);
   if (!clip.open || target == GL_READ_FRAMEBUFFER) return;
-  clip.current = buffer == clip.frame_buffer ? clip.rect : ShadowTexels();
+  if (buffer == clip.frame_buffer) {
+    clip.current = clip.rect;
+  } else if (buffer == clip.shadow_buffer) {
+    clip.current = ShadowTexels();
+  } else {  // another buffer: drawn whole
+    clip.current = {0, 0, 1 << 16, 1 << 16};
+  }
   ScissorOn(clip.current);
 }
 
 }  // namespace
 
-RedrawOnly::RedrawOnly(const PixelRect& rect, unsigned frame_buffer,
+RedrawOnly::RedrawOnly(const PixelRect& rect, unsigned frame_buffer, unsigned shadow_buffer,
                        const std::vector<Capsule>& casters, int shadow_size) {
   clip.open = true;
   clip.rect = clip.current = rect;
   clip.frame_buffer = frame_buffer;
+  clip.shadow_buffer = shadow_buffer;
   clip.casters = &casters;
   clip.shadow_size = shadow_size;
   RealGl().bind_framebuffer(GL_FRAMEBUFFER, frame_buffer);
@@ -203,7 +219,7 @@ bool Backdrop::Save(const PixelRect& rect, unsigned frame_buffer, unsigned color
                     int width, int height) {
   const Real& gl = RealGl();
   valid_ = false;
-  if (gl.blit == nullptr || rect.empty()) return false;
+  if (!gl.complete || rect.empty()) return false;
   if (frame_buffer_ == 0 || width != width_ || height != height_) {
     // a colour buffer of the frame's format, size and samples
     GLint format = 0, samples = 0;
@@ -214,15 +230,15 @@ bool Backdrop::Save(const PixelRect& rect, unsigned frame_buffer, unsigned color
     gl.bind_renderbuffer(GL_RENDERBUFFER, color_);
     gl.storage(GL_RENDERBUFFER, samples, format, width, height);
     if (frame_buffer_ == 0) gl.gen_framebuffers(1, &frame_buffer_);
-    RealGl().bind_framebuffer(GL_FRAMEBUFFER, frame_buffer_);
+    gl.bind_framebuffer(GL_FRAMEBUFFER, frame_buffer_);
     gl.attach(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
     const bool complete = gl.status(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-    RealGl().bind_framebuffer(GL_FRAMEBUFFER, frame_buffer);
+    gl.bind_framebuffer(GL_FRAMEBUFFER, frame_buffer);
     if (!complete) return false;
     width_ = width, height_ = height;
   }
   Blit(frame_buffer, frame_buffer_, rect);
-  RealGl().bind_framebuffer(GL_FRAMEBUFFER, frame_buffer);
+  gl.bind_framebuffer(GL_FRAMEBUFFER, frame_buffer);
   saved_ = rect;
   valid_ = true;
   return true;

@@ -42,13 +42,14 @@ struct Capsule {
   float a[3], b[3], radius;
 };
 
-// While it lives, GL draws into the framebuffer `frame_buffer` only inside `rect`, and into any
-// other framebuffer (the shadow map) only where `casters` project under the matrices set when it
-// is bound (the calling thread's GL context; one scope at a time per thread).
+// While it lives, GL draws into the framebuffer `frame_buffer` only inside `rect`, and into the
+// shadow map's `shadow_buffer` (`shadow_size` texels square) only where `casters` project under
+// the matrices set when it is bound; into any other buffer whole (the calling thread's GL
+// context; one scope at a time per thread).
 class RedrawOnly {
  public:
-  RedrawOnly(const PixelRect& rect, unsigned frame_buffer, const std::vector<Capsule>& casters,
-             int shadow_size);
+  RedrawOnly(const PixelRect& rect, unsigned frame_buffer, unsigned shadow_buffer,
+             const std::vector<Capsule>& casters, int shadow_size);
   ~RedrawOnly();
   RedrawOnly(const RedrawOnly&) = delete;
   RedrawOnly& operator=(const RedrawOnly&) = delete;

@@ -242,26 +242,36 @@ std::vector<PixelRect> FrameRenderer::RenderScene(mjvScene* scn, const PixelRect
   const PixelRect whole{0, 0, options_.width, options_.height};
   mjrContext& con = gl_->render;
   drawn_pixels_ += whole.area();
-  // a part: what changed, and the scene under the text where the last frame's cannot be put back
-  if (in_part && options_.redraw_changed_only) {
+  // the text's rectangle and the last frame's (where its box shrank, the old box must go)
+  const PixelRect last_text = last_text_;
+  last_text_ = text;
+  // a part (where MuJoCo takes its GL functions through gl_clip's wrappers): what changed, and
+  // the scene under the text where the last frame's cannot be put back
+  if (in_part && options_.redraw_changed_only && Intercepting()) {
     SceneDamage& damage = gl_->damage;
     const PixelRect changed =
         damage.WithWholeLines(damage.Update(*scn, con, options_.width, options_.height));
     if (!(changed == whole)) {
-      std::vector<PixelRect> out{changed};
       auto redraw = [&](const PixelRect& rect) {
-        const RedrawOnly only(rect, con.offFBO, damage.moved(), con.shadowSize);
+        const RedrawOnly only(rect, con.offFBO, con.shadowFBO, damage.moved(), con.shadowSize);
         mjr_render(viewport, scn, &con);
-        redrawn_pixels_ += rect.area();
       };
       if (!changed.empty()) redraw(changed);
-      if (text.empty()) return out;
-      if (changed.Intersected(text).empty() && gl_->backdrop.Restore(text, con.offFBO)) {
+      redrawn_pixels_ += changed.area();
+      std::vector<PixelRect> out{changed};
+      const PixelRect under = text.United(last_text);
+      if (under.empty()) return out;
+      if (text == last_text && changed.Intersected(text).empty() &&
+          gl_->backdrop.Restore(text, con.offFBO)) {
         out.push_back(text);
       } else {
-        out.push_back(damage.WithWholeLines(text));
-        redraw(out.back());
-        gl_->backdrop.Save(text, con.offFBO, con.offColor, options_.width, options_.height);
+        const PixelRect rest = damage.WithWholeLines(under);
+        redraw(rest);
+        redrawn_pixels_ += rest.area() - rest.Intersected(changed).area();
+        if (!text.empty()) {
+          gl_->backdrop.Save(text, con.offFBO, con.offColor, options_.width, options_.height);
+        }
+        out.push_back(rest);
       }
       return out;
     }

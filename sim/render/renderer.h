@@ -107,6 +107,7 @@ class FrameRenderer {
   std::vector<uint8_t> rgb_, flipped_, part_;
   int frame_ = 0;
   long redrawn_pixels_ = 0, drawn_pixels_ = 0;
+  PixelRect last_text_;  // the last frame's text
 
   std::mutex mutex_;
   std::condition_variable cv_;

@@ -300,6 +300,40 @@ TEST(Render, RenderingTwiceGivesTheSameBytesAndNeverChangesTheSimulation) {
   EXPECT_NEAR(rendered.realtime_factor, 0.4 / rendered.wall_time_s, 1e-6);
 }
 
+// Between two frames of an unchanged scene nothing is drawn again: the scene under the text is
+// put back from its copy (the text, blended anew, is not blended over the last), and the frame is
+// the same bytes as the one before. Where the text's box then shrinks (a shorter circle error),
+// the frame is still the one drawn whole.
+TEST(Render, AnUnchangedSceneIsNotDrawnAgainAndTheTextIsBlendedOverTheSceneOnly) {
+  Fixture f;
+  RenderOptions options = Vga();
+  const fs::path dir = testing_support::TempPath("backdrop");
+  fs::remove_all(dir);
+  const auto frame = [](const fs::path& d, int k) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "frame_%05d.png", k);
+    return Slurp(d / "overview" / name);
+  };
+  {
+    FrameRenderer renderer(f.model.get(), options, "I", (dir / "part").string());
+    for (int k = 0; k < 3; ++k) renderer.Render(f.data.get(), 12345.6e-6, {}, InkTrail(0.0));
+    EXPECT_DOUBLE_EQ(renderer.redrawn_share(), 1.0 / 3.0);     // the first frame alone
+    renderer.Render(f.data.get(), 1.0e-6, {}, InkTrail(0.0));  // the text's box narrower
+    renderer.Finish();
+  }
+  EXPECT_EQ(frame(dir / "part", 1), frame(dir / "part", 0));
+  EXPECT_EQ(frame(dir / "part", 2), frame(dir / "part", 0));
+  options.redraw_changed_only = false;
+  {
+    FrameRenderer renderer(f.model.get(), options, "I", (dir / "whole").string());
+    renderer.Render(f.data.get(), 12345.6e-6, {}, InkTrail(0.0));
+    renderer.Render(f.data.get(), 1.0e-6, {}, InkTrail(0.0));
+    renderer.Finish();
+  }
+  EXPECT_EQ(frame(dir / "part", 0), frame(dir / "whole", 0));
+  EXPECT_TRUE(frame(dir / "part", 3) == frame(dir / "whole", 1)) << "the narrower text's frame";
+}
+
 // A frame redraws only what changed since the frame before (sim/render/damage.h): the arm, its
 // shadow, the ink, the arrows, the hands, the text. Every frame is the frame drawn whole, to the
 // byte: case VI (the wag, a push's arrow from 2.72 s, the ink growing, the arm's shadow on the

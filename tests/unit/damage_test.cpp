@@ -31,7 +31,10 @@ std::string Scene(const std::string& extra = "") {
                 "<camera name='c' pos='%g %g %g' xyaxes='%g %g %g %g %g %g' fovy='%g'/>",
                 kCamera.x(), kCamera.y(), kCamera.z(), x.x(), x.y(), x.z(), y.x(), y.y(), y.z(),
                 kFovy);
-  return std::string("<mujoco><worldbody>") + camera +
+  return std::string(
+             "<mujoco><asset><material name='mirror' reflectance='0.5'/></asset>"
+             "<worldbody>") +
+         camera +
          "<light directional='true' castshadow='true' pos='1 -1 3' dir='-0.4 0.4 -1'/>"
          "<geom type='plane' size='4 4 0.1' pos='0 0 -0.8'/>"
          "<geom type='box' size='0.6 0.6 0.4' pos='0 0 -0.4'/>" +
@@ -164,6 +167,29 @@ TEST(Damage, WhatCannotBeBoundedDamagesTheWholeFrame) {
     f.Update(&damage);
     f.MoveBall({0.2, 0.0, 0.3});
     EXPECT_EQ(f.Update(&damage), kWhole);
+  }
+  {  // a second directional light casting shadows: the lights share one shadow map
+    Fixture f(Scene("<light directional='true' castshadow='true' pos='0 0 2' dir='0.3 0 -1'/>"));
+    SceneDamage damage;
+    f.Update(&damage);
+    f.MoveBall({0.2, 0.0, 0.3});
+    EXPECT_EQ(f.Update(&damage), kWhole);
+  }
+  {  // a reflective plane: the ball's mirror image lies outside its bound
+    Fixture f(
+        Scene("<geom type='plane' size='0.5 0.5 0.1' pos='1 1 0.01' "
+              "material='mirror'/>"));
+    SceneDamage damage;
+    f.Update(&damage);
+    f.MoveBall({0.2, 0.0, 0.3});
+    EXPECT_EQ(f.Update(&damage), kWhole);
+  }
+  {  // another setting of the scene (wireframe)
+    Fixture f(Scene());
+    SceneDamage damage;
+    f.Update(&damage);
+    f.scene.flags[mjRND_WIREFRAME] = 1;
+    EXPECT_EQ(damage.Update(f.scene, f.context, kWidth, kHeight), kWhole);
   }
 }
 

@@ -55,7 +55,7 @@ LinkFrame FindLink(const mjModel* m, const std::string& name);
 // the names of the robot's links in scene m (a custom text of the scene lists them: a folded link
 // keeps a site only where its frame is read)
 std::vector<std::string> LinkNames(const mjModel* m);
-inline const char* kLinksText = "robot_links";
+inline constexpr char kLinksText[] = "robot_links";
 
 // where a hand's body waits before it starts and after it is done: below the floor, out of view
 constexpr double kHandParkingZ = -5.0;

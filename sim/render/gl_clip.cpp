@@ -28,7 +28,7 @@ using GetProc = OSMESAproc (*)(const char*);
 // OSMesa's own function (the renderer has loaded the library before MuJoCo asks for any)
 GetProc RealGetProc() {
   static const GetProc real = [] {
-    for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"}) {
+    for (const char* name : kOsMesaLibraries) {
       if (void* lib = dlopen(name, RTLD_NOW | RTLD_NOLOAD)) {
         return reinterpret_cast<GetProc>(dlsym(lib, "OSMesaGetProcAddress"));
       }

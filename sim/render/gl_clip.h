@@ -24,6 +24,9 @@
 
 namespace sim {
 
+// OSMesa's library, by the names it may have (the renderer loads it when its first context is made)
+inline constexpr const char* kOsMesaLibraries[] = {"libOSMesa.so.8", "libOSMesa.so"};
+
 // a rectangle of window pixels, from the bottom left (GL's): columns [x0, x1), rows [y0, y1)
 struct PixelRect {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;

@@ -30,7 +30,7 @@ struct OsMesa {
 const OsMesa& LoadOsMesa() {
   static const OsMesa api = [] {
     void* lib = nullptr;
-    for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"}) {
+    for (const char* name : kOsMesaLibraries) {
       if ((lib = dlopen(name, RTLD_NOW | RTLD_GLOBAL)) != nullptr) break;
     }
     if (lib == nullptr)

@@ -3,6 +3,8 @@
 # repetitions each, under the ideal robot, each effect of scenarios/profiles/realistic.yaml alone,
 # all of them, the paper's own variants, and the elastic joints' assumed stiffness and damping
 # swept. Writes RESULTS_DIR/<variant>/ (a batch each) and RESULTS_DIR/ablation.md (the table).
+# The table's figures need no push-free run, so the runs skip it (--no-push-free: a quarter
+# less to simulate; their summaries leave out the displacements and response times).
 #   tools/ablation.sh [RESULTS_DIR] [REPS]        (default: results/ablation, 10)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -42,7 +44,7 @@ for v in "${variants[@]}"; do
   rm -rf "$dir"
   echo "== $name"
   build/testbed batch scenarios/case_3.yaml scenarios/case_4.yaml scenarios/case_5.yaml \
-    --reps "$reps" --jobs "$(nproc)" --out "$dir" --no-timeseries "${args[@]}" >/dev/null || true
+    --reps "$reps" --jobs "$(nproc)" --out "$dir" --no-timeseries --no-push-free "${args[@]}" >/dev/null || true
   printf '%s|%s\n' "$name" "$dir" >>"$index"
 done
 python3 tools/ablation_table.py "$index" >"$out/ablation.md"

@@ -40,19 +40,28 @@ struct Job {
   std::string scenario;                              // its resolved scenario, as the run records it
   bool timeseries = true;                            // the run writes its time series ...
   TimeseriesFormat format = TimeseriesFormat::kCsv;  // ... in this format
+  bool push_free = true;                             // ... and runs its push-free twin
 };
 
 volatile std::sig_atomic_t g_interrupted = 0;
 void OnInterrupt(int) { g_interrupted = 1; }
 
-// a finished run: its summary is there and it ran the same resolved scenario
+// a finished run: its summary is there, it ran the same resolved scenario and, where the job
+// wants them, has the figures against its push-free twin (a run of --no-push-free has not)
 bool Finished(const Job& job) {
   if (!fs::exists(job.dir / "summary.json") || !fs::exists(job.dir / "scenario.yaml")) return false;
   if (job.timeseries && !fs::exists(job.dir / TimeseriesFile(job.format))) return false;
   std::ifstream in(job.dir / "scenario.yaml");
   std::stringstream recorded;
   recorded << in.rdbuf();
-  return recorded.str() == job.scenario;
+  if (recorded.str() != job.scenario) return false;
+  if (!job.push_free) return true;
+  try {
+    const RunSummary s = ReadRunSummary((job.dir / "summary.json").string());
+    return s.pushes.empty() || !std::isnan(s.figures.max_peak_displacement_rad);
+  } catch (const std::exception&) {
+    return false;  // run it again
+  }
 }
 
 std::string Recorded(const fs::path& dir) {
@@ -247,7 +256,9 @@ int RunBatch(const BatchOptions& o) {
         if (o.force) job.args.push_back("--force");
         job.timeseries = o.timeseries;
         job.format = o.timeseries_format;
+        job.push_free = o.push_free;
         if (!o.timeseries) job.args.push_back("--no-timeseries");
+        if (!o.push_free) job.args.push_back("--no-push-free");
         if (o.timeseries && o.timeseries_format == TimeseriesFormat::kNpy) {
           job.args.push_back("--timeseries-format");
           job.args.push_back("npy");

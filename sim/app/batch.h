@@ -36,6 +36,7 @@ struct BatchOptions {
   bool resume = false;     // skip the runs already finished with the same resolved scenario
   bool force = false;      // run even where out_dir holds runs this batch would mix with
   bool timeseries = true;  // false: the runs write no time series (--no-timeseries)
+  bool push_free = true;   // false: the runs skip their push-free twin (--no-push-free)
   TimeseriesFormat timeseries_format = TimeseriesFormat::kCsv;  // --timeseries-format
   std::string executable;                                       // path of the testbed binary
 };

@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
   };
   uint64_t seed = 0;
   int rep = 0, reps = 10, jobs = 1;
-  bool quiet = false, no_timeseries = false, no_jitter = false, force = false;
+  bool quiet = false, no_timeseries = false, no_push_free = false, no_jitter = false, force = false;
   std::string timeseries_format = "csv";
 
   CLI::App* run = app.add_subcommand("run", "run one scenario headless");
@@ -99,6 +99,9 @@ int main(int argc, char** argv) {
                 "run the pushes exactly as the file writes them (every repetition)");
   run->add_flag("--no-timeseries", no_timeseries,
                 "write no time series (the figures are the same)");
+  run->add_flag("--no-push-free", no_push_free,
+                "do not run the same run without its pushes and hands: the figures against it "
+                "(displacements, response times) are left out, the others are the same");
   run->add_option("--timeseries-format", timeseries_format,
                   "csv (timeseries.csv, the default) or npy (timeseries.npy: NumPy's format, "
                   "float32 fields named as the CSV's columns; a fraction of the time and size)")
@@ -130,6 +133,9 @@ int main(int argc, char** argv) {
   batch->add_flag("--no-jitter", no_jitter,
                   "run the pushes exactly as the files write them (every repetition)");
   batch->add_flag("--no-timeseries", no_timeseries, "the runs write no time series (large sweeps)");
+  batch->add_flag("--no-push-free", no_push_free,
+                  "the runs skip their push-free twin: no figures against it (displacements, "
+                  "response times), the others the same, in about half the time");
   batch
       ->add_option("--timeseries-format", timeseries_format,
                    "the runs' time series: csv (the default) or npy (NumPy's format)")
@@ -236,6 +242,7 @@ int main(int argc, char** argv) {
       options.render = render_options;
       options.render.enabled = render;
       options.write_timeseries = !no_timeseries;
+      options.push_free = !no_push_free;
       options.timeseries_format = TimeseriesFormatNamed(timeseries_format);
       const sim::RunResult r = sim::RunScenario(s, options);
       if (!quiet || !r.ok() || !r.summary.tracked()) {
@@ -262,6 +269,7 @@ int main(int argc, char** argv) {
       options.resume = resume;
       options.force = force;
       options.timeseries = !no_timeseries;
+      options.push_free = !no_push_free;
       options.timeseries_format = TimeseriesFormatNamed(timeseries_format);
       if (render || render_all) {
         options.render_args = render_args;

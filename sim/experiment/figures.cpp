@@ -190,6 +190,15 @@ std::vector<PushRecord> PushFigures(const Trace& trace, const Trace* reference,
   out->response_delay_mean_s = delays ? delay_sum / delays : 0.0;
   out->displacement_with_torque_fraction = responses ? double(peak_with) / responses : 0.0;
   out->settled_with_torque_fraction = responses ? double(settled_with) / responses : 0.0;
+  if (!pushes.empty() && (reference == nullptr || reference->size != N)) {
+    // the figures against the push-free run: none without it (not zero)
+    for (double* figure :
+         {&out->max_peak_displacement_rad, &out->max_settled_displacement_rad,
+          &out->max_plastic_ratio, &out->response_delay_mean_s,
+          &out->displacement_with_torque_fraction, &out->settled_with_torque_fraction}) {
+      *figure = std::nan("");
+    }
+  }
   return list;
 }
 

@@ -163,11 +163,11 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   // the run; for pushes or hands also the same run without them (same seed, same noise), which
   // is the run itself until the first of them acts: forked from it there
   Rollout rollout(s, robot, plant, pushes, s.hands, seed);
-  const bool pushed = !pushes.empty() || !s.hands.empty();
-  rollout.RunTo(pushed ? FirstActingPeriod(s, pushes, s.hands) : rollout.periods(), sinks);
+  const bool twinned = (!pushes.empty() || !s.hands.empty()) && options.push_free;
+  rollout.RunTo(twinned ? FirstActingPeriod(s, pushes, s.hands) : rollout.periods(), sinks);
   std::optional<Rollout> twin;
   std::unique_ptr<TraceSink> push_free;
-  if (pushed) {
+  if (twinned) {
     twin.emplace(rollout.PushFree());
     push_free = std::make_unique<TraceSink>(run);
   }

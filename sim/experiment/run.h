@@ -24,6 +24,9 @@ struct RunOptions {
   bool write = true;                // write the run's files
   bool write_timeseries = true;     // ... and among them the time series (sweeps may skip it)
   TimeseriesFormat timeseries_format = TimeseriesFormat::kCsv;  // timeseries.csv or .npy
+  // for pushes or hands, also the same run without them (false: the figures against it, the
+  // displacements and response times, are left out; every other figure is the same)
+  bool push_free = true;
   RenderOptions render;  // frames of the run (off by default)
 };
 

@@ -308,8 +308,12 @@ RunSummary ReadRunSummary(const std::string& path) {
     s.seed = j.at("seed").get<uint64_t>();
     s.testbed_version = j.at("testbed_version").get<std::string>();
     s.duration_s = j.at("duration_s").get<double>();
-    // a figure the file lacks (written by an older testbed) is missing, not an error
-    for (const FigureInfo& f : kFigures) s.figures.*f.value = j.value(f.key, std::nan(""));
+    // a figure the file lacks (written by an older testbed) or writes as null (not computed:
+    // --no-push-free) is missing, not an error
+    for (const FigureInfo& f : kFigures) {
+      const auto it = j.find(f.key);
+      s.figures.*f.value = it == j.end() || it->is_null() ? std::nan("") : it->get<double>();
+    }
     for (const json& p : j.at("pushes")) s.pushes.push_back(ReadPush(p));
     if (j.contains("contacts")) {
       for (const json& c : j.at("contacts")) s.contacts.push_back(ReadContact(c));

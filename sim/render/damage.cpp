@@ -238,7 +238,8 @@ PixelRect SceneDamage::WithWholeLines(PixelRect rect) const {
   if (rect.empty()) return rect;
   for (bool grown = true; grown;) {
     grown = false;
-    for (const PixelRect& line : lines_) {
+    for (const Line& l : lines_) {
+      const PixelRect& line = l.footprint;
       const PixelRect with = rect.United(line);
       if (!line.empty() && !rect.Intersected(line).empty() && !(with == rect)) {
         rect = with;
@@ -247,6 +248,18 @@ PixelRect SceneDamage::WithWholeLines(PixelRect rect) const {
     }
   }
   return rect;
+}
+
+void SceneDamage::KeptFor(const PixelRect& rect, const mjvScene& scn,
+                          std::vector<mjvGeom>* kept) const {
+  kept->clear();
+  auto line = lines_.begin();
+  for (int i = 0; i < scn.ngeom; ++i) {
+    while (line != lines_.end() && line->geom < i) ++line;
+    const bool outside =
+        line != lines_.end() && line->geom == i && rect.Intersected(line->footprint).empty();
+    if (!outside) kept->push_back(scn.geoms[i]);
+  }
 }
 
 PixelRect SceneDamage::Update(const mjvScene& scn, const mjrContext& con, int width, int height) {
@@ -326,12 +339,13 @@ PixelRect SceneDamage::Update(const mjvScene& scn, const mjrContext& con, int wi
 
   // the lines' footprints, which a rectangle to redraw holds whole or not at all
   lines_.clear();
-  for (const mjvGeom& g : geoms) {
+  for (size_t i = 0; i < geoms.size(); ++i) {
+    const mjvGeom& g = geoms[i];
     if (g.type != mjGEOM_LINE) continue;
     const Bound b = BoundOf(g, con);
     PixelRect rect;
     if (Footprint(projection, b.a, b.b, b.radius, b.pixels, width, height, &rect))
-      lines_.push_back(rect);
+      lines_.push_back({static_cast<int>(i), rect});
   }
 
   valid_ = true;

@@ -36,6 +36,10 @@ class SceneDamage {
   // the bounds of the geoms that changed at the last call, as they were and as they are (those
   // that cast shadows: where the shadow map may differ)
   const std::vector<Capsule>& moved() const { return moved_; }
+  // the last scene's geoms that can draw inside `rect` (one `WithWholeLines` gave), in their
+  // order: all but the lines wholly outside it (lines cast no shadow, so they touch no pixel
+  // outside their footprint, where every other geom may, through the shadow map)
+  void KeptFor(const PixelRect& rect, const mjvScene& scn, std::vector<mjvGeom>* kept) const;
   // the next frame is damaged whole (another camera or image was drawn in between)
   void Reset() { valid_ = false; }
 
@@ -55,7 +59,11 @@ class SceneDamage {
   mjvGLCamera camera_{};
   std::vector<mjvLight> lights_;
   std::vector<mjvGeom> geoms_;
-  std::vector<PixelRect> lines_;
+  struct Line {
+    int geom;  // its index in the scene
+    PixelRect footprint;
+  };
+  std::vector<Line> lines_;
   std::vector<Capsule> moved_;
 };
 

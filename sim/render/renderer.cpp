@@ -252,8 +252,19 @@ std::vector<PixelRect> FrameRenderer::RenderScene(mjvScene* scn, const PixelRect
     const PixelRect changed =
         damage.WithWholeLines(damage.Update(*scn, con, options_.width, options_.height));
     if (!(changed == whole)) {
+      // the scene without the lines that cannot draw in `rect` (each line is a draw of its own,
+      // in two passes: most of what a small redraw costs)
       auto redraw = [&](const PixelRect& rect) {
         const RedrawOnly only(rect, con.offFBO, con.shadowFBO, damage.moved(), con.shadowSize);
+        damage.KeptFor(rect, *scn, &kept_);
+        struct Swap {  // the scene's own geoms back, whatever mjr_render does
+          mjvScene* scn;
+          mjvGeom* geoms;
+          int ngeom;
+          ~Swap() { scn->geoms = geoms, scn->ngeom = ngeom; }
+        } swap{scn, scn->geoms, scn->ngeom};
+        scn->geoms = kept_.data();
+        scn->ngeom = static_cast<int>(kept_.size());
         mjr_render(viewport, scn, &con);
       };
       if (!changed.empty()) redraw(changed);

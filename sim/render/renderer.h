@@ -105,6 +105,7 @@ class FrameRenderer {
   std::unique_ptr<Gl> gl_;
   mjData* copy_ = nullptr;
   std::vector<uint8_t> rgb_, flipped_, part_;
+  std::vector<mjvGeom> kept_;  // the geoms a redraw draws
   int frame_ = 0;
   long redrawn_pixels_ = 0, drawn_pixels_ = 0;
   PixelRect last_text_;  // the last frame's text

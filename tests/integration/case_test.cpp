@@ -82,6 +82,71 @@ TEST(CommandLine, NoTimeseriesWritesTheSameFiguresWithoutTheCsv) {
   fs::remove_all(out);
 }
 
+// --no-push-free (the ablation): no push-free twin, so none of the figures against it (the run's
+// and each push's displacements and responses: null or left out), every other figure the same;
+// the batch passes it to its runs and its tables read such summaries
+TEST(CommandLine, NoPushFreeLeavesOutTheFiguresAgainstItAndKeepsTheOthers) {
+  namespace fs = std::filesystem;
+  const fs::path out = testing_support::TempPath("no_push_free");
+  fs::remove_all(out);
+  const std::string testbed = testing_support::kTestbedBinary;
+  const std::string run = testbed + " run " + Scenario("case_4.yaml") + " --quiet --out ";
+  ASSERT_EQ(std::system((run + (out / "with").string() + " --no-timeseries").c_str()), 0);
+  ASSERT_EQ(std::system((testbed + " batch " + Scenario("case_4.yaml") + " --reps 1 --out " +
+                         (out / "without").string() + " --no-timeseries --no-push-free > /dev/null")
+                            .c_str()),
+            0);
+  nlohmann::json a = testing_support::ReadJson((out / "with/case_IV/rep_00/summary.json").string());
+  nlohmann::json b =
+      testing_support::ReadJson((out / "without/case_IV/rep_00/summary.json").string());
+  const std::vector<std::string> against = {"max_peak_displacement_rad",
+                                            "max_settled_displacement_rad",
+                                            "max_plastic_ratio",
+                                            "response_delay_mean_s",
+                                            "displacement_with_torque_fraction",
+                                            "settled_with_torque_fraction"};
+  for (const std::string& key : against) {
+    ASSERT_TRUE(a.at(key).is_number()) << key;
+    EXPECT_GT(a.at(key).get<double>(), 0.0) << key;
+    EXPECT_TRUE(b.at(key).is_null()) << key;
+  }
+  const nlohmann::json peak = a.at("max_peak_displacement_rad");
+  ASSERT_EQ(a.at("pushes").size(), b.at("pushes").size());
+  ASSERT_GT(b.at("pushes").size(), 0u);
+  for (const char* key : {"peak_displacement_rad", "settled_offset_rad", "response_delay_s",
+                          "loaded_joint", "plastic_ratio"}) {
+    EXPECT_TRUE(a.at("pushes")[0].contains(key)) << key;
+    EXPECT_FALSE(b.at("pushes")[0].contains(key)) << key;
+  }
+  // the rest: the same figures, and each push's figures it has (the torques, the observer's
+  // error) those of the run with its twin
+  for (size_t p = 0; p < b.at("pushes").size(); ++p) {
+    for (const auto& [key, value] : b.at("pushes")[p].items()) {
+      EXPECT_EQ(value, a.at("pushes")[p].at(key)) << key;
+    }
+    EXPECT_TRUE(b.at("pushes")[p].contains("observer_rms_error_nm"));
+  }
+  for (nlohmann::json* j : {&a, &b}) {
+    for (const std::string& timing : kTimingKeys) j->erase(timing);
+    for (const std::string& key : against) j->erase(key);
+    j->erase("pushes");
+  }
+  EXPECT_EQ(a.dump(), b.dump());
+  // the batch's table has the run's other figures and none of those against the push-free run
+  const std::string table = Slurp((out / "without/summary.csv").string());
+  EXPECT_NE(table.find("circle_error_rms_m_mean"), std::string::npos);
+  EXPECT_EQ(table.find("max_peak_displacement_rad"), std::string::npos);
+  // and a batch resumed without the flag runs it again, with its twin
+  ASSERT_EQ(std::system((testbed + " batch " + Scenario("case_4.yaml") + " --reps 1 --out " +
+                         (out / "without").string() + " --no-timeseries --resume > /dev/null")
+                            .c_str()),
+            0);
+  const nlohmann::json again =
+      testing_support::ReadJson((out / "without/case_IV/rep_00/summary.json").string());
+  EXPECT_EQ(again.at("max_peak_displacement_rad"), peak);
+  fs::remove_all(out);
+}
+
 TEST(CommandLine, BadScenarioExitsWithTwoAndWritesNothing) {
   const std::string out = testing_support::TempPath("bad");
   std::filesystem::remove_all(out);

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "sim/plant/scene.h"
 
@@ -212,6 +213,45 @@ TEST(Damage, ARectangleToRedrawHoldsEachLineWholeOrNotAtAll) {
   EXPECT_TRUE(Holds(grown, b));
   const PixelRect apart{0, kHeight - 10, 10, kHeight};  // a corner the line does not reach
   EXPECT_EQ(damage.WithWholeLines(apart), apart);
+}
+
+TEST(Damage, ARedrawDrawsEveryGeomButTheLinesWhollyOutsideItsRectangle) {
+  Fixture f(Scene());
+  SceneDamage damage;
+  f.Update(&damage);
+  // two lines on the table, one near the ball, one at the far corner, between the model's geoms
+  mjv_updateScene(f.model, f.data, &f.option, nullptr, &f.camera, mjCAT_ALL, &f.scene);
+  const int model_geoms = f.scene.ngeom;
+  const float rgba[4] = {0, 0, 0, 1};
+  auto add_line = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    mjvGeom* line = f.scene.geoms + f.scene.ngeom++;
+    mjv_initGeom(line, mjGEOM_LINE, nullptr, nullptr, nullptr, rgba);
+    mjv_makeConnector(line, mjGEOM_LINE, 3.0, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
+  };
+  add_line({0.1, 0.0, 0.001}, {0.15, -0.05, 0.001});
+  add_line({-0.5, 0.5, 0.001}, {-0.55, 0.55, 0.001});
+  // and a ball after them, far from everything: not a line, it is kept wherever it is
+  mjvGeom* ball = f.scene.geoms + f.scene.ngeom++;
+  mjv_initGeom(ball, mjGEOM_SPHERE, nullptr, nullptr, nullptr, rgba);
+  ball->size[0] = ball->size[1] = ball->size[2] = 0.01f;
+  ball->pos[0] = 0.5f, ball->pos[1] = 0.5f, ball->pos[2] = 0.1f;
+  damage.Update(f.scene, f.context, kWidth, kHeight);
+
+  const Eigen::Vector2d near = Pixel({0.1, 0.0, 0.001});
+  const PixelRect rect =
+      damage.WithWholeLines({static_cast<int>(near.x()) - 3, static_cast<int>(near.y()) - 3,
+                             static_cast<int>(near.x()) + 3, static_cast<int>(near.y()) + 3});
+  ASSERT_FALSE(Holds(rect, Pixel({-0.5, 0.5, 0.001})));
+  std::vector<mjvGeom> kept;
+  damage.KeptFor(rect, f.scene, &kept);
+  ASSERT_EQ(kept.size(), static_cast<size_t>(f.scene.ngeom - 1));  // the far line is left out
+  for (int i = 0; i < model_geoms; ++i) EXPECT_EQ(kept[i].objid, f.scene.geoms[i].objid);
+  EXPECT_EQ(kept[model_geoms].type, mjGEOM_LINE);
+  EXPECT_FLOAT_EQ(kept[model_geoms].pos[0], f.scene.geoms[model_geoms].pos[0]);
+  EXPECT_EQ(kept.back().type, mjGEOM_SPHERE);
+  // the whole frame keeps everything
+  damage.KeptFor(kWhole, f.scene, &kept);
+  EXPECT_EQ(kept.size(), static_cast<size_t>(f.scene.ngeom));
 }
 
 }  // namespace damage_test

@@ -185,6 +185,9 @@ std::string OutputKeysMarkdown() {
   for (size_t i = 0; i < kFigureCount; ++i)
     figures.push_back({kFigures[i].key, kFigures[i].unit, kFigures[i].meaning});
   Table(out, figures);
+  out << "\nA figure measured against the push-free run (the displacements, the plastic ratio, "
+         "the responses) is `null` in a run without it (`--no-push-free`), and each push's "
+         "such keys are left out.\n";
   out << "\n`summary.json`, the rest:\n\n";
   Table(out, kSummaryKeys);
   out << "\nEach of `pushes` (the displacements against the push-free run, the last five with a "

@@ -141,7 +141,12 @@ FrameRenderer::FrameRenderer(const mjModel* m, const RenderOptions& options,
   copy_ = mj_makeData(m);
   rgb_.resize(static_cast<size_t>(options.width) * options.height * 3);
   flipped_.resize(rgb_.size());
-  for (const std::string& c : options.cameras) fs::create_directories(fs::path(out_dir_) / c);
+  // a sequence is written beside the last one and replaces it whole when it is done, so no
+  // frame of an earlier run (a longer one, or one this run did not finish) is left among its own
+  for (const std::string& c : options.cameras) {
+    fs::remove_all(Staging(c));
+    fs::create_directories(Staging(c));
+  }
   writer_ = std::thread(&FrameRenderer::Writer, this);
 }
 
@@ -152,11 +157,19 @@ FrameRenderer::~FrameRenderer() {
   }
   cv_.notify_all();
   if (writer_.joinable()) writer_.join();
+  if (!finished_) {  // a sequence not finished leaves the last one as it was
+    std::error_code ec;
+    for (const std::string& c : options_.cameras) fs::remove_all(Staging(c), ec);
+  }
   gl_->backdrop.Release();
   mjr_freeContext(&gl_->render);
   mjv_freeScene(&gl_->scene);
   if (copy_ != nullptr) mj_deleteData(copy_);
   LoadOsMesa().destroy_context(gl_->context);
+}
+
+fs::path FrameRenderer::Staging(const std::string& camera) const {
+  return fs::path(out_dir_) / ("." + camera + ".partial");
 }
 
 int FrameRenderer::CameraId(const std::string& name) const {
@@ -305,7 +318,7 @@ void FrameRenderer::Render(const mjData* d, double circle_error,
     Draw(d, CameraId(name), pushes, ink, circle_error, true, options_.cameras.size() == 1);
     char file[32];
     std::snprintf(file, sizeof(file), "frame_%05d.png", frame_);
-    Job job{(fs::path(out_dir_) / name / file).string(), flipped_};
+    Job job{(Staging(name) / file).string(), flipped_};
     std::unique_lock<std::mutex> lock(mutex_);
     cv_.wait(lock, [this] { return queue_.size() < 8; });
     if (!writer_error_.empty()) throw std::runtime_error(writer_error_);
@@ -343,6 +356,14 @@ void FrameRenderer::Finish() {
   cv_.notify_all();
   if (writer_.joinable()) writer_.join();
   if (!writer_error_.empty()) throw std::runtime_error(writer_error_);
+  for (const std::string& c : options_.cameras) {
+    const fs::path dir = fs::path(out_dir_) / c, old = fs::path(out_dir_) / ("." + c + ".old");
+    fs::remove_all(old);
+    if (fs::exists(dir)) fs::rename(dir, old);
+    fs::rename(Staging(c), dir);
+    fs::remove_all(old);
+  }
+  finished_ = true;
   if (!options_.mp4) return;
   if (std::system("command -v ffmpeg > /dev/null 2>&1") != 0) {
     std::fprintf(stderr, "ffmpeg is not installed: no MP4 assembled\n");
@@ -350,14 +371,23 @@ void FrameRenderer::Finish() {
   }
   // x264's veryfast preset: 60 % of the medium preset's CPU time for a case, at 48 dB PSNR
   // against the frames (50 dB)
+  // (into a file of its own first: a video that fails leaves the last one as it was)
   for (const std::string& name : options_.cameras) {
     const fs::path dir = fs::path(out_dir_) / name;
+    const fs::path video = fs::path(out_dir_) / (name + ".mp4");
+    const fs::path partial = fs::path(out_dir_) / ("." + name + ".mp4.partial");
     const std::string command =
         "ffmpeg -loglevel error -y -framerate " + std::to_string(options_.fps) + " -i '" +
-        (dir / "frame_%05d.png").string() + "' -c:v libx264 -preset veryfast -pix_fmt yuv420p '" +
-        (fs::path(out_dir_) / (name + ".mp4")).string() + "'";
-    if (std::system(command.c_str()) != 0)
-      std::fprintf(stderr, "ffmpeg failed for %s\n", name.c_str());
+        (dir / "frame_%05d.png").string() +
+        "' -c:v libx264 -preset veryfast -pix_fmt yuv420p -f mp4 '" + partial.string() + "'";
+    std::error_code ec;
+    if (std::system(command.c_str()) == 0) {
+      fs::rename(partial, video, ec);
+      if (!ec) continue;
+    }
+    fs::remove(partial, ec);
+    std::fprintf(stderr, "ffmpeg failed for %s: no MP4 assembled (%s left as it was)\n",
+                 name.c_str(), video.string().c_str());
   }
 }
 

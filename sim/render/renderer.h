@@ -16,6 +16,7 @@
 #include <Eigen/Dense>
 #include <condition_variable>
 #include <deque>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -59,7 +60,9 @@ class FrameRenderer {
   // renders every camera at the state `d`, queues the PNGs
   void Render(const mjData* d, double circle_error, const std::vector<PushArrow>& pushes,
               const InkTrail& ink);
-  // waits for the writer, then assembles MP4s if asked
+  // waits for the writer, puts each camera's frames in place of the last run's (until then they
+  // are in a directory beside them, removed if the renderer goes unfinished), then assembles
+  // MP4s if asked
   void Finish();
 
   // one camera's image in memory (for tests); segmentation: each pixel the id of its geom + 1
@@ -95,6 +98,7 @@ class FrameRenderer {
   std::vector<PixelRect> RenderScene(mjvScene* scn, const PixelRect& text, bool in_part);
   void Writer();
   int CameraId(const std::string& name) const;
+  std::filesystem::path Staging(const std::string& camera) const;  // its frames until Finish
 
   const mjModel* model_;
   RenderOptions options_;
@@ -109,6 +113,7 @@ class FrameRenderer {
   int frame_ = 0;
   long redrawn_pixels_ = 0, drawn_pixels_ = 0;
   PixelRect last_text_;  // the last frame's text
+  bool finished_ = false;
 
   std::mutex mutex_;
   std::condition_variable cv_;

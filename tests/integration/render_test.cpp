@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <png.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -411,6 +412,88 @@ TEST(Render, Mp4AssemblesOneVideoPerCameraFromItsFrames) {
     EXPECT_EQ(probe.code, 0) << probe.output;
     EXPECT_EQ(probe.output, "320,240,4\n") << camera;  // 0.4 s at 10 fps
   }
+}
+
+// an ffmpeg that fails half-way (here one that writes a few bytes and exits 1) leaves the last
+// video as it was and nothing half-written beside it
+TEST(Render, AFailedVideoLeavesTheLastOneAsItWas) {
+  const fs::path dir = testing_support::TempPath("render_mp4_failed");
+  fs::remove_all(dir);
+  const std::string run = RunCommand("--force --out " + (dir / "results").string() +
+                                     " --set simulation.duration_s=0.2 --render --fps 10"
+                                     " --size 160x120 --mp4 --render-dir " +
+                                     (dir / "renders").string());
+  ASSERT_EQ(testing_support::Shell(run).code, 0);
+  const fs::path video = dir / "renders/case_I/overview.mp4";
+  ASSERT_TRUE(fs::exists(video));
+  const std::string good = testing_support::Slurp(video.string());
+  fs::create_directories(dir / "bin");
+  {
+    std::ofstream fake(dir / "bin/ffmpeg");
+    fake << "#!/bin/sh\nfor last; do :; done\nprintf broken > \"$last\"\nexit 1\n";
+  }
+  fs::permissions(dir / "bin/ffmpeg", fs::perms::owner_all);
+  const auto failed =
+      testing_support::Shell("PATH=" + (dir / "bin").string() + ":\"$PATH\" " + run);
+  EXPECT_NE(failed.output.find("ffmpeg failed for overview"), std::string::npos) << failed.output;
+  EXPECT_TRUE(testing_support::Slurp(video.string()) == good) << "the last video was replaced";
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir / "renders/case_I"))
+    files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  EXPECT_EQ(files, (std::vector<std::string>{"overview", "overview.mp4"}));
+  fs::remove_all(dir);
+}
+
+// a sequence replaces the last one whole: a shorter run leaves none of a longer one's frames
+// behind, and a run killed while it renders leaves the last sequence as it was
+TEST(Render, ASequenceReplacesTheLastOneWhole) {
+  const fs::path dir = testing_support::TempPath("render_replace");
+  fs::remove_all(dir);
+  auto run = [&](double duration) {
+    return RunCommand("--force --out " + (dir / "results").string() +
+                      " --set simulation.duration_s=" + std::to_string(duration) +
+                      " --render --fps 10 --size 160x120 --render-dir " +
+                      (dir / "renders").string());
+  };
+  const fs::path frames = dir / "renders/case_I/overview";
+  auto listing = [&] {
+    std::map<std::string, std::string> out;
+    for (const auto& e : fs::directory_iterator(frames))
+      out[e.path().filename().string()] = testing_support::Slurp(e.path());
+    return out;
+  };
+  ASSERT_EQ(testing_support::Shell(run(0.4)).code, 0);
+  ASSERT_EQ(listing().size(), 4u);
+  ASSERT_EQ(testing_support::Shell(run(0.2)).code, 0);
+  const auto two = listing();
+  EXPECT_EQ(two.size(), 2u);
+  // killed a second into a run of 17 s: the two frames stay, nothing else beside them
+  const auto killed = testing_support::Shell("timeout -s KILL 1 " + run(17.3));
+  EXPECT_NE(killed.code, 0);
+  EXPECT_TRUE(listing() == two);
+  ASSERT_EQ(testing_support::Shell(run(0.2)).code, 0);  // and the next run cleans up after it
+  auto entries = [&] {
+    std::vector<std::string> out;
+    for (const auto& e : fs::directory_iterator(dir / "renders/case_I"))
+      out.push_back(e.path().filename().string());
+    return out;
+  };
+  EXPECT_EQ(entries(), std::vector<std::string>{"overview"});
+  EXPECT_TRUE(listing() == two);  // (none of the killed run's frames)
+  // a renderer that goes unfinished (a run that throws while it renders) leaves the last
+  // sequence and nothing of its own
+  {
+    Fixture f;
+    RenderOptions options;
+    options.width = 160;
+    options.height = 120;
+    FrameRenderer renderer(f.model.get(), options, "I", (dir / "renders/case_I").string());
+    for (int k = 0; k < 3; ++k) renderer.Render(f.data.get(), 0.0, {}, InkTrail(0.0));
+  }
+  EXPECT_TRUE(listing() == two);
+  EXPECT_EQ(entries(), std::vector<std::string>{"overview"});
+  fs::remove_all(dir);
 }
 
 TEST(Whiteboard, TheCasesSideBySideEachShowItsOwnInkOverTheDesiredCircle) {

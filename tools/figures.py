@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """The report's plots from a results directory (testbed report calls this).
 
-    figures.py RESULTS_DIR [--renders RENDERS_DIR]
-                                      the report's figures, into RESULTS_DIR/figures/ (with
-                                      the rendered frames: a contact sheet per case)
+    figures.py RESULTS_DIR [--renders RENDERS_DIR] [--out DIR]
+                                      the report's figures, into RESULTS_DIR/figures/ or DIR
+                                      (with the rendered frames: a contact sheet per case)
     figures.py --run RUN_DIR...       the per-run figures of any runs, into RUN_DIR/figures/
 
 Reads the files the testbed wrote (time series as CSV or NumPy's .npy) and writes PNG and SVG
@@ -417,13 +417,17 @@ def main():
             plt.close("all")
             print(f"figures of {run} in {out}")
         return
-    renders = None
-    if len(sys.argv) == 4 and sys.argv[2] == "--renders":
-        renders = sys.argv[3]
-    elif len(sys.argv) != 2:
+    if len(sys.argv) < 2 or sys.argv[1].startswith("-"):
         sys.exit(__doc__)
     results = sys.argv[1]
-    out = os.path.join(results, "figures")
+    options = {"--renders": None, "--out": os.path.join(results, "figures")}
+    rest = sys.argv[2:]
+    while rest:
+        if len(rest) < 2 or rest[0] not in options:
+            sys.exit(__doc__)
+        options[rest[0]] = rest[1]
+        rest = rest[2:]
+    renders, out = options["--renders"], options["--out"]
     os.makedirs(out, exist_ok=True)
     # every figure on its own, the slowest first, as many at once as there are cores (each figure
     # is drawn alone in its process, so the files are those of one process drawing them in turn)

@@ -137,8 +137,8 @@ std::string ContactRows(const fs::path& dir) {
   return md.str();
 }
 
-// the whiteboards of all cases side by side (first repetition of each)
-void DrawCases(const fs::path& dir) {
+// the whiteboards of all cases side by side (first repetition of each), into `figures`
+void DrawCases(const fs::path& dir, const fs::path& figures) {
   std::vector<DrawnRun> runs;
   std::vector<std::string> drawn;
   Eigen::Vector2d center = Eigen::Vector2d::Zero();
@@ -156,7 +156,7 @@ void DrawCases(const fs::path& dir) {
   for (size_t i = 0; i < runs.size(); ++i) panels.push_back({drawn[i], &runs[i]});
   BoardView view;
   view.center = center;
-  WritePng((dir / "figures" / "whiteboard_cases.png").string(), DrawCaseGrid(view, panels));
+  WritePng((figures / "whiteboard_cases.png").string(), DrawCaseGrid(view, panels));
 }
 
 }  // namespace
@@ -166,13 +166,26 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
   if (!fs::is_directory(dir)) throw std::runtime_error(results_dir + ": no such results directory");
   const Template words;
   WriteBatchSummary(results_dir);
-  fs::create_directories(dir / "figures");
-  DrawCases(dir);
+  // the figures are drawn beside the last report's and take their place with the new report, so
+  // that none of the last is left among them and a report that fails leaves the last as it was
+  const fs::path figures = dir / "figures", staging = dir / ".figures.partial";
+  fs::remove_all(staging);
+  fs::create_directories(staging);
+  struct Cleanup {
+    fs::path staging;
+    ~Cleanup() {
+      std::error_code ec;
+      fs::remove_all(staging, ec);
+    }
+  } cleanup{staging};
+  DrawCases(dir, staging);
+  auto drawn = [&](const std::string& name) { return fs::exists(staging / name); };
 
   // the plots
   // Debian's interpreter, where python3-matplotlib is installed (not a python3 earlier on PATH)
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  std::string command = python + " '" + kToolsDir + "/figures.py' '" + dir.string() + "'";
+  std::string command = python + " '" + kToolsDir + "/figures.py' '" + dir.string() + "' --out '" +
+                        staging.string() + "'";
   if (!renders_dir.empty() && fs::is_directory(renders_dir))
     command += " --renders '" + fs::absolute(renders_dir).string() + "'";
   if (std::system(command.c_str()) != 0) {
@@ -240,12 +253,13 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
   if (!paper_rows.empty()) md << words.Fill("paper_figures", {{"paper_table", paper_rows}});
   for (const char* c : kCases) {
     const std::string base = std::string("figures/case_") + c;
-    if (!fs::exists(dir / (base + "_joints.png"))) continue;
+    const std::string name = std::string("case_") + c;
+    if (!drawn(name + "_joints.png")) continue;
     const std::map<std::string, std::string> values{
         {"case", c}, {"tasks", words.Entry("tasks", c, "")}, {"base", base}};
     md << words.Fill("case_joints", values);
-    if (fs::exists(dir / (base + "_torques.png"))) md << words.Fill("case_torques", values);
-    if (fs::exists(dir / (base + "_pushes.png"))) md << words.Fill("case_sheet", values);
+    if (drawn(name + "_torques.png")) md << words.Fill("case_torques", values);
+    if (drawn(name + "_pushes.png")) md << words.Fill("case_sheet", values);
     std::string pushes = PushRows(dir / CaseDirectoryName(c) / RepDirectoryName(0));
     if (!pushes.empty()) {
       pushes.pop_back();
@@ -253,8 +267,8 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
     }
     md << words.Fill("case_path", values);
   }
-  if (fs::exists(dir / "figures" / "voigt_vs_maxwell.png")) md << words.Fill("voigt_vs_maxwell");
-  if (fs::exists(dir / "figures" / "kd_under_the_wag.png")) md << words.Fill("kd_under_the_wag");
+  if (drawn("voigt_vs_maxwell.png")) md << words.Fill("voigt_vs_maxwell");
+  if (drawn("kd_under_the_wag.png")) md << words.Fill("kd_under_the_wag");
   if (fs::is_directory(dir / "human")) {  // the main job's hands (scenarios/human)
     std::string rows = ContactRows(dir / "human");
     if (!rows.empty()) {
@@ -272,6 +286,12 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
   }
   if (!renders_dir.empty() && fs::is_directory(renders_dir))
     md << words.Fill("frames", {{"renders", renders_dir}});
+  // in place: the figures, then the report
+  const fs::path old = dir / ".figures.old";
+  fs::remove_all(old);
+  if (fs::exists(figures)) fs::rename(figures, old);
+  fs::rename(staging, figures);
+  fs::remove_all(old);
   const std::string path = (dir / "report.md").string();
   WriteFileAtomic(path, md.str());
   return path;

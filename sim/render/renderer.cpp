@@ -2,8 +2,11 @@
 
 #include <GL/osmesa.h>
 #include <dlfcn.h>
+#include <signal.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -142,7 +145,22 @@ FrameRenderer::FrameRenderer(const mjModel* m, const RenderOptions& options,
   rgb_.resize(static_cast<size_t>(options.width) * options.height * 3);
   flipped_.resize(rgb_.size());
   // a sequence is written beside the last one and replaces it whole when it is done, so no
-  // frame of an earlier run (a longer one, or one this run did not finish) is left among its own
+  // frame of an earlier run (a longer one, or one this run did not finish) is left among its own;
+  // each process writes its own (two runs rendering one case at once each leave a whole one),
+  // and clears those of processes gone (killed while they rendered)
+  fs::create_directories(out_dir_);
+  for (const auto& entry : fs::directory_iterator(out_dir_)) {
+    const std::string name = entry.path().filename().string();
+    for (const std::string& c : options.cameras) {
+      const std::string prefix = "." + c + ".partial.";
+      if (name.rfind(prefix, 0) != 0) continue;
+      const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+      if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+        std::error_code ec;
+        fs::remove_all(entry.path(), ec);
+      }
+    }
+  }
   for (const std::string& c : options.cameras) {
     fs::remove_all(Staging(c));
     fs::create_directories(Staging(c));
@@ -169,7 +187,7 @@ FrameRenderer::~FrameRenderer() {
 }
 
 fs::path FrameRenderer::Staging(const std::string& camera) const {
-  return fs::path(out_dir_) / ("." + camera + ".partial");
+  return fs::path(out_dir_) / ("." + camera + ".partial." + std::to_string(::getpid()));
 }
 
 int FrameRenderer::CameraId(const std::string& name) const {
@@ -357,7 +375,8 @@ void FrameRenderer::Finish() {
   if (writer_.joinable()) writer_.join();
   if (!writer_error_.empty()) throw std::runtime_error(writer_error_);
   for (const std::string& c : options_.cameras) {
-    const fs::path dir = fs::path(out_dir_) / c, old = fs::path(out_dir_) / ("." + c + ".old");
+    const fs::path dir = fs::path(out_dir_) / c;
+    const fs::path old = fs::path(out_dir_) / ("." + c + ".old." + std::to_string(::getpid()));
     fs::remove_all(old);
     if (fs::exists(dir)) fs::rename(dir, old);
     fs::rename(Staging(c), dir);

@@ -469,7 +469,7 @@ TEST(Render, ASequenceReplacesTheLastOneWhole) {
   const auto two = listing();
   EXPECT_EQ(two.size(), 2u);
   // killed a second into a run of 17 s: the two frames stay, nothing else beside them
-  const auto killed = testing_support::Shell("timeout -s KILL 1 " + run(17.3));
+  const auto killed = testing_support::Shell("timeout --foreground -s KILL 1 " + run(17.3));
   EXPECT_NE(killed.code, 0);
   EXPECT_TRUE(listing() == two);
   ASSERT_EQ(testing_support::Shell(run(0.2)).code, 0);  // and the next run cleans up after it

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "sim/experiment/run_summary.h"
@@ -422,6 +423,51 @@ TEST(EmittedJobs, RunUnderGnuParallelWithTheBuiltInRunnersResults) {
                                     (external / "case_III" / "rep_01").string());
   EXPECT_EQ(run_figures.code, 0) << run_figures.output;
   EXPECT_TRUE(fs::exists(external / "case_III" / "rep_01" / "figures" / "case_III_path.svg"));
+}
+
+// a report's figures replace the last report's whole: none is left of what the results no longer
+// hold (its section neither), and a report whose plotting fails leaves the last one as it was
+TEST(Report, AReportReplacesTheLastOneWholeAndOneThatFailsLeavesItAsItWas) {
+  const fs::path out = Fresh("report_replace");
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_3.yaml", 1, out)).code, 0);
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/isolated/voigt.yaml " + kSource +
+                            "/scenarios/isolated/maxwell.yaml",
+                        1, out / "isolated"))
+                .code,
+            0);
+  ASSERT_EQ(Shell(kTestbed + " report " + out.string()).code, 0);
+  EXPECT_TRUE(fs::exists(out / "figures" / "voigt_vs_maxwell.png"));
+  EXPECT_NE(Slurp(out / "report.md").find("voigt_vs_maxwell.png"), std::string::npos);
+  fs::remove_all(out / "isolated");
+  ASSERT_EQ(Shell(kTestbed + " report " + out.string()).code, 0);
+  EXPECT_FALSE(fs::exists(out / "figures" / "voigt_vs_maxwell.png"));
+  EXPECT_EQ(Slurp(out / "report.md").find("voigt_vs_maxwell.png"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "figures" / "case_III_torques.png"));
+
+  auto figures = [&] {
+    std::map<std::string, std::string> files;
+    for (const auto& e : fs::directory_iterator(out / "figures"))
+      files[e.path().filename().string()] = Slurp(e.path());
+    return files;
+  };
+  const std::string report = Slurp(out / "report.md");
+  const auto drawn = figures();
+  // frames that are not PNGs: case III's contact sheet cannot be drawn
+  const fs::path renders = out / "renders";
+  fs::create_directories(renders / "case_III" / "overview");
+  for (int k = 0; k < 40; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "frame_%05d.png", k);
+    std::ofstream(renders / "case_III" / "overview" / name) << "not a PNG";
+  }
+  const Outcome failed =
+      Shell(kTestbed + " report " + out.string() + " --render-dir " + renders.string());
+  EXPECT_NE(failed.code, 0) << failed.output;
+  EXPECT_NE(failed.output.find("the plotting step failed"), std::string::npos) << failed.output;
+  EXPECT_EQ(Slurp(out / "report.md"), report);
+  EXPECT_TRUE(figures() == drawn);
+  EXPECT_FALSE(fs::exists(out / ".figures.partial"));
+  EXPECT_FALSE(fs::exists(out / ".figures.old"));
 }
 
 TEST(Reproduction, OneJobOrTwoGiveTheSameResults) {

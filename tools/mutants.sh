@@ -16,7 +16,11 @@ stale = []
 for number, line in enumerate(open(sys.argv[1]), 1):
     if not line.strip() or line.startswith("#"):
         continue
-    file, old = (part.strip() for part in line.split("|")[:2])
+    parts = line.split("|")
+    if len(parts) != 4:  # (a '|' in a mutant's text would split it)
+        stale.append(f"{sys.argv[1]}:{number}: {len(parts)} fields, not 4 (file | text | change | what)")
+        continue
+    file, old = (part.strip() for part in parts[:2])
     count = open(file).read().count(old.replace("\\n", "\n"))
     if count != 1:
         stale.append(f"{sys.argv[1]}:{number}: the text of the mutant occurs {count} times in {file}")

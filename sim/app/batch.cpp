@@ -15,12 +15,14 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "sim/experiment/figures.h"
 #include "sim/experiment/results.h"
+#include "sim/experiment/run.h"
 #include "sim/experiment/run_summary.h"
 #include "sim/experiment/scenario_reader.h"
 #include "sim/experiment/yaml_reader.h"
@@ -41,6 +43,8 @@ struct Job {
   bool timeseries = true;                            // the run writes its time series ...
   TimeseriesFormat format = TimeseriesFormat::kCsv;  // ... in this format
   bool push_free = true;                             // ... and runs its push-free twin
+  // when it was started: the write time of the summary.json its directory held (none: none)
+  mutable std::optional<fs::file_time_type> summary_before;
 };
 
 volatile std::sig_atomic_t g_interrupted = 0;
@@ -71,15 +75,47 @@ std::string Recorded(const fs::path& dir) {
   return recorded.str();
 }
 
-// the runs a batch would mix with what out_dir holds: another scenario where it writes, or
-// repetitions beyond its own in the cases it writes (the tables would count them)
-std::string Mixing(const std::vector<Job>& jobs) {
-  std::set<fs::path> mine, cases;
+// a run of another scenario where the batch writes one (--resume reruns it)
+std::string OtherScenario(const std::vector<Job>& jobs) {
+  for (const Job& job : jobs) {
+    if (fs::exists(job.dir / "scenario.yaml") && Recorded(job.dir) != job.scenario) {
+      return job.dir.string() + " holds a run of another scenario (its scenario.yaml differs)";
+    }
+  }
+  return "";
+}
+
+// runs the batch's tables would count and it does not make: repetitions beyond its own, cases it
+// does not run, a sweep's points where it writes a plain batch or the other way round
+std::string Strangers(const std::vector<Job>& jobs, const fs::path& out, bool is_sweep) {
+  std::set<fs::path> mine, cases, tables;
   for (const Job& job : jobs) {
     mine.insert(job.dir);
     cases.insert(job.dir.parent_path());
-    if (fs::exists(job.dir / "scenario.yaml") && Recorded(job.dir) != job.scenario) {
-      return job.dir.string() + " holds a run of another scenario (its scenario.yaml differs)";
+    tables.insert(job.dir.parent_path().parent_path());
+  }
+  if (!fs::is_directory(out)) return "";
+  for (const auto& e : fs::directory_iterator(out)) {
+    const std::string name = e.path().filename().string();
+    if (is_sweep && e.is_directory() && name.rfind("case_", 0) == 0) {
+      return e.path().string() + " is a plain batch's case, where this sweep writes its points";
+    }
+    if (!is_sweep && ((e.is_directory() && name.rfind("point_", 0) == 0) || name == "sweep.yaml")) {
+      return e.path().string() + " is a sweep's, where this batch writes a plain one";
+    }
+    if (is_sweep && e.is_directory() && name.rfind("point_", 0) == 0 && !tables.count(e.path())) {
+      return e.path().string() + " is not one of this sweep's points: the tables would count it";
+    }
+  }
+  for (const fs::path& t : tables) {
+    if (!fs::is_directory(t)) continue;
+    for (const auto& e : fs::directory_iterator(t)) {
+      if (e.is_directory() && e.path().filename().string().rfind("case_", 0) == 0 &&
+          !cases.count(e.path())) {
+        return e.path().string() +
+               " holds runs of a case this batch does not run: the tables "
+               "would count them";
+      }
     }
   }
   for (const fs::path& c : cases) {
@@ -113,7 +149,13 @@ namespace {
 // the summary of a run that died without writing one, so the tables count it as failed, with
 // the reason it gave (its last line on standard error) or the signal that ended it
 void RecordCrash(const Job& job, int status, const std::string& said) {
-  if (fs::exists(job.dir / "summary.json")) return;
+  // the run's own summary of its failure, if it wrote one (not one an earlier run left)
+  std::error_code ec;
+  const fs::path summary = job.dir / "summary.json";
+  if (fs::exists(summary) &&
+      (!job.summary_before || fs::last_write_time(summary, ec) != *job.summary_before)) {
+    return;
+  }
   RunSummary record;
   record.complete = false;
   const std::string reason = said.rfind("error: ", 0) == 0 ? said.substr(7) : said;
@@ -124,8 +166,15 @@ void RecordCrash(const Job& job, int status, const std::string& said) {
           : "error: " +
                 (reason.empty() ? "exit code " + std::to_string(WEXITSTATUS(status)) : reason);
   record.rep = job.rep;
-  fs::create_directories(job.dir);
-  WriteFileAtomic((job.dir / "summary.json").string(), SummaryJson(record));
+  // in place of the whole directory: nothing of an earlier run stays beside the record
+  const std::string staging = BeginAtomicDirectory(job.dir.string());
+  try {
+    WriteFileAtomic(staging + "/summary.json", SummaryJson(record));
+    CommitAtomicDirectory(staging, job.dir.string());
+  } catch (...) {
+    AbandonAtomicDirectory(staging);
+    throw;
+  }
 }
 
 std::string ShellQuote(const std::string& s) {
@@ -244,6 +293,7 @@ int RunBatch(const BatchOptions& o) {
     const fs::path dir = is_sweep ? out / PointDirectoryName(p) : out;
     for (const std::string& path : o.scenarios) {
       const Scenario s = LoadScenario(path, overrides);
+      CheckScenario(s);  // (a run's configuration error is the batch's, before anything runs)
       for (int r = 0; r < o.reps; ++r) {
         Job job;
         job.args = {o.executable,      "run",        fs::absolute(path).lexically_normal().string(),
@@ -253,7 +303,8 @@ int RunBatch(const BatchOptions& o) {
           job.args.push_back("--set");
           job.args.push_back(SplitOrigin(set).second);
         }
-        if (o.force) job.args.push_back("--force");
+        // (a resumed batch replaces what it runs again: a run of another scenario there)
+        if (o.force || o.resume) job.args.push_back("--force");
         job.timeseries = o.timeseries;
         job.format = o.timeseries_format;
         job.push_free = o.push_free;
@@ -276,15 +327,30 @@ int RunBatch(const BatchOptions& o) {
       }
     }
   }
-  fs::create_directories(out);
-  if (is_sweep) {
+  // never mixed into what is there (--resume reruns what differs, --force runs regardless)
+  auto refuse_mixing = [&] {
+    if (o.force) return;
+    std::string mixing = o.resume ? "" : OtherScenario(jobs);
+    if (mixing.empty()) mixing = Strangers(jobs, out, is_sweep);
+    if (!mixing.empty()) {
+      throw std::runtime_error(mixing +
+                               "; choose another --out, or --resume (rerun what differs)"
+                               " or --force");
+    }
+  };
+  // the sweep's grid, for the tables (written once nothing refused the batch)
+  auto write_sweep = [&] {
+    if (!is_sweep) return;
     YAML::Emitter e;
     e << sweep_record;
     WriteFileAtomic((out / "sweep.yaml").string(), std::string(e.c_str()) + "\n");
-  }
+  };
 
   // emitted: one command per line, for another engine
   if (!o.emit_jobs.empty()) {
+    refuse_mixing();
+    fs::create_directories(out);
+    write_sweep();
     std::string lines;
     for (const Job& job : jobs) {
       for (size_t i = 0; i < job.args.size(); ++i) {
@@ -300,17 +366,10 @@ int RunBatch(const BatchOptions& o) {
   }
 
   // one batch at a time in a results directory: the second refuses, never interleaves its tables
+  fs::create_directories(out);
   const BatchLock lock(out);
-
-  // never mixed into what is there (--resume reruns what differs, --force runs regardless)
-  if (!o.resume && !o.force) {
-    const std::string mixing = Mixing(jobs);
-    if (!mixing.empty()) {
-      throw std::runtime_error(mixing +
-                               "; choose another --out, or --resume (rerun what differs)"
-                               " or --force");
-    }
-  }
+  refuse_mixing();
+  write_sweep();
 
   // with --resume, what already finished stays
   RemoveStagingDirectories(out);
@@ -341,6 +400,10 @@ int RunBatch(const BatchOptions& o) {
     while (!g_interrupted && running.size() < static_cast<size_t>(std::max(1, o.jobs)) &&
            next < todo.size()) {
       const fs::path log = logs / ("start-" + std::to_string(started++));
+      std::error_code ec;
+      const fs::path summary = todo[next]->dir / "summary.json";
+      todo[next]->summary_before.reset();
+      if (fs::exists(summary)) todo[next]->summary_before = fs::last_write_time(summary, ec);
       const pid_t pid = Spawn(*todo[next], log);
       fs::rename(log, log_of(pid));
       running[pid] = todo[next];

@@ -209,9 +209,11 @@ int Update(const GateOptions& o, const CaseRuns& cases, std::string* report) {
   return 0;
 }
 
-}  // namespace
+std::string JunitPath(const GateOptions& o) {
+  return o.junit.empty() ? (fs::path(o.results_dir) / "junit.xml").string() : o.junit;
+}
 
-int CheckRegression(const GateOptions& o, std::string* report) {
+int Check(const GateOptions& o, std::string* report) {
   const CaseRuns cases = ReadResults(o.results_dir);
   if (o.update) return Update(o, cases, report);
   const auto baseline = ReadBaseline(o.baseline);
@@ -280,8 +282,7 @@ int CheckRegression(const GateOptions& o, std::string* report) {
   junit << "<testsuites>\n  <testsuite name=\"testbed regression\" tests=\"" << baseline.size()
         << "\" failures=\"" << failed_cases << "\">\n"
         << cases_xml.str() << "  </testsuite>\n</testsuites>\n";
-  const std::string junit_path =
-      o.junit.empty() ? (fs::path(o.results_dir) / "junit.xml").string() : o.junit;
+  const std::string junit_path = JunitPath(o);
   WriteFileAtomic(junit_path, junit.str());
   table << (failed_cases ? std::to_string(failed_cases) + " case(s) worse than the baseline"
                          : std::string("all ") + std::to_string(baseline.size()) +
@@ -289,6 +290,30 @@ int CheckRegression(const GateOptions& o, std::string* report) {
         << "; JUnit: " << junit_path << "\n";
   *report = table.str();
   return failed_cases ? 1 : 0;
+}
+
+}  // namespace
+
+int CheckRegression(const GateOptions& o, std::string* report) {
+  try {
+    return Check(o, report);
+  } catch (const GateError& e) {
+    // a gate that cannot judge says so in its JUnit too: the last one (a pass, maybe) must not
+    // stand for this check
+    const fs::path junit = JunitPath(o);
+    if (!o.update && fs::is_directory(junit.parent_path().empty() ? "." : junit.parent_path())) {
+      try {
+        WriteFileAtomic(junit.string(),
+                        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n  <testsuite "
+                        "name=\"testbed regression\" tests=\"1\" errors=\"1\">\n    <testcase "
+                        "classname=\"testbed.regression\" name=\"gate\">\n      <error message=\"" +
+                            Xml(e.what()) + "\">" + Xml(e.what()) +
+                            "</error>\n    </testcase>\n  </testsuite>\n</testsuites>\n");
+      } catch (const std::exception&) {
+      }
+    }
+    throw;
+  }
 }
 
 }  // namespace sim

@@ -1,12 +1,15 @@
 #include "sim/experiment/results.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -73,13 +76,21 @@ std::vector<RunLocation> FindRuns(const fs::path& dir) {
 
 void RemoveStagingDirectories(const fs::path& dir) {
   if (!fs::is_directory(dir)) return;
+  // a staging directory's name ends in the pid of the process writing it: one whose process is
+  // gone was left by a run that died; a live one's is still being written (another batch)
+  auto left = [](const std::string& name) {
+    for (const char* tag : {kStaging, kRetired}) {
+      const size_t at = name.rfind(tag);
+      if (at == std::string::npos) continue;
+      const long pid = std::strtol(name.c_str() + at + std::strlen(tag), nullptr, 10);
+      return pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+    }
+    return false;
+  };
   std::vector<fs::path> staged;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
-    if (e.is_directory() && name.rfind(".rep_", 0) == 0 &&
-        (name.find(kStaging) != std::string::npos || name.find(kRetired) != std::string::npos)) {
-      staged.push_back(e.path());
-    }
+    if (e.is_directory() && name.rfind(".rep_", 0) == 0 && left(name)) staged.push_back(e.path());
   }
   for (const fs::path& p : staged) {
     std::error_code ec;
@@ -126,16 +137,21 @@ void AbandonAtomicDirectory(const std::string& staging_dir) {
 
 void WriteFileAtomic(const std::string& path, const std::function<void(std::ostream&)>& write) {
   const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot write");
-    write(out);
-    out.flush();
-    if (!out) throw std::runtime_error(path + ": write failed");
-  }
   std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error(path + ": cannot move into place: " + ec.message());
+  try {
+    {
+      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+      if (!out) throw std::runtime_error(path + ": cannot write");
+      write(out);
+      out.flush();
+      if (!out) throw std::runtime_error(path + ": write failed");
+    }
+    fs::rename(tmp, path, ec);
+    if (ec) throw std::runtime_error(path + ": cannot move into place: " + ec.message());
+  } catch (...) {
+    fs::remove_all(tmp, ec);  // nothing half-written left beside it
+    throw;
+  }
 }
 
 void WriteFileAtomic(const std::string& path, const std::string& contents) {

@@ -101,23 +101,29 @@ std::string SceneXml(const Scenario& s, const controller::RobotModel& robot) {
   return WithContactParameters(xml, m.get());
 }
 
-RunResult RunScenario(const Scenario& s, const RunOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
+namespace {
 
-  // the robot as the controller sees it
-  const controller::RobotModel robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
-  controller::RobotData data(robot);
-  const Eigen::Vector3d p0 = StartTip(s, robot, &data);
-  const std::unique_ptr<controller::Trajectory> reference =
-      controller::MakeReference(s.reference, p0);
-  CheckReach(s, robot, data, *reference);
-  SceneParams scene = SceneFor(s, robot);
-  scene.offscreen_width = std::max(scene.offscreen_width, options.render.width);
-  scene.offscreen_height = std::max(scene.offscreen_height, options.render.height);
-  scene.drawn = options.render.enabled;
-  // and as the simulated robot is
-  const Plant plant = BuildPlant(s, robot, scene);
-  const mjModel* model = plant.scene.get();
+// what a run needs before it simulates; every configuration error thrown here, as the scenario's
+struct Prepared {
+  controller::RobotModel robot;  // as the controller sees it
+  Eigen::Vector3d p0;            // the tip's start
+  std::unique_ptr<controller::Trajectory> reference;
+  Plant plant;  // and the robot as it is simulated
+};
+
+Prepared Prepare(const Scenario& s, const RenderOptions& render) {
+  Prepared p;
+  p.robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
+  controller::RobotData data(p.robot);
+  p.p0 = StartTip(s, p.robot, &data);
+  p.reference = controller::MakeReference(s.reference, p.p0);
+  CheckReach(s, p.robot, data, *p.reference);
+  SceneParams scene = SceneFor(s, p.robot);
+  scene.offscreen_width = std::max(scene.offscreen_width, render.width);
+  scene.offscreen_height = std::max(scene.offscreen_height, render.height);
+  scene.drawn = render.enabled;
+  p.plant = BuildPlant(s, p.robot, scene);
+  const mjModel* model = p.plant.scene.get();
   try {
     const Pushes checked(model, s.pushes);  // every push on a body the scene has
   } catch (const controller::ParameterError& e) {
@@ -128,6 +134,21 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   } catch (const controller::ParameterError& e) {
     s.Fail(e.Within("hands").key(), e.what());
   }
+  return p;
+}
+
+}  // namespace
+
+void CheckScenario(const Scenario& s) { Prepare(s, RenderOptions{}); }
+
+RunResult RunScenario(const Scenario& s, const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const Prepared prepared = Prepare(s, options.render);
+  const controller::RobotModel& robot = prepared.robot;
+  const Eigen::Vector3d& p0 = prepared.p0;
+  const controller::Trajectory* const reference = prepared.reference.get();
+  const Plant& plant = prepared.plant;
+  const mjModel* model = plant.scene.get();
 
   // the run, and for pushes the same run without them (same seed, same noise)
   const uint64_t seed = s.simulation.seed + static_cast<uint64_t>(options.rep);

@@ -46,6 +46,10 @@ std::string SceneXml(const Scenario& s, const controller::RobotModel& robot);
 // Pushes of repetition `rep`: start times, magnitudes and directions jittered from the seed.
 std::vector<PushSpec> JitteredPushes(const Scenario& s, uint64_t seed);
 
+// Throws what RunScenario would throw on its configuration (a model that does not load, a path
+// the arm cannot reach, a push on a body the scene lacks) without simulating anything.
+void CheckScenario(const Scenario& s);
+
 // Runs a scenario headless. Throws on configuration errors (bad model, bad scenario) before
 // anything is simulated or written; a run that fails while simulating returns its status.
 RunResult RunScenario(const Scenario& s, const RunOptions& options);

@@ -1,6 +1,7 @@
 // The regression gate, sweeps and emitted jobs, through the testbed command as a user runs them.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
@@ -109,9 +110,21 @@ TEST(Gate, FailsOnADegradedControllerNamingTheCaseAndTheFigure) {
 TEST(Gate, RefusesAMissingCaseOrAMalformedResultsDirectory) {
   const fs::path out = Fresh("gate_missing");
   ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_1.yaml", 1, out)).code, 0);
-  Outcome check = Shell(kTestbed + " check " + out.string() + " --baseline " + kBaseline);
+  // a gate that passes, then one that cannot judge: its JUnit says so, the pass does not stand
+  const fs::path junit = out / "ci.xml";
+  const std::string one = BaselineOf("I", Fresh("gate_missing_baseline")).string();
+  ASSERT_EQ(Shell(kTestbed + " check " + out.string() + " --baseline " + one + " --junit " +
+                  junit.string())
+                .code,
+            0);
+  EXPECT_NE(Slurp(junit).find("failures=\"0\""), std::string::npos);
+  Outcome check = Shell(kTestbed + " check " + out.string() + " --baseline " + kBaseline +
+                        " --junit " + junit.string());
   EXPECT_EQ(check.code, 2) << check.output;
   EXPECT_NE(check.output.find("case II of the baseline"), std::string::npos) << check.output;
+  EXPECT_NE(Slurp(junit).find("errors=\"1\""), std::string::npos) << Slurp(junit);
+  EXPECT_NE(Slurp(junit).find("case II of the baseline"), std::string::npos) << Slurp(junit);
+  EXPECT_EQ(Slurp(junit).find("failures=\"0\""), std::string::npos);
 
   std::ofstream(out / "case_I" / "rep_00" / "summary.json") << "{ not json";
   check = Shell(kTestbed + " check " + out.string() + " --baseline " + kBaseline);
@@ -224,25 +237,31 @@ TEST(Gate, UpdateWritesTheMeansTheirSpreadsAndTolerancesAndACollapseFailsTheGate
 
 // A run that fails before it can write its own summary (here: a push on a link the robot does
 // not have, found when the scene is built) is recorded by the batch with the reason it gave.
+// a push on a link the robot lacks is the batch's error (exit 2, the field named, nothing
+// written); a run that fails while it simulates carries its reason into the table
 TEST(Batch, AFailedRunsRecordCarriesItsReasonInTheSummaryAndTheTable) {
-  const fs::path out = Fresh("batch_failed");
-  const Outcome batch =
-      Shell(Batch(kSource + "/scenarios/case_1.yaml", 2, out,
+  const fs::path bad = Fresh("batch_bad_push");
+  const Outcome refused =
+      Shell(Batch(kSource + "/scenarios/case_1.yaml", 2, bad,
                   "--set 'pushes=[{start_s: 1, body: iiwa_link_9, force_n: [0, 10, 0]}]'"));
+  EXPECT_EQ(refused.code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("'pushes.0.body': 'iiwa_link_9' is not a link of the robot"),
+            std::string::npos)
+      << refused.output;
+  EXPECT_FALSE(fs::exists(bad));
+
+  const fs::path out = Fresh("batch_failed");
+  const Outcome batch = Shell(Batch(kSource + "/scenarios/case_1.yaml", 2, out,
+                                    "--set robot.servo.kp=1e9 --set robot.servo.kd=1"));
   EXPECT_EQ(batch.code, 3) << batch.output;
   const nlohmann::json record =
       testing_support::ReadJson(out / "case_I" / "rep_01" / "summary.json");
   const std::string status = record["status"].get<std::string>();
-  EXPECT_EQ(status.rfind("error: ", 0), 0u) << status;
-  EXPECT_NE(status.find("'pushes.0.body': 'iiwa_link_9' is not a link of the robot"),
-            std::string::npos)
-      << status;
-  EXPECT_EQ(status.find("exit code"), std::string::npos) << status;
+  EXPECT_EQ(status.rfind("limit_violation", 0), 0u) << status;
   const std::string table = Slurp(out / "summary.csv");
   EXPECT_NE(table.find("first_failure"), std::string::npos) << table;
-  EXPECT_NE(table.find("rep_00: error: "), std::string::npos) << table;
-  EXPECT_NE(table.find("iiwa_link_9"), std::string::npos) << table;
-  EXPECT_NE(batch.output.find("FAILED: error: "), std::string::npos) << batch.output;
+  EXPECT_NE(table.find("rep_00: limit_violation"), std::string::npos) << table;
+  EXPECT_NE(batch.output.find("FAILED: limit_violation"), std::string::npos) << batch.output;
 }
 
 // Results an older testbed wrote, without a figure added since, stay readable: the tables leave
@@ -468,6 +487,108 @@ TEST(Report, AReportReplacesTheLastOneWholeAndOneThatFailsLeavesItAsItWas) {
   EXPECT_TRUE(figures() == drawn);
   EXPECT_FALSE(fs::exists(out / ".figures.partial"));
   EXPECT_FALSE(fs::exists(out / ".figures.old"));
+}
+
+// a batch clears the staging directories of runs that died, not those another batch is writing
+// (a run of its own under the same directory), and a file that cannot be moved into place leaves
+// no temporary beside it
+TEST(Batch, ClearsTheStagingOfRunsThatDiedNotOfRunsUnderWay) {
+  const fs::path out = Fresh("staging_owner");
+  const pid_t dead = fork();
+  if (dead == 0) _exit(0);
+  waitpid(dead, nullptr, 0);
+  const fs::path live = out / "human" / "case_I" / (".rep_00.tmp-" + std::to_string(getpid()));
+  const fs::path left = out / "human" / "case_I" / (".rep_01.tmp-" + std::to_string(dead));
+  fs::create_directories(live);
+  fs::create_directories(left);
+  ASSERT_EQ(
+      Shell(Batch(kSource + "/scenarios/case_1.yaml", 1, out, "--set simulation.duration_s=0.2"))
+          .code,
+      0);
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_FALSE(fs::exists(left));
+
+  const fs::path dir = Fresh("atomic_into_directory");
+  fs::create_directories(dir / "scene.xml");
+  const Outcome o = Shell(kTestbed + " scene " + kSource + "/scenarios/case_1.yaml -o " +
+                          (dir / "scene.xml").string());
+  EXPECT_EQ(o.code, 2) << o.output;
+  std::vector<std::string> entries;
+  for (const auto& e : fs::directory_iterator(dir)) entries.push_back(e.path().filename().string());
+  EXPECT_EQ(entries, std::vector<std::string>{"scene.xml"});
+}
+
+// a batch never mixes its runs with others in its tables: another sweep's grid stays as it was
+// when a sweep is refused (and when jobs are only emitted), a sweep and a plain batch do not
+// share a directory, nor does a batch with another case's runs or more repetitions than its own
+// (--resume included)
+TEST(Batch, NeverMixesItsRunsWithOthers) {
+  const std::string one = kSource + "/scenarios/case_1.yaml";
+  const std::string two = kSource + "/scenarios/case_2.yaml";
+  const std::string short_run = "--set simulation.duration_s=0.2 ";
+  const fs::path swept = Fresh("mix_sweep");
+  ASSERT_EQ(Shell(Batch(one, 1, swept, short_run + "--sweep simulation.seed=1,2")).code, 0);
+  const std::string grid = Slurp(swept / "sweep.yaml");
+  const std::string other = short_run + "--sweep simulation.max_circle_error_m=0.5,0.7";
+  Outcome o = Shell(Batch(one, 1, swept, other));
+  EXPECT_EQ(o.code, 2) << o.output;
+  o = Shell(Batch(one, 1, swept, other + " --emit-jobs " + (swept / "jobs.txt").string()));
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_EQ(Slurp(swept / "sweep.yaml"), grid);
+  o = Shell(Batch(one, 1, swept, short_run));
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("is a sweep's"), std::string::npos) << o.output;
+
+  const fs::path plain = Fresh("mix_plain");
+  ASSERT_EQ(Shell(Batch(one + " " + two, 3, plain, short_run)).code, 0);
+  o = Shell(Batch(one, 1, plain, short_run + "--sweep simulation.seed=1,2"));
+  EXPECT_EQ(o.code, 2) << o.output;
+  o = Shell(Batch(one, 3, plain, short_run));
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("case_II holds runs of a case this batch does not run"),
+            std::string::npos)
+      << o.output;
+  o = Shell(Batch(one + " " + two, 2, plain, short_run + "--resume"));
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("rep_02 is not one of this batch's repetitions"), std::string::npos)
+      << o.output;
+}
+
+// --resume runs again what differs, in place of what was there; a run that fails in place of
+// another leaves its record alone in the directory, and the tables count it as failed
+TEST(Batch, AResumedOrForcedRunReplacesTheLastOneWhole) {
+  const std::string one = kSource + "/scenarios/case_1.yaml";
+  const fs::path out = Fresh("replace_run");
+  ASSERT_EQ(Shell(Batch(one, 2, out, "--set simulation.duration_s=0.2")).code, 0);
+  Outcome o =
+      Shell(Batch(one, 2, out, "--set simulation.duration_s=0.2 --set simulation.seed=5 --resume"));
+  ASSERT_EQ(o.code, 0) << o.output;
+  for (const char* rep : {"rep_00", "rep_01"}) {
+    const nlohmann::json s =
+        testing_support::ReadJson((out / "case_I" / rep / "summary.json").string());
+    EXPECT_EQ(s.at("seed").get<int>(), 5 + (rep[5] - '0')) << rep;
+  }
+  // a run killed while it simulates, in place of an ok one: its record alone is left
+  const std::string killer =
+      "for i in $(seq 100); do pkill -KILL -f -- '--out " + out.string() +
+      " --re[p] 0' && break; sleep 0.1; done";  // ([p]: not this shell's own line)
+  o = Shell(Batch(one, 1, out, "--set simulation.duration_s=400 --force") + " & " + killer +
+            "; wait $!");
+  EXPECT_EQ(o.code, 3) << o.output;
+  const nlohmann::json killed =
+      testing_support::ReadJson((out / "case_I" / "rep_00" / "summary.json").string());
+  EXPECT_EQ(killed.at("status").get<std::string>().rfind("crashed: signal 9", 0), 0u) << killed;
+  EXPECT_FALSE(fs::exists(out / "case_I" / "rep_00" / "timeseries.csv"));
+  EXPECT_NE(Slurp(out / "summary.csv").find("I,2,1,"), std::string::npos)
+      << Slurp(out / "summary.csv");
+  // and a configuration error found in a run is the batch's, before anything is written
+  const fs::path unreachable = Fresh("replace_run_unreachable");
+  o = Shell(Batch(one, 2, unreachable, "--set circle.radius_m=1.8"));
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("'circle.radius_m': the circle leaves the robot's reach"),
+            std::string::npos)
+      << o.output;
+  EXPECT_FALSE(fs::exists(unreachable));
 }
 
 TEST(Reproduction, OneJobOrTwoGiveTheSameResults) {

@@ -159,7 +159,7 @@ TEST(Lock, ASecondBatchIntoTheSameDirectoryRefusesAndTheFirstEndsWhole) {
   EXPECT_EQ(row.rfind("III,6,0,", 0), 0u) << row;
   // and once the first has ended, the directory is free again
   EXPECT_EQ(testing_support::Shell(std::string(testing_support::kTestbedBinary) + " batch " +
-                                   kScenario + " --reps 1 --resume --out " + out.string())
+                                   kScenario + " --reps 6 --resume --out " + out.string())
                 .code,
             0);
 }

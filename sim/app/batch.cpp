@@ -107,28 +107,24 @@ std::string Strangers(const std::vector<Job>& jobs, const fs::path& out, bool is
       return e.path().string() + " is not one of this sweep's points: the tables would count it";
     }
   }
-  for (const fs::path& t : tables) {
-    if (!fs::is_directory(t)) continue;
-    for (const auto& e : fs::directory_iterator(t)) {
-      if (e.is_directory() && e.path().filename().string().rfind("case_", 0) == 0 &&
-          !cases.count(e.path())) {
-        return e.path().string() +
-               " holds runs of a case this batch does not run: the tables "
-               "would count them";
+  // the entries named `prefix`* in `dirs` that `known` does not hold
+  auto stranger = [](const std::set<fs::path>& dirs, const char* prefix,
+                     const std::set<fs::path>& known) -> std::string {
+    for (const fs::path& d : dirs) {
+      if (!fs::is_directory(d)) continue;
+      for (const auto& e : fs::directory_iterator(d)) {
+        if (e.is_directory() && e.path().filename().string().rfind(prefix, 0) == 0 &&
+            !known.count(e.path())) {
+          return e.path().string();
+        }
       }
     }
-  }
-  for (const fs::path& c : cases) {
-    if (!fs::is_directory(c)) continue;
-    for (const auto& e : fs::directory_iterator(c)) {
-      if (e.is_directory() && e.path().filename().string().rfind("rep_", 0) == 0 &&
-          !mine.count(e.path())) {
-        return e.path().string() +
-               " is not one of this batch's repetitions (--reps): the tables "
-               "would count it";
-      }
-    }
-  }
+    return "";
+  };
+  if (const std::string c = stranger(tables, "case_", cases); !c.empty())
+    return c + " holds runs of a case this batch does not run: the tables would count them";
+  if (const std::string r = stranger(cases, "rep_", mine); !r.empty())
+    return r + " is not one of this batch's repetitions (--reps): the tables would count it";
   return "";
 }
 

@@ -381,6 +381,8 @@ void FrameRenderer::Finish() {
     if (fs::exists(dir)) fs::rename(dir, old);
     fs::rename(Staging(c), dir);
     fs::remove_all(old);
+    // a video of the last frames is not one of these (a new one is made below if asked)
+    if (!options_.mp4) fs::remove(fs::path(out_dir_) / (c + ".mp4"));
   }
   finished_ = true;
   if (!options_.mp4) return;

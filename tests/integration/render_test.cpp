@@ -415,7 +415,7 @@ TEST(Render, Mp4AssemblesOneVideoPerCameraFromItsFrames) {
 }
 
 // an ffmpeg that fails half-way (here one that writes a few bytes and exits 1) leaves the last
-// video as it was and nothing half-written beside it
+// video as it was and nothing half-written beside it; new frames without a video remove it
 TEST(Render, AFailedVideoLeavesTheLastOneAsItWas) {
   const fs::path dir = testing_support::TempPath("render_mp4_failed");
   fs::remove_all(dir);
@@ -442,6 +442,11 @@ TEST(Render, AFailedVideoLeavesTheLastOneAsItWas) {
     files.push_back(e.path().filename().string());
   std::sort(files.begin(), files.end());
   EXPECT_EQ(files, (std::vector<std::string>{"overview", "overview.mp4"}));
+  // new frames without --mp4: the last video, of other frames, goes with them
+  const std::string frames_only =
+      run.substr(0, run.find(" --mp4")) + run.substr(run.find(" --mp4") + 6);
+  ASSERT_EQ(testing_support::Shell(frames_only).code, 0);
+  EXPECT_FALSE(fs::exists(video));
   fs::remove_all(dir);
 }
 

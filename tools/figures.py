@@ -372,6 +372,17 @@ def contact_sheet(results, renders, out, case):
         return None
     with open(run) as f:
         summary = json.load(f)
+    # only frames of this very run (the renders folder may hold another batch's)
+    made_by = os.path.join(frames_dir, "run.json")
+    ours = os.path.realpath(os.path.dirname(run))
+    theirs = None
+    if os.path.exists(made_by):
+        with open(made_by) as f:
+            theirs = json.load(f)
+    if theirs is None or os.path.realpath(theirs["run"]) != ours or theirs["seed"] != summary.get("seed"):
+        print(f"figures.py: the frames in {frames_dir} are not of {ours}: no contact sheet of case {case}",
+              file=sys.stderr)
+        return None
     frames = sorted(n for n in os.listdir(frames_dir) if n.startswith("frame_") and n.endswith(".png"))
     pushes = summary.get("pushes", [])
     if not frames or not pushes or summary.get("duration_s", 0) <= 0:

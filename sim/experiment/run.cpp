@@ -161,6 +161,10 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
         model, options.render, s.case_name,
         RenderDirectory(options.render.dir, s.case_name, options.rep).string());
     renderer->SetCaption(FrameCaption(s));
+    renderer->SetRun(
+        std::filesystem::absolute(RunDirectory(options.out_dir, s.case_name, options.rep))
+            .lexically_normal(),
+        seed);
     renderer->SetDesiredPath(SampledPath(*reference, s.simulation.duration_s, kRenderedInkSpacing));
     render_wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }

@@ -84,6 +84,9 @@ class FrameRenderer {
   }
   // the desired path, drawn on the board under the ink (W)
   void SetDesiredPath(std::vector<Eigen::Vector3d> path) { desired_ = std::move(path); }
+  // the run the frames are of: written beside them as <camera>/run.json ({"run": its results
+  // directory, "seed"}), so that what reads them (the report's contact sheets) can tell
+  void SetRun(std::string run_dir, uint64_t seed) { run_dir_ = std::move(run_dir), seed_ = seed; }
 
  private:
   struct Job {
@@ -114,6 +117,8 @@ class FrameRenderer {
   long redrawn_pixels_ = 0, drawn_pixels_ = 0;
   PixelRect last_text_;  // the last frame's text
   bool finished_ = false;
+  std::string run_dir_;
+  uint64_t seed_ = 0;
 
   std::mutex mutex_;
   std::condition_variable cv_;

@@ -163,9 +163,19 @@ class ContactSheet(unittest.TestCase):
             pushes = [{"start_s": 0.3, "duration_s": 0.4, "peak_force_n": 100.0},
                       {"start_s": 1.2, "duration_s": 0.2, "peak_force_n": 150.0}]
             with open(os.path.join(run, "summary.json"), "w") as f:
-                json.dump({"duration_s": 2.0, "pushes": pushes}, f)
+                json.dump({"duration_s": 2.0, "pushes": pushes, "seed": 3}, f)
             out = os.path.join(results, "figures")
             os.makedirs(out)
+            # frames that say they are of another run (another batch's, another seed): no sheet
+            for made_by in ({"run": os.path.join(root, "elsewhere", "case_IV", "rep_00"), "seed": 3},
+                            {"run": run, "seed": 4}):
+                with open(os.path.join(frames, "run.json"), "w") as f:
+                    json.dump(made_by, f)
+                self.assertIsNone(figures.contact_sheet(results, renders, out, "IV"))
+            os.remove(os.path.join(frames, "run.json"))
+            self.assertIsNone(figures.contact_sheet(results, renders, out, "IV"))  # nor of no run
+            with open(os.path.join(frames, "run.json"), "w") as f:
+                json.dump({"run": run, "seed": 3}, f)
             fig = figures.contact_sheet(results, renders, out, "IV")
             self.assertIsNotNone(fig)
             shown = [ax.images[0].get_array() for ax in fig.axes if ax.images]

@@ -469,10 +469,16 @@ TEST(Render, ASequenceReplacesTheLastOneWhole) {
     return out;
   };
   ASSERT_EQ(testing_support::Shell(run(0.4)).code, 0);
-  ASSERT_EQ(listing().size(), 4u);
+  ASSERT_EQ(listing().size(), 4u + 1u);  // and run.json: which run the frames are of
+  const nlohmann::json made_by = nlohmann::json::parse(listing().at("run.json"));
+  EXPECT_EQ(made_by.at("run").get<std::string>(),
+            fs::absolute(dir / "results" / "case_I" / "rep_00").lexically_normal().string());
+  EXPECT_EQ(
+      made_by.at("seed"),
+      testing_support::ReadJson(dir / "results" / "case_I" / "rep_00" / "summary.json").at("seed"));
   ASSERT_EQ(testing_support::Shell(run(0.2)).code, 0);
   const auto two = listing();
-  EXPECT_EQ(two.size(), 2u);
+  EXPECT_EQ(two.size(), 2u + 1u);
   // killed a second into a run of 17 s: the two frames stay, nothing else beside them
   const auto killed = testing_support::Shell("timeout --foreground -s KILL 1 " + run(17.3));
   EXPECT_NE(killed.code, 0);

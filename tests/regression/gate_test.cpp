@@ -479,6 +479,11 @@ TEST(Report, AReportReplacesTheLastOneWholeAndOneThatFailsLeavesItAsItWas) {
     std::snprintf(name, sizeof(name), "frame_%05d.png", k);
     std::ofstream(renders / "case_III" / "overview" / name) << "not a PNG";
   }
+  const nlohmann::json run =
+      testing_support::ReadJson((out / "case_III" / "rep_00" / "summary.json").string());
+  std::ofstream(renders / "case_III" / "overview" / "run.json") << nlohmann::json{
+      {"run", fs::absolute(out / "case_III" / "rep_00").string()},
+      {"seed", run.at("seed")}}.dump();
   const Outcome failed =
       Shell(kTestbed + " report " + out.string() + " --render-dir " + renders.string());
   EXPECT_NE(failed.code, 0) << failed.output;
@@ -589,6 +594,29 @@ TEST(Batch, AResumedOrForcedRunReplacesTheLastOneWhole) {
             std::string::npos)
       << o.output;
   EXPECT_FALSE(fs::exists(unreachable));
+}
+
+// the report's contact sheets show a batch's own frames: two batches rendering into one folder,
+// the report of the first (whose frames the second replaced) has none, the second's has its own
+TEST(Report, AContactSheetShowsTheBatchsOwnFramesOnly) {
+  const fs::path a = Fresh("sheet_a"), b = Fresh("sheet_b"), renders = Fresh("sheet_renders");
+  const std::string render =
+      "--set simulation.duration_s=3 --render --fps 10 --size 160x120 "
+      "--render-dir " +
+      renders.string();
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_3.yaml", 1, a, render)).code, 0);
+  ASSERT_EQ(
+      Shell(Batch(kSource + "/scenarios/case_3.yaml", 1, b, render + " --set simulation.seed=9"))
+          .code,
+      0);
+  const Outcome first =
+      Shell(kTestbed + " report " + a.string() + " --render-dir " + renders.string());
+  ASSERT_EQ(first.code, 0) << first.output;
+  EXPECT_FALSE(fs::exists(a / "figures" / "case_III_pushes.png"));
+  EXPECT_NE(first.output.find("are not of"), std::string::npos) << first.output;
+  ASSERT_EQ(Shell(kTestbed + " report " + b.string() + " --render-dir " + renders.string()).code,
+            0);
+  EXPECT_TRUE(fs::exists(b / "figures" / "case_III_pushes.png"));
 }
 
 TEST(Reproduction, OneJobOrTwoGiveTheSameResults) {

@@ -103,9 +103,6 @@ std::string Strangers(const std::vector<Job>& jobs, const fs::path& out, bool is
     if (!is_sweep && ((e.is_directory() && name.rfind("point_", 0) == 0) || name == "sweep.yaml")) {
       return e.path().string() + " is a sweep's, where this batch writes a plain one";
     }
-    if (is_sweep && e.is_directory() && name.rfind("point_", 0) == 0 && !tables.count(e.path())) {
-      return e.path().string() + " is not one of this sweep's points: the tables would count it";
-    }
   }
   // the entries named `prefix`* in `dirs` that `known` does not hold
   auto stranger = [](const std::set<fs::path>& dirs, const char* prefix,
@@ -121,6 +118,8 @@ std::string Strangers(const std::vector<Job>& jobs, const fs::path& out, bool is
     }
     return "";
   };
+  if (const std::string p = is_sweep ? stranger({out}, "point_", tables) : ""; !p.empty())
+    return p + " is not one of this sweep's points: the tables would count it";
   if (const std::string c = stranger(tables, "case_", cases); !c.empty())
     return c + " holds runs of a case this batch does not run: the tables would count them";
   if (const std::string r = stranger(cases, "rep_", mine); !r.empty())

@@ -287,11 +287,7 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
   if (!renders_dir.empty() && fs::is_directory(renders_dir))
     md << words.Fill("frames", {{"renders", renders_dir}});
   // in place: the figures, then the report
-  const fs::path old = dir / ".figures.old";
-  fs::remove_all(old);
-  if (fs::exists(figures)) fs::rename(figures, old);
-  fs::rename(staging, figures);
-  fs::remove_all(old);
+  CommitAtomicDirectory(staging.string(), figures.string());
   const std::string path = (dir / "report.md").string();
   WriteFileAtomic(path, md.str());
   return path;

@@ -375,16 +375,15 @@ void FrameRenderer::Finish() {
   cv_.notify_all();
   if (writer_.joinable()) writer_.join();
   if (!writer_error_.empty()) throw std::runtime_error(writer_error_);
+  std::string run = "{\"run\": \"";
+  for (const char ch : run_dir_)
+    run += ch == '"' || ch == '\\' ? std::string("\\") + ch : std::string(1, ch);
+  run += "\", \"seed\": " + std::to_string(seed_) + "}\n";
   for (const std::string& c : options_.cameras) {
-    std::string run = "{\"run\": \"";
-    for (const char ch : run_dir_)
-      run += ch == '"' || ch == '\\' ? std::string("\\") + ch : std::string(1, ch);
-    run += "\", \"seed\": " + std::to_string(seed_) + "}\n";
     std::ofstream out(Staging(c) / "run.json");  // (in the staging: in place with the frames)
     out << run;
     if (!out) throw std::runtime_error((Staging(c) / "run.json").string() + ": cannot write");
-  }
-  for (const std::string& c : options_.cameras) {
+    out.close();
     const fs::path dir = fs::path(out_dir_) / c;
     const fs::path old = fs::path(out_dir_) / ("." + c + ".old." + std::to_string(::getpid()));
     fs::remove_all(old);

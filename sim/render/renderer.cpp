@@ -153,18 +153,24 @@ FrameRenderer::FrameRenderer(const mjModel* m, const RenderOptions& options,
   for (const auto& entry : fs::directory_iterator(out_dir_)) {
     const std::string name = entry.path().filename().string();
     for (const std::string& c : options.cameras) {
-      const std::string prefix = "." + c + ".partial.";
-      if (name.rfind(prefix, 0) != 0) continue;
-      const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
-      if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
-        std::error_code ec;
-        fs::remove_all(entry.path(), ec);
+      for (const std::string& prefix : {"." + c + ".partial.", "." + c + ".mp4.partial."}) {
+        if (name.rfind(prefix, 0) != 0) continue;
+        const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+        if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+          std::error_code ec;
+          fs::remove_all(entry.path(), ec);
+        }
       }
     }
   }
   for (const std::string& c : options.cameras) {
     fs::remove_all(Staging(c));
     fs::create_directories(Staging(c));
+    // the video is encoded as the frames are written (into a file of its own until Finish)
+    if (options.mp4) {
+      videos_.push_back(std::make_unique<VideoEncoder>(VideoStaging(c).string(), options.width,
+                                                       options.height, options.fps));
+    }
   }
   writer_ = std::thread(&FrameRenderer::Writer, this);
 }
@@ -176,9 +182,13 @@ FrameRenderer::~FrameRenderer() {
   }
   cv_.notify_all();
   if (writer_.joinable()) writer_.join();
+  videos_.clear();   // (ffmpeg stopped where a video is not finished)
   if (!finished_) {  // a sequence not finished leaves the last one as it was
     std::error_code ec;
-    for (const std::string& c : options_.cameras) fs::remove_all(Staging(c), ec);
+    for (const std::string& c : options_.cameras) {
+      fs::remove_all(Staging(c), ec);
+      fs::remove(VideoStaging(c), ec);
+    }
   }
   gl_->backdrop.Release();
   mjr_freeContext(&gl_->render);
@@ -189,6 +199,10 @@ FrameRenderer::~FrameRenderer() {
 
 fs::path FrameRenderer::Staging(const std::string& camera) const {
   return fs::path(out_dir_) / ("." + camera + ".partial." + std::to_string(::getpid()));
+}
+
+fs::path FrameRenderer::VideoStaging(const std::string& camera) const {
+  return fs::path(out_dir_) / ("." + camera + ".mp4.partial." + std::to_string(::getpid()));
 }
 
 int FrameRenderer::CameraId(const std::string& name) const {
@@ -333,11 +347,12 @@ std::vector<PixelRect> FrameRenderer::RenderScene(mjvScene* scn, const PixelRect
 
 void FrameRenderer::Render(const mjData* d, double circle_error,
                            const std::vector<PushArrow>& pushes, const InkTrail& ink) {
-  for (const std::string& name : options_.cameras) {
+  for (size_t c = 0; c < options_.cameras.size(); ++c) {
+    const std::string& name = options_.cameras[c];
     Draw(d, CameraId(name), pushes, ink, circle_error, true, options_.cameras.size() == 1);
     char file[32];
     std::snprintf(file, sizeof(file), "frame_%05d.png", frame_);
-    Job job{(Staging(name) / file).string(), flipped_};
+    Job job{c, (Staging(name) / file).string(), flipped_};
     std::unique_lock<std::mutex> lock(mutex_);
     cv_.wait(lock, [this] { return queue_.size() < 8; });
     if (!writer_error_.empty()) throw std::runtime_error(writer_error_);
@@ -360,6 +375,8 @@ void FrameRenderer::Writer() {
     cv_.notify_all();
     try {
       WritePng(job.path, options_.width, options_.height, job.rgb.data(), kFramePngCompression);
+      // (a video whose ffmpeg stopped takes no more frames, and fails at Finish)
+      if (job.camera < videos_.size()) videos_[job.camera]->Write(job.rgb.data());
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lock(mutex_);
       writer_error_ = e.what();
@@ -394,28 +411,19 @@ void FrameRenderer::Finish() {
     if (!options_.mp4) fs::remove(fs::path(out_dir_) / (c + ".mp4"));
   }
   finished_ = true;
-  if (!options_.mp4) return;
-  if (std::system("command -v ffmpeg > /dev/null 2>&1") != 0) {
-    std::fprintf(stderr, "ffmpeg is not installed: no MP4 assembled\n");
-    return;
-  }
-  // x264's veryfast preset: 60 % of the medium preset's CPU time for a case, at 48 dB PSNR
-  // against the frames (50 dB)
-  // (into a file of its own first: a video that fails leaves the last one as it was)
-  for (const std::string& name : options_.cameras) {
-    const fs::path dir = fs::path(out_dir_) / name;
+  for (size_t c = 0; c < videos_.size(); ++c) {
+    const std::string& name = options_.cameras[c];
+    if (!videos_[c]->started()) {
+      if (c == 0) std::fprintf(stderr, "ffmpeg is not installed: no MP4 assembled\n");
+      continue;
+    }
     const fs::path video = fs::path(out_dir_) / (name + ".mp4");
-    const fs::path partial = fs::path(out_dir_) / ("." + name + ".mp4.partial");
-    const std::string command =
-        "ffmpeg -loglevel error -y -framerate " + std::to_string(options_.fps) + " -i '" +
-        (dir / "frame_%05d.png").string() +
-        "' -c:v libx264 -preset veryfast -pix_fmt yuv420p -f mp4 '" + partial.string() + "'";
     std::error_code ec;
-    if (std::system(command.c_str()) == 0) {
-      fs::rename(partial, video, ec);
+    if (videos_[c]->Finish()) {
+      fs::rename(VideoStaging(name), video, ec);
       if (!ec) continue;
     }
-    fs::remove(partial, ec);
+    fs::remove(VideoStaging(name), ec);
     std::fprintf(stderr, "ffmpeg failed for %s: no MP4 assembled (%s left as it was)\n",
                  name.c_str(), video.string().c_str());
   }

@@ -7,8 +7,8 @@
 // caption's lines (the law and the task levels), the time and the current circle error. Rendering
 // works on a copy of the simulation state: it never changes the simulation.
 //
-// PNG encoding runs on a writer thread, so a rendered run waits for it only when the queue of
-// frames is full.
+// PNG encoding (and with --mp4 the video's input: sim/render/video.h) runs on a writer thread, so
+// a rendered run waits for it only when the queue of frames is full.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -26,6 +26,7 @@
 #include "sim/render/gl_clip.h"
 #include "sim/render/image.h"
 #include "sim/render/ink.h"
+#include "sim/render/video.h"
 
 namespace sim {
 
@@ -38,7 +39,7 @@ struct RenderOptions {
   std::vector<std::string> cameras{"overview"};
   int width = 1280, height = 720;
   double fps = 30.0;
-  bool mp4 = false;  // also assemble <camera>.mp4 with ffmpeg
+  bool mp4 = false;  // also encode <camera>.mp4 with ffmpeg
   // redraw of each frame only the part that may differ from the frame before (the same bytes as
   // the whole frame: sim/render/damage.h); false: every frame drawn whole
   bool redraw_changed_only = true;
@@ -61,8 +62,8 @@ class FrameRenderer {
   void Render(const mjData* d, double circle_error, const std::vector<PushArrow>& pushes,
               const InkTrail& ink);
   // waits for the writer, puts each camera's frames in place of the last run's (until then they
-  // are in a directory beside them, removed if the renderer goes unfinished), then assembles
-  // MP4s if asked
+  // are in a directory beside them, removed if the renderer goes unfinished), then its video
+  // where asked (encoded with the frames; a video that failed leaves the last one as it was)
   void Finish();
 
   // one camera's image in memory (for tests); segmentation: each pixel the id of its geom + 1
@@ -90,6 +91,7 @@ class FrameRenderer {
 
  private:
   struct Job {
+    size_t camera;  // in options_.cameras
     std::string path;
     std::vector<uint8_t> rgb;
   };
@@ -101,7 +103,8 @@ class FrameRenderer {
   std::vector<PixelRect> RenderScene(mjvScene* scn, const PixelRect& text, bool in_part);
   void Writer();
   int CameraId(const std::string& name) const;
-  std::filesystem::path Staging(const std::string& camera) const;  // its frames until Finish
+  std::filesystem::path Staging(const std::string& camera) const;       // its frames until Finish
+  std::filesystem::path VideoStaging(const std::string& camera) const;  // its video until Finish
 
   const mjModel* model_;
   RenderOptions options_;
@@ -125,6 +128,7 @@ class FrameRenderer {
   std::deque<Job> queue_;
   bool done_ = false;
   std::string writer_error_;
+  std::vector<std::unique_ptr<VideoEncoder>> videos_;  // a camera's, with --mp4
   std::thread writer_;
 };
 

@@ -393,7 +393,7 @@ TEST(Render, AFrameRedrawnWhereItChangedIsTheFrameDrawnWhole) {
 
 // Fig. 11: each case on a board of its own, so that no case's ink hides another's
 // --mp4: a video of each camera beside its frames, one video frame per PNG (tools/setup.sh
-// installs ffmpeg)
+// installs ffmpeg), encoded as the frames are made: the same bytes as ffmpeg makes of the PNGs
 TEST(Render, Mp4AssemblesOneVideoPerCameraFromItsFrames) {
   const fs::path dir = testing_support::TempPath("render_mp4");
   const auto run = testing_support::Shell(
@@ -411,7 +411,16 @@ TEST(Render, Mp4AssemblesOneVideoPerCameraFromItsFrames) {
         video.string() + "'");
     EXPECT_EQ(probe.code, 0) << probe.output;
     EXPECT_EQ(probe.output, "320,240,4\n") << camera;  // 0.4 s at 10 fps
+    const fs::path again = dir / (std::string(camera) + "_from_its_pngs.mp4");
+    const auto encoded = testing_support::Shell(
+        "ffmpeg -loglevel error -y -framerate 10 -i '" +
+        (dir / "renders/case_I" / camera / "frame_%05d.png").string() +
+        "' -c:v libx264 -preset veryfast -pix_fmt yuv420p -f mp4 '" + again.string() + "'");
+    ASSERT_EQ(encoded.code, 0) << encoded.output;
+    EXPECT_TRUE(testing_support::Slurp(video.string()) == testing_support::Slurp(again.string()))
+        << camera;
   }
+  fs::remove_all(dir);
 }
 
 // an ffmpeg that fails half-way (here one that writes a few bytes and exits 1) leaves the last
@@ -479,9 +488,13 @@ TEST(Render, ASequenceReplacesTheLastOneWhole) {
   ASSERT_EQ(testing_support::Shell(run(0.2)).code, 0);
   const auto two = listing();
   EXPECT_EQ(two.size(), 2u + 1u);
-  // killed a second into a run of 17 s: the two frames stay, nothing else beside them
-  const auto killed = testing_support::Shell("timeout --foreground -s KILL 1 " + run(17.3));
-  EXPECT_NE(killed.code, 0);
+  // killed while it renders a run of 17 s and encodes its video (once its frames have begun):
+  // the two frames stay, nothing else beside them once the next run has cleared what it left
+  const auto killed = testing_support::Shell(
+      run(17.3) + " --mp4 & pid=$!; for i in $(seq 300); do [ -e '" +
+      (dir / "renders/case_I").string() + "'/.overview.partial.$pid/frame_00002.png ] && break; " +
+      "sleep 0.1; done; kill -KILL $pid; wait $pid");
+  EXPECT_EQ(killed.code, 128 + 9) << killed.output;
   EXPECT_TRUE(listing() == two);
   ASSERT_EQ(testing_support::Shell(run(0.2)).code, 0);  // and the next run cleans up after it
   auto entries = [&] {
@@ -499,6 +512,7 @@ TEST(Render, ASequenceReplacesTheLastOneWhole) {
     RenderOptions options;
     options.width = 160;
     options.height = 120;
+    options.mp4 = true;  // (and nothing of its video)
     FrameRenderer renderer(f.model.get(), options, "I", (dir / "renders/case_I").string());
     for (int k = 0; k < 3; ++k) renderer.Render(f.data.get(), 0.0, {}, InkTrail(0.0));
   }

@@ -84,11 +84,15 @@ testbed_layer(plant
     sim/plant/simulated_robot.cpp
   LINKS PUBLIC Eigen3::Eigen mujoco::mujoco PRIVATE PkgConfig::URDFDOM)
 
+# sim/files/: outputs written whole (staged beside their place, renamed into it), for the layers
+# that write them
+testbed_layer(files SOURCES sim/files/atomic.cpp)
+
 # sim/render/: frames (OSMesa, loaded at run time by a run that renders), ink, whiteboards, PNG
 testbed_layer(render
   SOURCES sim/render/damage.cpp sim/render/gl_clip.cpp sim/render/image.cpp sim/render/ink.cpp
     sim/render/renderer.cpp sim/render/video.cpp sim/render/whiteboard.cpp
-  LINKS PUBLIC plant PRIVATE PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
+  LINKS PUBLIC plant PRIVATE files PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
 target_include_directories(render PRIVATE ${OSMESA_INCLUDE_DIRS})
 # MuJoCo looks OSMesa's GL functions up through the executable's own OSMesaGetProcAddress
 # (sim/render/gl_clip.h): every program that renders exports it
@@ -100,7 +104,7 @@ testbed_layer(experiment
     sim/experiment/hold_prediction.cpp sim/experiment/output_keys.cpp sim/experiment/profile.cpp sim/experiment/run.cpp sim/experiment/run_summary.cpp
     sim/experiment/scenario_reader.cpp
     sim/experiment/trace.cpp sim/experiment/yaml_reader.cpp
-  LINKS PUBLIC controller plant render yaml-cpp PRIVATE nlohmann_json::nlohmann_json)
+  LINKS PUBLIC controller plant render files yaml-cpp PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(experiment PUBLIC TESTBED_VERSION="${PROJECT_VERSION}")
 
 # sim/app/: the testbed command, batches, the regression gate, the report

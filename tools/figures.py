@@ -458,7 +458,9 @@ def main():
     else:
         made = [draw(job) for job in jobs]
     made = [args[2] for (f, args), drew in zip(jobs, made) if f is case_figures and drew]
-    print(f"figures for cases {', '.join(made) or 'none'} in {out}")
+    # (where --out names a folder the caller moves into place, it says where they went)
+    where = "" if "--out" in sys.argv[2:] else f" in {out}"
+    print(f"figures for cases {', '.join(made) or 'none'}{where}")
 
 
 if __name__ == "__main__":

@@ -26,6 +26,7 @@
 #include "sim/experiment/run_summary.h"
 #include "sim/experiment/scenario_reader.h"
 #include "sim/experiment/yaml_reader.h"
+#include "sim/files/atomic.h"
 
 extern char** environ;
 

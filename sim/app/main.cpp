@@ -33,6 +33,7 @@
 #include "sim/experiment/rollout.h"
 #include "sim/experiment/run.h"
 #include "sim/experiment/scenario_reader.h"
+#include "sim/files/atomic.h"
 #include "sim/plant/plant_model.h"
 #include "sim/plant/scene.h"
 

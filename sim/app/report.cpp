@@ -16,6 +16,7 @@
 #include "sim/app/source_paths.h"
 #include "sim/experiment/results.h"
 #include "sim/experiment/run_summary.h"
+#include "sim/files/atomic.h"
 #include "sim/render/whiteboard.h"
 
 namespace fs = std::filesystem;
@@ -97,14 +98,16 @@ std::string PushRows(const fs::path& run) {
   for (const PushRecord& p : summary.pushes) {
     double largest = 0.0;  // on the joint the push torques most
     for (double v : p.peak_tau_ext_true_nm) largest = std::max(largest, std::abs(v));
-    // a figure the run did not reach (it failed before the push settled) is a dash
+    // a figure the run did not reach (it failed before the push settled, or ran without its
+    // push-free twin) is a dash
+    auto rad = [&](bool has, double v) { return has ? Sci(v) + " rad" : dash; };
     md << "| " << ++k << " | " << Sci(p.start_s) << " s | " << p.body << " | "
-       << (p.peak_tau_ext_true_nm.empty() ? dash : Sci(largest)) << " N·m | "
+       << (p.peak_tau_ext_true_nm.empty() ? dash : Sci(largest) + " N·m") << " | "
        << Sci(100.0 * p.observer_rms_error_fraction) << " % | "
-       << (p.displacement ? Sci(p.displacement->peak_rad) : dash) << " rad | "
-       << (p.displacement ? Sci(p.displacement->settled_rad) : dash) << " rad | "
-       << (p.plastic ? Sci(p.plastic->predicted_offset_rad) : dash) << " rad | "
-       << (p.plastic ? Sci(p.plastic->plastic_ratio) : dash) << " | "
+       << rad(p.displacement.has_value(), p.displacement ? p.displacement->peak_rad : 0.0) << " | "
+       << rad(p.displacement.has_value(), p.displacement ? p.displacement->settled_rad : 0.0)
+       << " | " << rad(p.plastic.has_value(), p.plastic ? p.plastic->predicted_offset_rad : 0.0)
+       << " | " << (p.plastic ? Sci(p.plastic->plastic_ratio) : dash) << " | "
        << (p.plastic ? Sci(p.plastic->ringing_ratio) : dash) << " |\n";
   }
   return md.str();
@@ -159,11 +162,38 @@ void DrawCases(const fs::path& dir, const fs::path& figures) {
   WritePng((figures / "whiteboard_cases.png").string(), DrawCaseGrid(view, panels));
 }
 
+// whether `renders_dir` holds frames of a run of `dir`: a camera's folder whose run.json names
+// the first repetition of one of its cases (sim/render/renderer.h)
+bool HasFramesOf(const fs::path& dir, const std::string& renders_dir) {
+  if (renders_dir.empty()) return false;
+  std::error_code ec;
+  for (const char* c : kCases) {
+    const fs::path run = dir / CaseDirectoryName(c) / RepDirectoryName(0);
+    if (!fs::is_directory(run)) continue;
+    for (const auto& camera :
+         fs::directory_iterator(fs::path(renders_dir) / CaseDirectoryName(c), ec)) {
+      try {
+        const YAML::Node made_by = YAML::LoadFile((camera.path() / "run.json").string());
+        if (fs::equivalent(made_by["run"].as<std::string>(), run, ec)) return true;
+      } catch (const YAML::Exception&) {  // no run.json, or not one: not this run's frames
+      }
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 std::string WriteReport(const std::string& results_dir, const std::string& renders_dir) {
   const fs::path dir(results_dir);
   if (!fs::is_directory(dir)) throw std::runtime_error(results_dir + ": no such results directory");
+  if (fs::exists(dir / "sweep.yaml")) {
+    throw std::runtime_error(results_dir +
+                             ": a sweep's results (sweep.yaml): a report is of one batch's; report "
+                             "one point (" +
+                             (dir / PointDirectoryName(0)).string() +
+                             ", ...) or read the sweep's table, sweep.csv");
+  }
   const Template words;
   WriteBatchSummary(results_dir);
   // the figures are drawn beside the last report's and take their place with the new report, so
@@ -226,6 +256,7 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
       continue;
     }
     auto fixed = [&](const std::string& key, int digits) {
+      if (!r.count(key) || r.at(key).empty()) return std::string("—");  // (--no-push-free)
       char buf[32];
       std::snprintf(buf, sizeof(buf), "%.*f", digits, std::strtod(r.at(key).c_str(), nullptr));
       return std::string(buf);
@@ -243,13 +274,15 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
   if (!paper_rows.empty()) paper_rows.pop_back();
 
   std::ostringstream md;
-  md << words.Fill("header",
-                   {{"dir", dir.string()},
-                    {"version", TESTBED_VERSION},
-                    {"reps",
-                     std::to_string(rows.empty() ? 0 : std::stoi(rows.begin()->second.at("reps")))},
-                    {"table", table_rows}})
-     << words.Fill("fig12");
+  md << words.Fill(
+      "header",
+      {{"dir", dir.string()},
+       {"version", TESTBED_VERSION},
+       {"reps", std::to_string(rows.empty() ? 0 : std::stoi(rows.begin()->second.at("reps")))},
+       {"table", table_rows}});
+  if (drawn("fig12_circle_error.png")) md << words.Fill("fig12");
+  if (drawn("whiteboard_cases.png")) md << words.Fill("whiteboards");
+  if (drawn("fig11_radial_error.png")) md << words.Fill("fig11_radial");
   if (!paper_rows.empty()) md << words.Fill("paper_figures", {{"paper_table", paper_rows}});
   for (const char* c : kCases) {
     const std::string base = std::string("figures/case_") + c;
@@ -284,8 +317,7 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
     while (!rows.empty() && rows.back() == '\n') rows.pop_back();
     md << words.Fill("ablation", {{"ablation_table", rows}});
   }
-  if (!renders_dir.empty() && fs::is_directory(renders_dir))
-    md << words.Fill("frames", {{"renders", renders_dir}});
+  if (HasFramesOf(dir, renders_dir)) md << words.Fill("frames", {{"renders", renders_dir}});
   // in place: the figures, then the report
   CommitAtomicDirectory(staging.string(), figures.string());
   const std::string path = (dir / "report.md").string();

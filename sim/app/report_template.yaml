@@ -61,12 +61,14 @@ fig12: |
 
   **Fig. 12.** The RMS circle error of each case over its repetitions (dots: mean, bars: min to max), on a log scale, with the paper's published values for cases III and V (squares). The error grows once the wag runs in the null space (cases II, V, VI).
 
+whiteboards: |
   ## The whiteboard (Fig. 11)
 
   ![whiteboards](figures/whiteboard_cases.png)
 
   **Fig. 11.** What the pen drew, one board per case (I–III above, IV–VI below; black: case I, blue: the two-level cases II–IV, red: the three-level cases V, VI), over the desired path in thin grey, seen from above; one pixel is 0.5 mm. At this scale the drawings lie on the circle: the errors are micrometres. Each run's own drawing is `case_<c>/rep_<k>/whiteboard.png`.
 
+fig11_radial: |
   ![radial error](figures/fig11_radial_error.png)
 
   **Fig. 11, magnified.** The drawn path's radial deviation from the circle (µm) against the angle about its centre, one axis per case (first repetition): the pushes show as excursions of tens of micrometres, the wag as a steady ripple.

@@ -11,6 +11,7 @@
 #include "sim/experiment/figures.h"
 #include "sim/experiment/results.h"
 #include "sim/experiment/run_summary.h"
+#include "sim/files/atomic.h"
 
 namespace fs = std::filesystem;
 

@@ -16,6 +16,7 @@
 #include "sim/experiment/results.h"
 #include "sim/experiment/rollout.h"
 #include "sim/experiment/scenario_reader.h"
+#include "sim/files/atomic.h"
 #include "sim/render/whiteboard.h"
 
 namespace sim {

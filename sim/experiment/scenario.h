@@ -68,8 +68,9 @@ struct Scenario {
   std::vector<HandSpec> hands;  // `hands:` (sim/plant/hands.h)
   JitterParams jitter;          // `repetitions.jitter`
 
-  YAML::Node resolved;               // every value, defaults included
-  std::map<std::string, int> lines;  // key path -> line in the file (1-based), for messages
+  YAML::Node resolved;                  // every value, defaults included
+  std::map<std::string, int> lines;     // key path -> line in the file (1-based), for messages
+  std::vector<std::string> overridden;  // "<origin>\t<key>" of each --set or profile, for them
 
   // "file:line: 'key': what", for a check made after reading (the key's line when known)
   [[noreturn]] void Fail(const std::string& key, const std::string& what) const;

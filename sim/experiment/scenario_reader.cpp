@@ -289,7 +289,6 @@ Scenario ParseScenarioTree(const std::string& text, const std::string& path,
                         ": malformed YAML: " + e.msg);
   }
   if (!root.IsMap()) throw ScenarioError(path + ": expected a mapping at the top level");
-  std::vector<std::string> overridden;  // "<origin>\t<key>", for messages
   std::set<std::string> keys;
   for (const std::string& o : overrides) {
     std::string key;
@@ -299,11 +298,11 @@ Scenario ParseScenarioTree(const std::string& text, const std::string& path,
       throw ScenarioError(path + ": " + origin + " '" + key +
                           "': given twice; a key may be set once");
     }
-    overridden.push_back(origin + "\t" + key);
+    s.overridden.push_back(origin + "\t" + key);
   }
 
   s.resolved = YAML::Node(YAML::NodeType::Map);
-  MapReader top(path, root, "", s.resolved, &s.lines, &overridden);
+  MapReader top(path, root, "", s.resolved, &s.lines, &s.overridden);
   s.case_name = top.Require<std::string>("case");
   if (s.case_name.empty() ||
       s.case_name.find_first_not_of(
@@ -343,7 +342,7 @@ Scenario ParseScenarioTree(const std::string& text, const std::string& path,
   if (!tasks.IsSequence() || tasks.size() == 0) {
     top.Fail(tasks, "tasks", "expected a list of task levels, highest priority first");
   }
-  s.tasks = ReadList<controller::TaskParams>(top, s, "tasks", tasks, &overridden,
+  s.tasks = ReadList<controller::TaskParams>(top, s, "tasks", tasks, &s.overridden,
                                              [n](MapReader& r) { return ReadTask(r, n); });
   top.Check([&] { controller::ValidateTaskStack(s.tasks, n); });
 
@@ -352,7 +351,7 @@ Scenario ParseScenarioTree(const std::string& text, const std::string& path,
     top.Fail(pushes, "pushes", "expected a list of pushes");
   s.pushes = ReadList<PushSpec>(
       top, s, "pushes",
-      pushes && pushes.IsSequence() ? pushes : YAML::Node(YAML::NodeType::Sequence), &overridden,
+      pushes && pushes.IsSequence() ? pushes : YAML::Node(YAML::NodeType::Sequence), &s.overridden,
       ReadPush);
 
   const YAML::Node hands = top.Raw("hands");
@@ -360,7 +359,7 @@ Scenario ParseScenarioTree(const std::string& text, const std::string& path,
     top.Fail(hands, "hands", "expected a list of hands");
   s.hands = ReadList<HandSpec>(
       top, s, "hands", hands && hands.IsSequence() ? hands : YAML::Node(YAML::NodeType::Sequence),
-      &overridden, ReadHand);
+      &s.overridden, ReadHand);
 
   MapReader reps = top.Child("repetitions");
   MapReader jitter = reps.Child("jitter");
@@ -413,8 +412,8 @@ void Scenario::Fail(const std::string& key, const std::string& what) const {
   std::string at = key;
   while (!at.empty() && !lines.count(at))
     at = at.find('.') == std::string::npos ? "" : at.substr(0, at.rfind('.'));
-  throw ScenarioError(file + (at.empty() ? "" : ":" + std::to_string(lines.at(at))) + ": '" + key +
-                      "': " + what);
+  // (a key a --set or a profile gave is named by it, as the reader names it)
+  throw ScenarioError(Locate(file, key, at.empty() ? -1 : lines.at(at) - 1, &overridden) + what);
 }
 
 std::string ResolvedText(const Scenario& s) {

@@ -2,11 +2,8 @@
 
 #include <GL/osmesa.h>
 #include <dlfcn.h>
-#include <signal.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +11,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "sim/files/atomic.h"
 #include "sim/render/damage.h"
 
 namespace fs = std::filesystem;
@@ -153,19 +151,14 @@ FrameRenderer::FrameRenderer(const mjModel* m, const RenderOptions& options,
   for (const auto& entry : fs::directory_iterator(out_dir_)) {
     const std::string name = entry.path().filename().string();
     for (const std::string& c : options.cameras) {
-      for (const std::string& prefix : {"." + c + ".partial.", "." + c + ".mp4.partial."}) {
-        if (name.rfind(prefix, 0) != 0) continue;
-        const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
-        if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
-          std::error_code ec;
-          fs::remove_all(entry.path(), ec);
-        }
+      if (name.rfind("." + c + ".", 0) == 0 && LeftByAGoneProcess(name)) {
+        std::error_code ec;
+        fs::remove_all(entry.path(), ec);
       }
     }
   }
   for (const std::string& c : options.cameras) {
-    fs::remove_all(Staging(c));
-    fs::create_directories(Staging(c));
+    BeginAtomicDirectory((fs::path(out_dir_) / c).string());  // (Staging(c))
     // the video is encoded as the frames are written (into a file of its own until Finish)
     if (options.mp4) {
       videos_.push_back(std::make_unique<VideoEncoder>(VideoStaging(c).string(), options.width,
@@ -198,11 +191,11 @@ FrameRenderer::~FrameRenderer() {
 }
 
 fs::path FrameRenderer::Staging(const std::string& camera) const {
-  return fs::path(out_dir_) / ("." + camera + ".partial." + std::to_string(::getpid()));
+  return StagingPath(fs::path(out_dir_) / camera);
 }
 
 fs::path FrameRenderer::VideoStaging(const std::string& camera) const {
-  return fs::path(out_dir_) / ("." + camera + ".mp4.partial." + std::to_string(::getpid()));
+  return StagingPath(fs::path(out_dir_) / (camera + ".mp4"));
 }
 
 int FrameRenderer::CameraId(const std::string& name) const {
@@ -401,12 +394,7 @@ void FrameRenderer::Finish() {
     out << run;
     if (!out) throw std::runtime_error((Staging(c) / "run.json").string() + ": cannot write");
     out.close();
-    const fs::path dir = fs::path(out_dir_) / c;
-    const fs::path old = fs::path(out_dir_) / ("." + c + ".old." + std::to_string(::getpid()));
-    fs::remove_all(old);
-    if (fs::exists(dir)) fs::rename(dir, old);
-    fs::rename(Staging(c), dir);
-    fs::remove_all(old);
+    CommitAtomicDirectory(Staging(c).string(), (fs::path(out_dir_) / c).string());
     // a video of the last frames is not one of these (a new one is made below if asked)
     if (!options_.mp4) fs::remove(fs::path(out_dir_) / (c + ".mp4"));
   }

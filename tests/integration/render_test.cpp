@@ -492,7 +492,7 @@ TEST(Render, ASequenceReplacesTheLastOneWhole) {
   // the two frames stay, nothing else beside them once the next run has cleared what it left
   const auto killed = testing_support::Shell(
       run(17.3) + " --mp4 & pid=$!; for i in $(seq 300); do [ -e '" +
-      (dir / "renders/case_I").string() + "'/.overview.partial.$pid/frame_00002.png ] && break; " +
+      (dir / "renders/case_I").string() + "'/.overview.tmp-$pid/frame_00002.png ] && break; " +
       "sleep 0.1; done; kill -KILL $pid; wait $pid");
   EXPECT_EQ(killed.code, 128 + 9) << killed.output;
   EXPECT_TRUE(listing() == two);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include "sim/experiment/run_summary.h"
@@ -436,7 +437,9 @@ TEST(EmittedJobs, RunUnderGnuParallelWithTheBuiltInRunnersResults) {
   std::ofstream(first) << failed.dump(2);
   const Outcome again = Shell(kTestbed + " report " + external.string());
   EXPECT_EQ(again.code, 0) << again.output;
-  EXPECT_NE(Slurp(external / "report.md").find("| — N·m |"), std::string::npos);
+  // (the peak torque a dash, without its unit)
+  EXPECT_TRUE(
+      std::regex_search(Slurp(external / "report.md"), std::regex(R"(\| iiwa_link_\d \| — \|)")));
   // and any single run's figures
   const Outcome run_figures = Shell("/usr/bin/python3 " + kSource + "/tools/figures.py --run " +
                                     (external / "case_III" / "rep_01").string());
@@ -598,6 +601,60 @@ TEST(Batch, AResumedOrForcedRunReplacesTheLastOneWhole) {
 
 // the report's contact sheets show a batch's own frames: two batches rendering into one folder,
 // the report of the first (whose frames the second replaced) has none, the second's has its own
+// the figures a report links (![...](figures/....png)) that are not in DIR/figures
+std::vector<std::string> MissingFigures(const fs::path& dir) {
+  const std::string md = Slurp(dir / "report.md");
+  const std::regex link(R"(\]\((figures/[^)]+)\))");
+  std::vector<std::string> missing;
+  for (auto m = std::sregex_iterator(md.begin(), md.end(), link); m != std::sregex_iterator(); ++m)
+    if (!fs::exists(dir / (*m)[1].str())) missing.push_back((*m)[1].str());
+  return missing;
+}
+
+// A report of a batch without push-free twins (--no-push-free), of another shape (the
+// lemniscate: no whiteboards of the paper's cases) or without frames of its own links only what
+// it drew; a sweep's folder is refused, naming its points, and nothing is written into it.
+TEST(Report, LinksOnlyWhatItDrewAndRefusesASweep) {
+  const fs::path twinless = Fresh("report_twinless");
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_3.yaml", 1, twinless, "--no-push-free")).code,
+            0);
+  const Outcome report = Shell(kTestbed + " report " + twinless.string());
+  ASSERT_EQ(report.code, 0) << report.output;
+  const std::string md = Slurp(twinless / "report.md");
+  EXPECT_NE(md.find("| 1 | "), std::string::npos) << md;  // case III's pushes, dashes for the
+  EXPECT_EQ(md.find("— rad"), std::string::npos) << md;   // displacements (no unit on a dash)
+  EXPECT_EQ(MissingFigures(twinless), std::vector<std::string>{});
+  EXPECT_EQ(md.find("## Frames"), std::string::npos) << "no frames of this batch were rendered";
+  EXPECT_EQ(report.output.find(".figures.partial"), std::string::npos) << report.output;
+
+  const fs::path shape = Fresh("report_shape");
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/shapes/lemniscate.yaml", 1, shape)).code, 0);
+  ASSERT_EQ(Shell(kTestbed + " report " + shape.string()).code, 0);
+  EXPECT_EQ(MissingFigures(shape), std::vector<std::string>{});
+  EXPECT_NE(Slurp(shape / "report.md").find("figures/fig12_circle_error.png"), std::string::npos);
+
+  const fs::path sweep = Fresh("report_sweep");
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_1.yaml", 1, sweep,
+                        "--sweep tasks.0.gain_per_s=40,50 --set simulation.duration_s=1"))
+                .code,
+            0);
+  std::vector<std::string> before;
+  for (const auto& e : fs::directory_iterator(sweep)) before.push_back(e.path().filename());
+  const std::string sweep_summary = Slurp(sweep / "summary.csv");
+  const Outcome refused = Shell(kTestbed + " report " + sweep.string());
+  EXPECT_EQ(refused.code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("a sweep's results"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find((sweep / "point_000").string()), std::string::npos)
+      << refused.output;
+  std::vector<std::string> after;
+  for (const auto& e : fs::directory_iterator(sweep)) after.push_back(e.path().filename());
+  EXPECT_EQ(after, before);
+  EXPECT_EQ(Slurp(sweep / "summary.csv"), sweep_summary);
+  fs::remove_all(twinless);
+  fs::remove_all(shape);
+  fs::remove_all(sweep);
+}
+
 TEST(Report, AContactSheetShowsTheBatchsOwnFramesOnly) {
   const fs::path a = Fresh("sheet_a"), b = Fresh("sheet_b"), renders = Fresh("sheet_renders");
   const std::string render =

@@ -128,6 +128,15 @@ std::string Strangers(const std::vector<Job>& jobs, const fs::path& out, bool is
   return "";
 }
 
+void CreateOutput(const fs::path& out) {
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) {
+    throw std::runtime_error(out.string() +
+                             ": cannot create the output directory: " + ec.message());
+  }
+}
+
 }  // namespace
 
 void RefuseOtherScenario(const Scenario& s, const std::string& out_dir, int rep) {
@@ -282,7 +291,8 @@ int RunBatch(const BatchOptions& o) {
     YAML::Node record;
     record["point"] = PointDirectoryName(p);
     for (size_t k = 0; k < o.sweep.size(); ++k) {
-      overrides.push_back(o.sweep[k].key + "=" + points[p][k]);
+      overrides.push_back(o.sweep[k].OriginOf(points[p][k]) + "\t" + o.sweep[k].key + "=" +
+                          points[p][k]);
       record["parameters"][o.sweep[k].key] = points[p][k];
     }
     sweep_record.push_back(record);
@@ -326,12 +336,16 @@ int RunBatch(const BatchOptions& o) {
   // never mixed into what is there (--resume reruns what differs, --force runs regardless)
   auto refuse_mixing = [&] {
     if (o.force) return;
-    std::string mixing = o.resume ? "" : OtherScenario(jobs);
-    if (mixing.empty()) mixing = Strangers(jobs, out, is_sweep);
-    if (!mixing.empty()) {
-      throw std::runtime_error(mixing +
+    // (--resume is offered where it helps: it reruns another scenario's runs, never strangers)
+    if (const std::string other = o.resume ? "" : OtherScenario(jobs); !other.empty()) {
+      throw std::runtime_error(other +
                                "; choose another --out, or --resume (rerun what differs)"
                                " or --force");
+    }
+    if (const std::string strangers = Strangers(jobs, out, is_sweep); !strangers.empty()) {
+      throw std::runtime_error(strangers +
+                               "; choose another --out, or --force to write there anyway "
+                               "(the tables will count them)");
     }
   };
   // the sweep's grid, for the tables (written once nothing refused the batch)
@@ -345,7 +359,7 @@ int RunBatch(const BatchOptions& o) {
   // emitted: one command per line, for another engine
   if (!o.emit_jobs.empty()) {
     refuse_mixing();
-    fs::create_directories(out);
+    CreateOutput(out);
     write_sweep();
     std::string lines;
     for (const Job& job : jobs) {
@@ -362,7 +376,7 @@ int RunBatch(const BatchOptions& o) {
   }
 
   // one batch at a time in a results directory: the second refuses, never interleaves its tables
-  fs::create_directories(out);
+  CreateOutput(out);
   const BatchLock lock(out);
   refuse_mixing();
   write_sweep();

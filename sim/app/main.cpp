@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
   double fps = 30.0;
   auto add_render_options = [&](CLI::App* cmd) {
     cmd->add_option("--cameras", cameras,
-                    "cameras, comma-separated (default overview; also side, top)");
+                    "cameras, comma-separated (default overview; also side, top, board)");
     cmd->add_option("--fps", fps, "frames per second (default 30)")->check(CLI::Range(0.1, 1000.0));
     cmd->add_option("--size", size, "frame size WIDTHxHEIGHT (default 1280x720)");
     cmd->add_option("--render-dir", render_dir, "where frames go (default renders)");

@@ -170,10 +170,12 @@ bool HasFramesOf(const fs::path& dir, const std::string& renders_dir) {
   for (const char* c : kCases) {
     const fs::path run = dir / CaseDirectoryName(c) / RepDirectoryName(0);
     if (!fs::is_directory(run)) continue;
-    for (const auto& camera :
-         fs::directory_iterator(fs::path(renders_dir) / CaseDirectoryName(c), ec)) {
+    // (another run may be replacing these folders as they are read: errors end the search)
+    const fs::path frames = fs::path(renders_dir) / CaseDirectoryName(c);
+    for (fs::directory_iterator camera(frames, ec), end; !ec && camera != end;
+         camera.increment(ec)) {
       try {
-        const YAML::Node made_by = YAML::LoadFile((camera.path() / "run.json").string());
+        const YAML::Node made_by = YAML::LoadFile((camera->path() / "run.json").string());
         if (fs::equivalent(made_by["run"].as<std::string>(), run, ec)) return true;
       } catch (const YAML::Exception&) {  // no run.json, or not one: not this run's frames
       }

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -33,7 +34,14 @@ SweepParameter ParseSweep(const std::string& text) {
   for (const std::string& v : p.values) {
     if (v.empty()) throw ScenarioError("--sweep '" + text + "': an empty value");
   }
+  p.origins.assign(p.values.size(), "--sweep");
   return p;
+}
+
+std::string SweepParameter::OriginOf(const std::string& v) const {
+  const auto at = std::find(values.begin(), values.end(), v);
+  const size_t i = static_cast<size_t>(at - values.begin());
+  return (i < origins.size() ? origins[i] : std::string("--sweep")) + ", its value " + v + " of";
 }
 
 std::vector<SweepParameter> ReadSweepFile(const std::string& path) {
@@ -65,6 +73,7 @@ std::vector<SweepParameter> ParseSweepFile(const std::string& text, const std::s
       YAML::Emitter e;
       e << YAML::Flow << v;
       p.values.push_back(e.c_str());
+      p.origins.push_back("sweep file " + path + ":" + std::to_string(v.Mark().line + 1));
     }
     sweep.push_back(p);
   }

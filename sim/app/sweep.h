@@ -11,6 +11,10 @@ namespace sim {
 struct SweepParameter {
   std::string key;                  // key.path in the scenario
   std::vector<std::string> values;  // YAML values
+  // where each value was given, for messages: "--sweep", or "sweep file <file>:<line>"
+  std::vector<std::string> origins;
+  // the origin of an assignment of value `v` (sim/experiment/yaml_reader.h: SplitOrigin)
+  std::string OriginOf(const std::string& v) const;
 };
 
 // "key.path=v1,v2,..." (values split at top-level commas, so "[1, 2],[3, 4]" gives two lists)

@@ -33,8 +33,15 @@ std::string ResolveFile(MapReader& r, const std::string& key, const std::string&
       std::filesystem::path(file).is_absolute() ? file : (base / file).lexically_normal().string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(resolved, ec)) {
+    // (a relative path is the scenario file's: a copy of one of scenarios/ elsewhere loses it)
+    const std::string relative =
+        std::filesystem::path(file).is_absolute()
+            ? ""
+            : "; '" + file + "' is relative to the scenario file's folder (testbed scenario " +
+                  "FILE > copy.yaml writes a copy with the path made absolute)";
     r.Fail(r.At(key), key,
-           "model file '" + resolved + "' does not exist" + (ec ? " (" + ec.message() + ")" : ""));
+           "model file '" + resolved + "' does not exist" + (ec ? " (" + ec.message() + ")" : "") +
+               relative);
   }
   const std::filesystem::path absolute = std::filesystem::absolute(resolved, ec);
   r.Record(key, (ec ? std::filesystem::path(resolved) : absolute).lexically_normal().string());

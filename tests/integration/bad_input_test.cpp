@@ -76,4 +76,19 @@ TEST(BadInput, EveryCommandLineOfTheCorpusGetsItsMessageAndExitCodeTwo) {
   EXPECT_GE(cases, 7);
 }
 
+// a batch (or its emitted jobs) into a folder it cannot create says so, as a run does
+TEST(BadInput, ABatchIntoAFolderItCannotCreateSaysSo) {
+  const std::string batch = std::string(testing_support::kTestbedBinary) + " batch " +
+                            testing_support::kSourceDir + "/scenarios/case_1.yaml --reps 1 --out " +
+                            "/proc/testbed_cannot_write";
+  for (const std::string& extra :
+       {std::string(""), " --emit-jobs " + testing_support::TempPath("bad_jobs").string()}) {
+    const Outcome o = Shell(batch + extra);
+    EXPECT_EQ(o.code, 2) << o.output;
+    EXPECT_NE(o.output.find("/proc/testbed_cannot_write: cannot create the output directory"),
+              std::string::npos)
+        << o.output;
+  }
+}
+
 }  // namespace bad_input_test

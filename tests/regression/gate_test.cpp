@@ -333,6 +333,34 @@ TEST(Sweep, AKeySweptTwiceOrWrittenTwiceInASweepFileIsRefused) {
   EXPECT_FALSE(fs::exists(out / "point_000")) << "nothing runs";
 }
 
+// a swept value the scenario refuses is named with where it was given (the option, or the sweep
+// file's line) and the value, not as a --set; nothing is written
+TEST(Sweep, ABadValueOrKeyNamesTheSweepAndTheValue) {
+  const fs::path out = Fresh("sweep_bad");
+  const std::string batch =
+      kTestbed + " batch " + kSource + "/scenarios/case_4.yaml --reps 1 --out " + out.string();
+  Outcome o = Shell(batch + " --sweep tasks.1.Cd=30,-60");
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(
+      o.output.find("case_4.yaml: --sweep, its value -60 of 'tasks.1.Cd': expected numbers > 0"),
+      std::string::npos)
+      << o.output;
+  o = Shell(batch + " --sweep tasks.1.cd=30,60");
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("--sweep, its value 30 of 'tasks.1.cd': unknown key"), std::string::npos)
+      << o.output;
+  const fs::path file = Fresh("sweep_bad_file") / "sweep.yaml";
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << "tasks.1.Cd:\n  - 30\n  - -60\n";
+  o = Shell(batch + " --sweep-file " + file.string());
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("sweep file " + file.string() + ":3, its value -60 of 'tasks.1.Cd'"),
+            std::string::npos)
+      << o.output;
+  EXPECT_EQ(o.output.find("--set"), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(out)) << "nothing is written";
+}
+
 TEST(Sweep, TwoParametersGiveATidyTableOneRowPerPointAndRepetition) {
   const fs::path out = Fresh("sweep");
   const Outcome run =
@@ -560,6 +588,13 @@ TEST(Batch, NeverMixesItsRunsWithOthers) {
   EXPECT_EQ(o.code, 2) << o.output;
   EXPECT_NE(o.output.find("rep_02 is not one of this batch's repetitions"), std::string::npos)
       << o.output;
+  // what --resume cannot mend, the message does not offer it for (--resume refuses it as well)
+  for (const std::string& resume : {"", "--resume"}) {
+    o = Shell(Batch(one + " " + two, 2, plain, short_run + resume));
+    EXPECT_EQ(o.code, 2) << o.output;
+    EXPECT_EQ(o.output.find("--resume"), std::string::npos) << resume << ": " << o.output;
+    EXPECT_NE(o.output.find("or --force to write there anyway"), std::string::npos) << o.output;
+  }
 }
 
 // --resume runs again what differs, in place of what was there; a run that fails in place of

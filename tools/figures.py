@@ -379,7 +379,10 @@ def contact_sheet(results, renders, out, case):
     if os.path.exists(made_by):
         with open(made_by) as f:
             theirs = json.load(f)
-    if theirs is None or os.path.realpath(theirs["run"]) != ours or theirs["seed"] != summary.get("seed"):
+    def names_ours(made):  # by its path, or by its path from the frames (both moved together)
+        moved = os.path.normpath(os.path.join(os.path.abspath(frames_dir), made.get("from_frames", "")))
+        return os.path.realpath(made["run"]) == ours or ("from_frames" in made and os.path.realpath(moved) == ours)
+    if theirs is None or not names_ours(theirs) or theirs["seed"] != summary.get("seed"):
         print(f"figures.py: the frames in {frames_dir} are not of {ours}: no contact sheet of case {case}",
               file=sys.stderr)
         return None

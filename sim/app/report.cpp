@@ -177,6 +177,10 @@ bool HasFramesOf(const fs::path& dir, const std::string& renders_dir) {
       try {
         const YAML::Node made_by = YAML::LoadFile((camera->path() / "run.json").string());
         if (fs::equivalent(made_by["run"].as<std::string>(), run, ec)) return true;
+        const fs::path moved =  // (results and frames moved together)
+            (fs::absolute(camera->path()) / made_by["from_frames"].as<std::string>(""))
+                .lexically_normal();
+        if (made_by["from_frames"] && fs::equivalent(moved, run, ec)) return true;
       } catch (const YAML::Exception&) {  // no run.json, or not one: not this run's frames
       }
     }

@@ -385,13 +385,19 @@ void FrameRenderer::Finish() {
   cv_.notify_all();
   if (writer_.joinable()) writer_.join();
   if (!writer_error_.empty()) throw std::runtime_error(writer_error_);
-  std::string run = "{\"run\": \"";
-  for (const char ch : run_dir_)
-    run += ch == '"' || ch == '\\' ? std::string("\\") + ch : std::string(1, ch);
-  run += "\", \"seed\": " + std::to_string(seed_) + "}\n";
+  auto quoted = [](const std::string& text) {
+    std::string q = "\"";
+    for (const char ch : text)
+      q += ch == '"' || ch == '\\' ? std::string("\\") + ch : std::string(1, ch);
+    return q + "\"";
+  };
   for (const std::string& c : options_.cameras) {
+    // the run's directory, and the same from the frames' (found again once both have moved)
+    const fs::path frames = fs::absolute(fs::path(out_dir_) / c).lexically_normal();
     std::ofstream out(Staging(c) / "run.json");  // (in the staging: in place with the frames)
-    out << run;
+    out << "{\"run\": " << quoted(run_dir_)
+        << ", \"from_frames\": " << quoted(fs::path(run_dir_).lexically_relative(frames).string())
+        << ", \"seed\": " << seed_ << "}\n";
     if (!out) throw std::runtime_error((Staging(c) / "run.json").string() + ": cannot write");
     out.close();
     CommitAtomicDirectory(Staging(c).string(), (fs::path(out_dir_) / c).string());

@@ -172,6 +172,12 @@ class ContactSheet(unittest.TestCase):
                 with open(os.path.join(frames, "run.json"), "w") as f:
                     json.dump(made_by, f)
                 self.assertIsNone(figures.contact_sheet(results, renders, out, "IV"))
+            # results and frames moved together: the run's old path is gone, its path from the
+            # frames still names it (and one that names another does not)
+            for from_frames, drawn in ((os.path.relpath(run, frames), True), ("../elsewhere", False)):
+                with open(os.path.join(frames, "run.json"), "w") as f:
+                    json.dump({"run": "/moved/away/case_IV/rep_00", "from_frames": from_frames, "seed": 3}, f)
+                self.assertEqual(figures.contact_sheet(results, renders, out, "IV") is not None, drawn)
             os.remove(os.path.join(frames, "run.json"))
             self.assertIsNone(figures.contact_sheet(results, renders, out, "IV"))  # nor of no run
             with open(os.path.join(frames, "run.json"), "w") as f:

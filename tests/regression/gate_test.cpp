@@ -709,6 +709,18 @@ TEST(Report, AContactSheetShowsTheBatchsOwnFramesOnly) {
   ASSERT_EQ(Shell(kTestbed + " report " + b.string() + " --render-dir " + renders.string()).code,
             0);
   EXPECT_TRUE(fs::exists(b / "figures" / "case_III_pushes.png"));
+  // results and frames moved together (run.json's path from the frames still finds the run)
+  const fs::path moved = Fresh("sheet_moved");
+  fs::create_directories(moved);
+  fs::rename(b, moved / b.filename());
+  fs::rename(renders, moved / renders.filename());
+  fs::remove_all(moved / b.filename() / "figures");
+  const Outcome again = Shell(kTestbed + " report " + (moved / b.filename()).string() +
+                              " --render-dir " + (moved / renders.filename()).string());
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_TRUE(fs::exists(moved / b.filename() / "figures" / "case_III_pushes.png")) << again.output;
+  EXPECT_NE(Slurp(moved / b.filename() / "report.md").find("## Frames"), std::string::npos);
+  fs::remove_all(moved);
 }
 
 TEST(Reproduction, OneJobOrTwoGiveTheSameResults) {

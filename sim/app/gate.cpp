@@ -68,6 +68,10 @@ CaseRuns ReadResults(const std::string& dir) {
       throw GateError(e.what());
     }
   }
+  if (cases.empty() && fs::exists(fs::path(dir) / "sweep.yaml")) {
+    throw GateError(dir + ": a sweep's results (sweep.yaml): the gate judges one batch's; check " +
+                    "each point (" + (fs::path(dir) / PointDirectoryName(0)).string() + ", ...)");
+  }
   if (cases.empty()) throw GateError(dir + ": no results (no case_*/rep_*/summary.json)");
   return cases;
 }

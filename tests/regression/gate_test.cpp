@@ -648,7 +648,8 @@ std::vector<std::string> MissingFigures(const fs::path& dir) {
 
 // A report of a batch without push-free twins (--no-push-free), of another shape (the
 // lemniscate: no whiteboards of the paper's cases) or without frames of its own links only what
-// it drew; a sweep's folder is refused, naming its points, and nothing is written into it.
+// it drew; a sweep's folder is refused, naming its points, and nothing is written into it (by the
+// gate too).
 TEST(Report, LinksOnlyWhatItDrewAndRefusesASweep) {
   const fs::path twinless = Fresh("report_twinless");
   ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_3.yaml", 1, twinless, "--no-push-free")).code,
@@ -685,6 +686,14 @@ TEST(Report, LinksOnlyWhatItDrewAndRefusesASweep) {
   for (const auto& e : fs::directory_iterator(sweep)) after.push_back(e.path().filename());
   EXPECT_EQ(after, before);
   EXPECT_EQ(Slurp(sweep / "summary.csv"), sweep_summary);
+  // and the gate, which judges one batch's runs, says what to check instead
+  const Outcome gate = Shell(kTestbed + " check " + sweep.string() + " --baseline " + kBaseline);
+  EXPECT_EQ(gate.code, 2) << gate.output;
+  EXPECT_NE(gate.output.find("a sweep's results (sweep.yaml): the gate judges one batch's; check "
+                             "each point (" +
+                             (sweep / "point_000").string()),
+            std::string::npos)
+      << gate.output;
   fs::remove_all(twinless);
   fs::remove_all(shape);
   fs::remove_all(sweep);

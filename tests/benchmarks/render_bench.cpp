@@ -138,15 +138,17 @@ void BM_OurFrameCapture(benchmark::State& state) {
 BENCHMARK(BM_OurFrameCapture)->Apply(SizeArgs);
 
 // ours as a run makes them: 60 frames with the overlay, PNGs written on the writer thread,
-// timed until the last file is on disk (per frame)
+// timed until the last file is on disk (per frame); each drawn whole (the state does not move
+// between them, so a redraw where it changed would draw nothing: BM_RenderedRun times that)
 void BM_OurFrameWritten(benchmark::State& state) {
   const Scene& s = TheScene();
   constexpr int kFrames = 60;
   for (auto _ : state) {
     state.PauseTiming();
     const fs::path dir = bench::Scratch("written");
-    sim::FrameRenderer r(s.model.get(), Options(state.range(0), state.range(1), dir), "VI",
-                         dir.string());
+    sim::RenderOptions whole = Options(state.range(0), state.range(1), dir);
+    whole.redraw_changed_only = false;
+    sim::FrameRenderer r(s.model.get(), whole, "VI", dir.string());
     state.ResumeTiming();
     for (int k = 0; k < kFrames; ++k) r.Render(s.data.get(), 1e-5, s.pushes, s.ink);
     r.Finish();

@@ -130,11 +130,14 @@ std::vector<std::string> BatchArgs(int reps, int jobs, const fs::path& out, int 
 
 // wall time of the six cases x ten repetitions (60 runs), --jobs 1 or 2, and with --jobs 2 and
 // --no-timeseries (timeseries 0): what writing the 60 time series costs the batch, or with them
-// as timeseries.npy (2)
+// as timeseries.npy (2); each batch starts with nothing of the last left to write back
 void BM_BatchSixCasesTenReps(benchmark::State& state) {
   for (auto _ : state) {
     state.PauseTiming();
     const fs::path out = bench::Scratch("batch");
+    // the last batch's files written back first: else a batch pays for the one before it
+    // (hundreds of MB of time series), and the last of them looked slower than it is
+    ::sync();
     state.ResumeTiming();
     if (Run(BatchArgs(10, static_cast<int>(state.range(0)), out, static_cast<int>(state.range(1))),
             false)

@@ -128,15 +128,6 @@ std::string Strangers(const std::vector<Job>& jobs, const fs::path& out, bool is
   return "";
 }
 
-void CreateOutput(const fs::path& out) {
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) {
-    throw std::runtime_error(out.string() +
-                             ": cannot create the output directory: " + ec.message());
-  }
-}
-
 }  // namespace
 
 void RefuseOtherScenario(const Scenario& s, const std::string& out_dir, int rep) {
@@ -359,7 +350,7 @@ int RunBatch(const BatchOptions& o) {
   // emitted: one command per line, for another engine
   if (!o.emit_jobs.empty()) {
     refuse_mixing();
-    CreateOutput(out);
+    CreateOutputDirectory(out);
     write_sweep();
     std::string lines;
     for (const Job& job : jobs) {
@@ -376,7 +367,7 @@ int RunBatch(const BatchOptions& o) {
   }
 
   // one batch at a time in a results directory: the second refuses, never interleaves its tables
-  CreateOutput(out);
+  CreateOutputDirectory(out);
   const BatchLock lock(out);
   refuse_mixing();
   write_sweep();

@@ -68,7 +68,7 @@ CaseRuns ReadResults(const std::string& dir) {
       throw GateError(e.what());
     }
   }
-  if (cases.empty() && fs::exists(fs::path(dir) / "sweep.yaml")) {
+  if (cases.empty() && IsSweepResults(dir)) {
     throw GateError(dir + ": a sweep's results (sweep.yaml): the gate judges one batch's; check " +
                     "each point (" + (fs::path(dir) / PointDirectoryName(0)).string() + ", ...)");
   }

@@ -100,14 +100,13 @@ std::string PushRows(const fs::path& run) {
     for (double v : p.peak_tau_ext_true_nm) largest = std::max(largest, std::abs(v));
     // a figure the run did not reach (it failed before the push settled, or ran without its
     // push-free twin) is a dash
-    auto rad = [&](bool has, double v) { return has ? Sci(v) + " rad" : dash; };
     md << "| " << ++k << " | " << Sci(p.start_s) << " s | " << p.body << " | "
        << (p.peak_tau_ext_true_nm.empty() ? dash : Sci(largest) + " N·m") << " | "
        << Sci(100.0 * p.observer_rms_error_fraction) << " % | "
-       << rad(p.displacement.has_value(), p.displacement ? p.displacement->peak_rad : 0.0) << " | "
-       << rad(p.displacement.has_value(), p.displacement ? p.displacement->settled_rad : 0.0)
-       << " | " << rad(p.plastic.has_value(), p.plastic ? p.plastic->predicted_offset_rad : 0.0)
-       << " | " << (p.plastic ? Sci(p.plastic->plastic_ratio) : dash) << " | "
+       << (p.displacement ? Sci(p.displacement->peak_rad) + " rad" : dash) << " | "
+       << (p.displacement ? Sci(p.displacement->settled_rad) + " rad" : dash) << " | "
+       << (p.plastic ? Sci(p.plastic->predicted_offset_rad) + " rad" : dash) << " | "
+       << (p.plastic ? Sci(p.plastic->plastic_ratio) : dash) << " | "
        << (p.plastic ? Sci(p.plastic->ringing_ratio) : dash) << " |\n";
   }
   return md.str();
@@ -193,7 +192,7 @@ bool HasFramesOf(const fs::path& dir, const std::string& renders_dir) {
 std::string WriteReport(const std::string& results_dir, const std::string& renders_dir) {
   const fs::path dir(results_dir);
   if (!fs::is_directory(dir)) throw std::runtime_error(results_dir + ": no such results directory");
-  if (fs::exists(dir / "sweep.yaml")) {
+  if (IsSweepResults(dir)) {
     throw std::runtime_error(results_dir +
                              ": a sweep's results (sweep.yaml): a report is of one batch's; report "
                              "one point (" +

@@ -54,6 +54,8 @@ std::vector<RunLocation> FindRuns(const fs::path& dir) {
   return runs;
 }
 
+bool IsSweepResults(const fs::path& dir) { return fs::exists(dir / "sweep.yaml"); }
+
 void RemoveStagingDirectories(const fs::path& dir) {
   if (!fs::is_directory(dir)) return;
   // (a live process's staging is still being written: another batch's)

@@ -27,6 +27,9 @@ struct RunLocation {
 };
 std::vector<RunLocation> FindRuns(const std::filesystem::path& dir);
 
+// Whether `dir` holds a sweep's results (its sweep.yaml: points, not a batch's cases).
+bool IsSweepResults(const std::filesystem::path& dir);
+
 // Removes the staging directories that killed runs left under `dir` (LeftByAGoneProcess).
 void RemoveStagingDirectories(const std::filesystem::path& dir);
 

@@ -270,12 +270,12 @@ HandSpec ReadHand(MapReader& r) {
 // a list of mappings, each read by `read`
 template <typename T, typename F>
 std::vector<T> ReadList(MapReader& top, Scenario& s, const std::string& key, const YAML::Node& list,
-                        const std::vector<std::string>* overridden, F read) {
+                        F read) {
   std::vector<T> out;
   YAML::Node resolved(YAML::NodeType::Sequence);
   for (size_t i = 0; i < list.size(); ++i) {
     YAML::Node item(YAML::NodeType::Map);
-    MapReader r(s.file, list[i], key + "." + std::to_string(i), item, &s.lines, overridden);
+    MapReader r(s.file, list[i], key + "." + std::to_string(i), item, &s.lines, &s.overridden);
     out.push_back(read(r));
     resolved.push_back(item);
   }
@@ -349,7 +349,7 @@ Scenario ParseScenarioTree(const std::string& text, const std::string& path,
   if (!tasks.IsSequence() || tasks.size() == 0) {
     top.Fail(tasks, "tasks", "expected a list of task levels, highest priority first");
   }
-  s.tasks = ReadList<controller::TaskParams>(top, s, "tasks", tasks, &s.overridden,
+  s.tasks = ReadList<controller::TaskParams>(top, s, "tasks", tasks,
                                              [n](MapReader& r) { return ReadTask(r, n); });
   top.Check([&] { controller::ValidateTaskStack(s.tasks, n); });
 
@@ -358,15 +358,14 @@ Scenario ParseScenarioTree(const std::string& text, const std::string& path,
     top.Fail(pushes, "pushes", "expected a list of pushes");
   s.pushes = ReadList<PushSpec>(
       top, s, "pushes",
-      pushes && pushes.IsSequence() ? pushes : YAML::Node(YAML::NodeType::Sequence), &s.overridden,
-      ReadPush);
+      pushes && pushes.IsSequence() ? pushes : YAML::Node(YAML::NodeType::Sequence), ReadPush);
 
   const YAML::Node hands = top.Raw("hands");
   if (hands && !hands.IsNull() && !hands.IsSequence())
     top.Fail(hands, "hands", "expected a list of hands");
   s.hands = ReadList<HandSpec>(
       top, s, "hands", hands && hands.IsSequence() ? hands : YAML::Node(YAML::NodeType::Sequence),
-      &s.overridden, ReadHand);
+      ReadHand);
 
   MapReader reps = top.Child("repetitions");
   MapReader jitter = reps.Child("jitter");

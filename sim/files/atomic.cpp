@@ -43,14 +43,18 @@ bool LeftByAGoneProcess(const std::string& name) {
   return false;
 }
 
+void CreateOutputDirectory(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec)
+    throw std::runtime_error(dir.string() +
+                             ": cannot create the output directory: " + ec.message());
+}
+
 std::string BeginAtomicDirectory(const std::string& final_dir) {
   const fs::path target(final_dir);
+  CreateOutputDirectory(target.parent_path());
   std::error_code ec;
-  fs::create_directories(target.parent_path(), ec);
-  if (ec) {
-    throw std::runtime_error(target.parent_path().string() +
-                             ": cannot create the output directory: " + ec.message());
-  }
   const fs::path staging = StagingPath(target);
   fs::remove_all(staging, ec);
   fs::create_directory(staging, ec);

@@ -17,6 +17,9 @@ std::filesystem::path StagingPath(const std::filesystem::path& target);
 // true for a staged or retired name (.tmp-<pid>, .old-<pid>) whose process is gone
 bool LeftByAGoneProcess(const std::string& name);
 
+// Creates `dir` and the directories above it ("<dir>: cannot create the output directory: ...").
+void CreateOutputDirectory(const std::filesystem::path& dir);
+
 // Creates `final_dir`'s staging directory (and the directories above it) and returns its path.
 std::string BeginAtomicDirectory(const std::string& final_dir);
 // Replaces `final_dir` by the staged directory (a previous one there is removed).

@@ -73,6 +73,8 @@ Profile ReadProfile(const std::string& spec) {
       YAML::Emitter value;
       value << YAML::Flow << setting.second;
       profile.assignments.push_back(key + "=" + value.c_str());
+      profile.origins.push_back(file + ":" + std::to_string(setting.first.Mark().line + 1) +
+                                ", group '" + name + "'");
     }
     if (use) profile.groups.push_back(name);
   }
@@ -92,8 +94,10 @@ std::vector<std::string> WithProfile(const Profile& profile,
   std::set<std::string> own;
   for (const std::string& o : overrides) own.insert(KeyOf(o));
   std::vector<std::string> out;  // each marked with its origin, for messages (SplitOrigin)
-  for (const std::string& a : profile.assignments) {
-    if (!own.count(KeyOf(a))) out.push_back("profile " + profile.file + ":\t" + a);
+  for (size_t i = 0; i < profile.assignments.size(); ++i) {
+    const std::string& a = profile.assignments[i];
+    const std::string origin = i < profile.origins.size() ? profile.origins[i] : profile.file;
+    if (!own.count(KeyOf(a))) out.push_back("profile " + origin + ":\t" + a);
   }
   out.insert(out.end(), overrides.begin(), overrides.end());
   return out;

@@ -18,6 +18,7 @@ struct Profile {
   std::string file;                      // the file read
   std::vector<std::string> groups;       // the groups applied, in the file's order
   std::vector<std::string> assignments;  // "key.path=value", as --set takes them
+  std::vector<std::string> origins;      // each one's "FILE:LINE, group 'G'", for messages
 };
 
 // Reads `spec` (FILE or FILE:group,...). Throws ScenarioError naming the file and what is wrong

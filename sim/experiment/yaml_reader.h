@@ -89,7 +89,8 @@ std::string Locate(const std::string& file, const std::string& key, int mark_lin
                    const std::vector<std::string>* overrides);
 
 // An assignment may say where it came from: "<origin>\t<key.path=value>" (a profile's, e.g.
-// "profile realistic.yaml (latency)"); without one it is a --set. Messages name the origin.
+// "profile realistic.yaml:11, group 'latency'"); without one it is a --set. Messages name the
+// origin.
 std::pair<std::string, std::string> SplitOrigin(const std::string& assignment);
 
 // applies "a.b.0.c=value" (value in YAML) to the tree, creating absent keys; returns the path

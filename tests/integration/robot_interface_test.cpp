@@ -319,8 +319,10 @@ TEST(Profiles, RefuseWhatTheyCannotApply) {
   } catch (const ScenarioError& e) {
     refused = e.what();
   }
+  // (its file, line and group)
   EXPECT_NE(refused.find("case_3.yaml: profile " + late +
-                         ": 'interface.command_delay_periods': expected a whole number"),
+                         ":2, group 'latency': 'interface.command_delay_periods': expected a "
+                         "whole number"),
             std::string::npos)
       << refused;
   EXPECT_EQ(refused.find("--set"), std::string::npos) << refused;

@@ -10,7 +10,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-results/ablation}"
 reps="${2:-10}"
-[ -x build/testbed ] || tools/setup.sh
+testbed="${TESTBED:-build/testbed}"  # (a test gives its own build's)
+[ -x "$testbed" ] || tools/setup.sh
 real=scenarios/profiles/realistic.yaml
 paper=scenarios/profiles/paper_variants.yaml
 # name | --profile (or -) | extra --set options
@@ -31,20 +32,46 @@ variants=(
   "paper: constant DLS damping|$paper:constant_dls|"
   "paper: 4 ms period|$paper:period_4ms|"
 )
+# a variant's batch, with the options after the scenarios
+batch() {
+  "$testbed" batch scenarios/case_3.yaml scenarios/case_4.yaml scenarios/case_5.yaml \
+    --reps "$reps" --jobs "$(nproc)" --no-timeseries --no-push-free "$@" >/dev/null
+}
+options() {  # the variant $1's --profile and --set options, into opts
+  IFS='|' read -r name profile extra <<<"$1"
+  opts=()
+  [ "$profile" != "-" ] && opts+=(--profile "$profile")
+  # shellcheck disable=SC2206
+  [ -n "$extra" ] && opts+=($extra)
+  return 0
+}
+# every variant's options are checked (their job lists written, nothing run) before any result is
+# replaced: a refused one stops the ablation with the batch's message, the last one left as it was
+check=$(mktemp -d)
+trap 'rm -rf "$check"' EXIT
+for i in "${!variants[@]}"; do
+  options "${variants[$i]}"
+  if ! batch --out "$check/$i" --emit-jobs "$check/$i.jobs" "${opts[@]}" 2>"$check/err"; then
+    cat "$check/err" >&2
+    echo "tools/ablation.sh: variant '$name' refused (above): nothing run, nothing replaced" >&2
+    exit 2
+  fi
+done
 mkdir -p "$out"
 index="$out/variants.txt"
 : >"$index"
 for v in "${variants[@]}"; do
-  IFS='|' read -r name profile extra <<<"$v"
+  options "$v"
   dir="$out/$(echo "$name" | tr -c 'A-Za-z0-9\n' '_')"
-  args=()
-  [ "$profile" != "-" ] && args+=(--profile "$profile")
-  # shellcheck disable=SC2206
-  [ -n "$extra" ] && args+=($extra)
   rm -rf "$dir"
   echo "== $name"
-  build/testbed batch scenarios/case_3.yaml scenarios/case_4.yaml scenarios/case_5.yaml \
-    --reps "$reps" --jobs "$(nproc)" --out "$dir" --no-timeseries --no-push-free "${args[@]}" >/dev/null || true
+  # a batch whose runs stopped (exit 3) is the table's figure ("-"); any other failure is not
+  rc=0
+  batch --out "$dir" "${opts[@]}" || rc=$?
+  if [ "$rc" -ne 0 ] && [ "$rc" -ne 3 ]; then
+    echo "tools/ablation.sh: variant '$name': the batch failed (exit $rc): no table written" >&2
+    exit "$rc"
+  fi
   printf '%s|%s\n' "$name" "$dir" >>"$index"
 done
 python3 tools/ablation_table.py "$index" >"$out/ablation.md"

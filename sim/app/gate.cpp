@@ -160,7 +160,39 @@ std::string Format(double v) {
   return buf;
 }
 
+// what a baseline may not be measured from: a run that stopped or did not track its path, or
+// results without a case the baseline has (the update would drop it); the baseline is left as is
+void RefuseToUpdateFrom(const GateOptions& o, const CaseRuns& cases) {
+  const std::string kept = "; " + o.baseline + " is left as it was";
+  for (const auto& [name, runs] : cases) {
+    for (const RunSummary& r : runs) {
+      if (r.ok() && r.tracked()) continue;
+      throw GateError(o.results_dir + ": " + CaseDirectoryName(name) + "/" +
+                      RepDirectoryName(r.rep) + ": " + (r.ok() ? r.tracking : r.status) +
+                      ": a baseline is measured from runs that finished ok and tracked their path" +
+                      kept);
+    }
+  }
+  if (!fs::exists(o.baseline)) return;
+  std::map<std::string, std::vector<Watch>> last;
+  try {
+    last = ReadBaseline(o.baseline);
+  } catch (const GateError&) {
+    return;  // a baseline that cannot be read is replaced
+  }
+  std::string dropped;
+  for (const auto& [name, watches] : last) {
+    if (!cases.count(name)) dropped += (dropped.empty() ? "" : ", ") + name;
+  }
+  if (!dropped.empty()) {
+    throw GateError(o.results_dir + ": the baseline's case(s) " + dropped +
+                    " have no results here, and an update would drop them from it (run every " +
+                    "case of the baseline, or remove the file to start a new one)" + kept);
+  }
+}
+
 int Update(const GateOptions& o, const CaseRuns& cases, std::string* report) {
+  RefuseToUpdateFrom(o, cases);
   YAML::Emitter e;
   e.SetDoublePrecision(6);
   e << YAML::Comment(
@@ -240,13 +272,16 @@ int Check(const GateOptions& o, std::string* report) {
     const auto& runs = it->second;
     std::vector<std::string> failures;
     int not_ok = 0, untracked = 0;
-    std::string first_untracked;
+    std::string first_not_ok, first_untracked;
     for (const RunSummary& r : runs) {
-      not_ok += !r.ok();
+      if (!r.ok() && not_ok++ == 0) first_not_ok = RepDirectoryName(r.rep) + ": " + r.status;
       if (r.ok() && !r.tracked() && untracked++ == 0)
         first_untracked = RepDirectoryName(r.rep) + ": " + r.tracking;
     }
-    if (not_ok > 0) failures.push_back(std::to_string(not_ok) + " run(s) did not finish ok");
+    if (not_ok > 0) {
+      failures.push_back(std::to_string(not_ok) + " run(s) did not finish ok (" + first_not_ok +
+                         ")");
+    }
     if (untracked > 0) {
       failures.push_back(std::to_string(untracked) + " run(s) did not track their path (" +
                          first_untracked + ")");
@@ -284,8 +319,24 @@ int Check(const GateOptions& o, std::string* report) {
     }
     cases_xml << "</testcase>\n";
   }
-  junit << "<testsuites>\n  <testsuite name=\"testbed regression\" tests=\"" << baseline.size()
-        << "\" failures=\"" << failed_cases << "\">\n"
+  // the results' cases the baseline does not have: not judged, and said so
+  std::string unjudged;
+  int skipped = 0;
+  for (const auto& [name, runs] : cases) {
+    if (baseline.count(name)) continue;
+    unjudged += (unjudged.empty() ? "" : ", ") + name;
+    ++skipped;
+    cases_xml << "    <testcase classname=\"testbed.regression\" name=\"case_" << Xml(name)
+              << "\">\n      <skipped message=\"no baseline for case " << Xml(name) << " in "
+              << Xml(o.baseline) << "\"/>\n    </testcase>\n";
+  }
+  if (!unjudged.empty()) {
+    table << "note: case(s) " << unjudged << " of the results have no baseline in " << o.baseline
+          << ": not judged\n";
+  }
+  junit << "<testsuites>\n  <testsuite name=\"testbed regression\" tests=\""
+        << baseline.size() + skipped << "\" failures=\"" << failed_cases << "\" skipped=\""
+        << skipped << "\">\n"
         << cases_xml.str() << "  </testsuite>\n</testsuites>\n";
   const std::string junit_path = JunitPath(o);
   WriteFileAtomic(junit_path, junit.str());

@@ -94,7 +94,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 9999));
   run->add_option("--set", overrides, "override a scenario value: key.path=value");
   run->add_option("--profile", profile,
-                  "apply a profile's settings first: FILE or FILE:group,group (README, Profiles)");
+                  "apply a profile's settings first: FILE or FILE:group,group (README, 'Robot "
+                  "interface profiles')");
   run->add_flag("--quiet", quiet, "print nothing on success");
   run->add_flag("--no-jitter", no_jitter,
                 "run the pushes exactly as the file writes them (every repetition)");

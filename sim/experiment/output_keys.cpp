@@ -19,7 +19,9 @@ const std::vector<KeyInfo> kSummaryKeys = {
     {"duration_s", "s", "simulated time (shorter than the scenario's if the run stopped)"},
     {"pushes", "", "one record per push, in time order (see below)"},
     {"contacts", "", "one record per hand (see below); only in a run with hands"},
-    {"board_z_m", "m", "height of the pen tip's start, the board's surface"},
+    {"board_z_m", "m",
+     "height of the pen tip's start: the board's surface (with board.contact the surface is "
+     "board.preload_m higher)"},
     {"circle_center_m", "m", "the reference path's centre (x, y, z)"},
     {"circle_radius_m", "m", "the circle's radius (not for another shape)"},
     {"wall_time_s", "s",
@@ -62,7 +64,9 @@ const std::vector<KeyInfo> kPushKeys = {
 const std::vector<KeyInfo> kContactKeys = {
     {"kind", "", "press (push and hold) or impact"},
     {"body", "", "the link touched"},
-    {"region", "", "the ISO/TS 15066 body region the hand stands for"},
+    {"region", "",
+     "the ISO/TS 15066 body region the hand stands for: a label (the stiffness and limits are "
+     "the entry's own keys)"},
     {"start_s", "s", "start of the approach"},
     {"reached", "", "the press force was reached, or the impact touched the link"},
     {"peak_force_n", "N", "largest force on the hand"},

@@ -27,7 +27,10 @@ Profile ReadProfile(const std::string& spec) {
   if (colon != std::string::npos) {
     std::stringstream list(spec.substr(colon + 1));
     for (std::string g; std::getline(list, g, ',');) {
-      if (!g.empty()) wanted.push_back(g);
+      if (g.empty()) continue;
+      if (std::count(wanted.begin(), wanted.end(), g) > 0)
+        throw ScenarioError(file + ": --profile '" + spec + "': group '" + g + "' named twice");
+      wanted.push_back(g);
     }
     if (wanted.empty())
       throw ScenarioError(file + ": --profile '" + spec + "': no group after ':'");

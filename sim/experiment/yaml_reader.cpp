@@ -293,7 +293,17 @@ void ApplyOverride(YAML::Node root, const std::string& file, const std::string& 
         parent[parts[i]] = value;
         return;
       }
-      if (!parent[parts[i]]) parent[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      if (!parent[parts[i]]) {
+        // an index into a list the scenario does not have (its pushes, its hands): the list
+        // would be made a mapping, and refused as "expected a list" with no word of this option
+        if (IsIndex(parts[i + 1])) {
+          std::string list = parts[0];
+          for (size_t k = 1; k <= i; ++k) list += "." + parts[k];
+          throw ScenarioError(file + ": " + origin + " '" + path + "': the scenario has no list '" +
+                              list + "' to index: give it whole ('" + list + "=[...]')");
+        }
+        parent[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      }
       parent.reset(parent[parts[i]]);
     }
   }

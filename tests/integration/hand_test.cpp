@@ -396,6 +396,12 @@ TEST(Hands, BadInputIsRefusedWithItsKey) {
   EXPECT_NE(
       message("hands.0.force_n=900", "hands.0.stiffness_n_m=10000").find("of the hand's tissue"),
       std::string::npos);
+  // (with the stiffness that makes it so, where a --set gave the stiffness and the file the force)
+  EXPECT_NE(message("hands.0.stiffness_n_m=500")
+                .find("a press of 30 N into 500 N/m (stiffness_n_m) needs 60 mm of the hand's "
+                      "tissue; at most 50 mm"),
+            std::string::npos)
+      << message("hands.0.stiffness_n_m=500");
   EXPECT_NE(message("hands.0.stiffness_n_m=-75000").find("stiffness_n_m"), std::string::npos);
   EXPECT_NE(message("hands.0.kind=slap").find("expected press (push and hold) or impact"),
             std::string::npos);

@@ -298,6 +298,9 @@ TEST(Profiles, RefuseWhatTheyCannotApply) {
   EXPECT_NE(message(file + ":latenc").find("no group 'latenc' (the groups: latency, servo"),
             std::string::npos);
   EXPECT_NE(message("/nonexistent/profile.yaml").find("cannot open"), std::string::npos);
+  EXPECT_NE(message(kSource + "/scenarios/profiles/realistic.yaml:latency,latency")
+                .find("group 'latency' named twice"),
+            std::string::npos);
   const std::string twice = WriteFile("profile_twice.yaml",
                                       "a:\n  simulation.seed: 1\nb:\n"
                                       "  simulation.seed: 2\n");

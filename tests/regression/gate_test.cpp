@@ -236,6 +236,107 @@ TEST(Gate, UpdateWritesTheMeansTheirSpreadsAndTolerancesAndACollapseFailsTheGate
   EXPECT_NE(collapsed.output.find("--update"), std::string::npos) << collapsed.output;
 }
 
+// a run's summary.json with `key` set to `value` (a run that stopped or did not track its path,
+// without simulating one)
+void Mark(const fs::path& run, const std::string& key, const std::string& value) {
+  nlohmann::json j = testing_support::ReadJson(run / "summary.json");
+  j[key] = value;
+  std::ofstream(run / "summary.json") << j.dump(2);
+}
+
+// --update takes its figures from ok runs of every case the baseline has: results with a run
+// that stopped or lost its path, or without one of its cases, are refused and the baseline stays
+TEST(Gate, UpdateRefusesRunsThatStoppedAndDroppedCasesLeavingTheBaselineAsItWas) {
+  const fs::path out = Fresh("gate_update_refused");
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_1.yaml", 2, out)).code, 0);
+  const fs::path dir = Fresh("gate_update_refused_baseline");
+  fs::create_directories(dir);
+  const fs::path six = dir / "six.yaml";
+  fs::copy_file(kBaseline, six);
+  Outcome update =
+      Shell(kTestbed + " check " + out.string() + " --baseline " + six.string() + " --update");
+  EXPECT_EQ(update.code, 2) << update.output;
+  EXPECT_NE(update.output.find("the baseline's case(s) II, III, IV, V, VI have no results here"),
+            std::string::npos)
+      << update.output;
+  EXPECT_EQ(Slurp(six), Slurp(kBaseline)) << "the baseline is left as it was";
+  // a baseline of case I alone takes these results
+  const fs::path one = BaselineOf("I", dir / "one");
+  EXPECT_EQ(
+      Shell(kTestbed + " check " + out.string() + " --baseline " + one.string() + " --update").code,
+      0);
+  const std::string taken = Slurp(one);
+
+  Mark(out / "case_I" / "rep_01", "status", "limit_violation: t = 1 s: joint 2 over its speed");
+  update = Shell(kTestbed + " check " + out.string() + " --baseline " + one.string() + " --update");
+  EXPECT_EQ(update.code, 2) << update.output;
+  EXPECT_NE(update.output.find("case_I/rep_01: limit_violation: t = 1 s"), std::string::npos)
+      << update.output;
+  EXPECT_EQ(Slurp(one), taken);
+  const fs::path fresh = dir / "new.yaml";
+  EXPECT_EQ(
+      Shell(kTestbed + " check " + out.string() + " --baseline " + fresh.string() + " --update")
+          .code,
+      2);
+  EXPECT_FALSE(fs::exists(fresh));
+
+  Mark(out / "case_I" / "rep_01", "status", "ok");
+  Mark(out / "case_I" / "rep_00", "tracking", "tracking_failed: RMS circle error 2 um");
+  update = Shell(kTestbed + " check " + out.string() + " --baseline " + one.string() + " --update");
+  EXPECT_EQ(update.code, 2) << update.output;
+  EXPECT_NE(update.output.find("case_I/rep_00: tracking_failed"), std::string::npos)
+      << update.output;
+  EXPECT_EQ(Slurp(one), taken);
+}
+
+// a case fails naming its first run that stopped and why; a case of the results that the
+// baseline lacks is said to be not judged (and skipped in the JUnit), not passed in silence
+TEST(Gate, NamesTheFirstRunThatStoppedAndTheCasesItDidNotJudge) {
+  const fs::path out = Fresh("gate_unjudged");
+  ASSERT_EQ(
+      Shell(Batch(kSource + "/scenarios/case_1.yaml " + kSource + "/scenarios/case_3.yaml", 1, out))
+          .code,
+      0);
+  const std::string one = BaselineOf("I", Fresh("gate_unjudged_baseline")).string();
+  Outcome check = Shell(kTestbed + " check " + out.string() + " --baseline " + one);
+  EXPECT_EQ(check.code, 0) << check.output;
+  EXPECT_NE(check.output.find("note: case(s) III of the results have no baseline in " + one +
+                              ": not judged"),
+            std::string::npos)
+      << check.output;
+  const std::string junit = Slurp(out / "junit.xml");
+  EXPECT_NE(junit.find("tests=\"2\" failures=\"0\" skipped=\"1\""), std::string::npos) << junit;
+  EXPECT_NE(junit.find("name=\"case_III\">\n      <skipped message=\"no baseline for case III"),
+            std::string::npos)
+      << junit;
+
+  Mark(out / "case_I" / "rep_00", "status", "unstable: t = 2 s: the state is not finite");
+  check = Shell(kTestbed + " check " + out.string() + " --baseline " + one);
+  EXPECT_EQ(check.code, 1) << check.output;
+  EXPECT_NE(check.output.find("case I is worse: 1 run(s) did not finish ok (rep_00: unstable: t "
+                              "= 2 s: the state is not finite)"),
+            std::string::npos)
+      << check.output;
+}
+
+// tools/ablation.sh checks every variant before it replaces any: one the batch refuses (here all
+// of them: no repetitions) stops it with the batch's message, the last results left as they were
+// and no table written (a refused variant is not a row of "-", which says its runs stopped)
+TEST(Ablation, ARefusedVariantStopsItBeforeAnythingIsReplaced) {
+  const fs::path out = Fresh("ablation_refused");
+  fs::create_directories(out / "ideal");
+  std::ofstream(out / "ideal" / "summary.csv") << "the last ablation's\n";
+  const Outcome o = Shell("TESTBED=" + kTestbed + " bash " + kSource + "/tools/ablation.sh " +
+                          out.string() + " 0");
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("--reps: Value 0 not in range"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("variant 'ideal' refused (above): nothing run, nothing replaced"),
+            std::string::npos)
+      << o.output;
+  EXPECT_EQ(Slurp(out / "ideal" / "summary.csv"), "the last ablation's\n");
+  EXPECT_FALSE(fs::exists(out / "ablation.md"));
+}
+
 // A run that fails before it can write its own summary (here: a push on a link the robot does
 // not have, found when the scene is built) is recorded by the batch with the reason it gave.
 // a push on a link the robot lacks is the batch's error (exit 2, the field named, nothing

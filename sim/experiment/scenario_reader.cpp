@@ -229,7 +229,7 @@ PushSpec ReadPush(MapReader& r) {
   p.force_n = r.Vector3("force_n", p.force_n);
   const std::string profile = r.Get<std::string>("profile", "half_sine");
   if (profile != "half_sine" && profile != "constant") {
-    r.Fail(r.At("profile"), "profile", "expected half_sine or constant");
+    r.Fail(r.At("profile"), "profile", "expected half_sine or constant; got '" + profile + "'");
   }
   p.profile = profile == "constant" ? PushProfile::kConstant : PushProfile::kHalfSine;
   r.Check([&] { p.Validate(); });

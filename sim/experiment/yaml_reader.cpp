@@ -244,6 +244,10 @@ void MapReader::Finish() const {
       const int d = EditDistance(key, known);
       if (d < best_distance) best = known, best_distance = d;
     }
+    // else a key written without its unit (observer_gain for observer_gain_per_s)
+    for (const std::string& known : used_) {
+      if (best.empty() && known.rfind(key + "_", 0) == 0) best = known;
+    }
     std::string what = "unknown key";
     if (!best.empty()) what += " (did you mean '" + Path(best) + "'?)";
     what += "; known keys here: ";

@@ -43,7 +43,8 @@ void ModelMismatch::Validate(int n) const {
   using controller::ParameterError;
   if (link_mass_scale.size() != 0 && link_mass_scale.size() != n) {
     throw ParameterError("link_mass_scale", "expected " + std::to_string(n) +
-                                                " numbers (one per joint) or one number");
+                                                " numbers (one per joint) or one number; got " +
+                                                std::to_string(link_mass_scale.size()));
   }
   for (int i = 0; i < link_mass_scale.size(); ++i) {
     if (!(link_mass_scale(i) > 0.0 && link_mass_scale(i) <= 10.0)) {

@@ -18,8 +18,9 @@ ServoParams ServoParams::Uniform(int n, double kp, double kd) {
 void ServoParams::Validate(int n) const {
   for (const auto& [v, key] : {std::pair{&kp, "kp"}, std::pair{&kd, "kd"}}) {
     if (v->size() != n) {
-      throw ParameterError(
-          key, "expected " + std::to_string(n) + " numbers (one per joint) or one number");
+      throw ParameterError(key, "expected " + std::to_string(n) +
+                                    " numbers (one per joint) or one number; got " +
+                                    std::to_string(v->size()));
     }
     if (!(v->array() > 0.0).all() || !v->allFinite())
       throw ParameterError(key, "expected numbers > 0");
@@ -41,10 +42,13 @@ void InterfaceParams::Validate(int n) const {
   if (command_delay_periods < 0 || command_delay_periods > 100) {
     throw ParameterError("command_delay_periods", "expected a whole number of periods in [0, 100]");
   }
-  const std::string per_joint =
-      "expected " + std::to_string(n) + " numbers (one per joint) or one number";
+  auto per_joint = [n](const Eigen::VectorXd& v) {
+    return "expected " + std::to_string(n) + " numbers (one per joint) or one number; got " +
+           std::to_string(v.size());
+  };
   if (joint_stiffness.size() != 0) {
-    if (joint_stiffness.size() != n) throw ParameterError("joint_stiffness_nm_rad", per_joint);
+    if (joint_stiffness.size() != n)
+      throw ParameterError("joint_stiffness_nm_rad", per_joint(joint_stiffness));
     if (!(joint_stiffness.array() > 0.0).all() || !joint_stiffness.allFinite())
       throw ParameterError("joint_stiffness_nm_rad", "expected stiffnesses > 0 (or none: rigid)");
   }
@@ -52,7 +56,8 @@ void InterfaceParams::Validate(int n) const {
     if (joint_stiffness.size() == 0)
       throw ParameterError("joint_damping_nm_s_rad",
                            "needs joint_stiffness_nm_rad (elastic joints)");
-    if (joint_damping.size() != n) throw ParameterError("joint_damping_nm_s_rad", per_joint);
+    if (joint_damping.size() != n)
+      throw ParameterError("joint_damping_nm_s_rad", per_joint(joint_damping));
     if (!(joint_damping.array() >= 0.0).all() || !joint_damping.allFinite())
       throw ParameterError("joint_damping_nm_s_rad", "expected numbers >= 0");
   }

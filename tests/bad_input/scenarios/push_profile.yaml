@@ -1,4 +1,4 @@
-# expect: 'pushes.0.profile': expected half_sine or constant
+# expect: 'pushes.0.profile': expected half_sine or constant; got 'square'
 case: T
 robot:
   urdf: ../../../models/iiwa14_pen.urdf

@@ -93,7 +93,13 @@ double StandardDeviation(const std::vector<RunSummary>& runs, const std::string&
   return std::sqrt(sum2 / (s.count - 1));
 }
 
-std::map<std::string, std::vector<Watch>> ReadBaseline(const std::string& path) {
+// a baseline: per case its watched figures, and how long its runs simulated (where it says)
+struct Baseline {
+  std::map<std::string, std::vector<Watch>> cases;
+  std::map<std::string, double> duration_s;
+};
+
+Baseline ReadBaseline(const std::string& path) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -102,7 +108,7 @@ std::map<std::string, std::vector<Watch>> ReadBaseline(const std::string& path) 
   }
   if (!root["cases"] || !root["cases"].IsMap())
     throw GateError(path + ": expected a 'cases' mapping");
-  std::map<std::string, std::vector<Watch>> baseline;
+  Baseline baseline;
   for (const auto& c : root["cases"]) {
     const std::string name = c.first.as<std::string>();
     for (const auto& f : c.second) {
@@ -125,7 +131,16 @@ std::map<std::string, std::vector<Watch>> ReadBaseline(const std::string& path) 
                         ": statistic must be mean (over the repetitions) or each (a bound)");
       }
       if (!(w.tolerance >= 0.0)) throw GateError(where + ": tolerance must be >= 0");
-      baseline[name].push_back(w);
+      baseline.cases[name].push_back(w);
+    }
+  }
+  for (const auto& c : root["measured"] ? root["measured"] : YAML::Node()) {
+    const std::string name = c.first.as<std::string>();
+    try {
+      baseline.duration_s[name] = c.second["duration_s"].as<double>();
+    } catch (const YAML::Exception&) {
+      throw GateError(path + ":" + std::to_string(c.second.Mark().line + 1) + ": 'measured." +
+                      name + "': expected {duration_s: seconds}");
     }
   }
   return baseline;
@@ -174,14 +189,14 @@ void RefuseToUpdateFrom(const GateOptions& o, const CaseRuns& cases) {
     }
   }
   if (!fs::exists(o.baseline)) return;
-  std::map<std::string, std::vector<Watch>> last;
+  Baseline last;
   try {
     last = ReadBaseline(o.baseline);
   } catch (const GateError&) {
     return;  // a baseline that cannot be read is replaced
   }
   std::string dropped;
-  for (const auto& [name, watches] : last) {
+  for (const auto& [name, watches] : last.cases) {
     if (!cases.count(name)) dropped += (dropped.empty() ? "" : ", ") + name;
   }
   if (!dropped.empty()) {
@@ -233,6 +248,13 @@ int Update(const GateOptions& o, const CaseRuns& cases, std::string* report) {
     }
     e << YAML::EndMap;
   }
+  e << YAML::EndMap;
+  // what the figures were measured from: a check of runs of another length is refused
+  e << YAML::Key << "measured" << YAML::Value << YAML::BeginMap;
+  for (const auto& [name, runs] : cases) {
+    e << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+      << "duration_s" << YAML::Value << runs.front().duration_s << YAML::EndMap;
+  }
   e << YAML::EndMap << YAML::EndMap;
   WriteFileAtomic(o.baseline, std::string(e.c_str()) + "\n");
   *report = "baseline " + o.baseline + " rewritten from " + o.results_dir + " (" +
@@ -263,13 +285,23 @@ int Check(const GateOptions& o, std::string* report) {
   int failed_cases = 0;
   junit << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   std::ostringstream cases_xml;
-  for (const auto& [name, watches] : baseline) {
+  for (const auto& [name, watches] : baseline.cases) {
     auto it = cases.find(name);
     if (it == cases.end()) {
       throw GateError(o.results_dir + ": case " + name + " of the baseline " + o.baseline +
                       " has no results (no case_" + name + "/rep_*/summary.json)");
     }
     const auto& runs = it->second;
+    if (const auto d = baseline.duration_s.find(name); d != baseline.duration_s.end()) {
+      for (const RunSummary& r : runs) {
+        if (!r.ok() || std::abs(r.duration_s - d->second) <= 1e-9 * std::max(1.0, d->second))
+          continue;
+        throw GateError(o.results_dir + ": " + CaseDirectoryName(name) + "/" +
+                        RepDirectoryName(r.rep) + " simulated " + Format(r.duration_s) +
+                        " s, and the baseline " + o.baseline + " was measured from runs of " +
+                        Format(d->second) + " s: not comparable (run the case for as long)");
+      }
+    }
     std::vector<std::string> failures;
     int not_ok = 0, untracked = 0;
     std::string first_not_ok, first_untracked;
@@ -323,7 +355,7 @@ int Check(const GateOptions& o, std::string* report) {
   std::string unjudged;
   int skipped = 0;
   for (const auto& [name, runs] : cases) {
-    if (baseline.count(name)) continue;
+    if (baseline.cases.count(name)) continue;
     unjudged += (unjudged.empty() ? "" : ", ") + name;
     ++skipped;
     cases_xml << "    <testcase classname=\"testbed.regression\" name=\"case_" << Xml(name)
@@ -335,13 +367,13 @@ int Check(const GateOptions& o, std::string* report) {
           << ": not judged\n";
   }
   junit << "<testsuites>\n  <testsuite name=\"testbed regression\" tests=\""
-        << baseline.size() + skipped << "\" failures=\"" << failed_cases << "\" skipped=\""
+        << baseline.cases.size() + skipped << "\" failures=\"" << failed_cases << "\" skipped=\""
         << skipped << "\">\n"
         << cases_xml.str() << "  </testsuite>\n</testsuites>\n";
   const std::string junit_path = JunitPath(o);
   WriteFileAtomic(junit_path, junit.str());
   table << (failed_cases ? std::to_string(failed_cases) + " case(s) worse than the baseline"
-                         : std::string("all ") + std::to_string(baseline.size()) +
+                         : std::string("all ") + std::to_string(baseline.cases.size()) +
                                " cases within the baseline")
         << "; JUnit: " << junit_path << "\n";
   *report = table.str();

@@ -141,9 +141,11 @@ ModelMismatch ReadPlant(MapReader& r, int n, const std::string& scenario_path,
 // `circle:` (the default) or `lemniscate:`, one of them
 controller::ReferenceParams ReadReference(MapReader& top, double duration_s) {
   if (top.Has("lemniscate")) {
-    if (top.Has("circle"))
-      top.Fail(top.At("lemniscate"), "lemniscate",
-               "expected either circle or lemniscate, not both");
+    if (top.Has("circle")) {
+      // (named where it was given: the file's line, or the --set that added the other)
+      const std::string key = top.Overridden("circle") ? "circle" : "lemniscate";
+      top.Fail(top.At(key), key, "expected either circle or lemniscate, not both");
+    }
     MapReader r = top.Child("lemniscate");
     controller::LemniscateParams p;
     p.half_width_m = r.Number("half_width_m", p.half_width_m);

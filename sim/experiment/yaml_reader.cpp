@@ -91,6 +91,15 @@ std::string Locate(const std::string& file, const std::string& key, int mark_lin
          (key.empty() ? "" : "'" + key + "': ");
 }
 
+bool MapReader::Overridden(const std::string& key) const {
+  const std::string path = Path(key);
+  for (const std::string& entry : overrides_ ? *overrides_ : std::vector<std::string>{}) {
+    const std::string set = SplitOrigin(entry).second;
+    if (set == path || set.rfind(path + ".", 0) == 0) return true;
+  }
+  return false;
+}
+
 MapReader::MapReader(const std::string& file, YAML::Node node, std::string path,
                      YAML::Node resolved, std::map<std::string, int>* lines,
                      const std::vector<std::string>* overrides)

@@ -30,6 +30,8 @@ class MapReader {
   std::string Path(const std::string& key) const;
 
   bool Has(const std::string& key) const { return node_ && node_.IsMap() && node_[key]; }
+  // whether a --set or a profile gave `key` or a key below it
+  bool Overridden(const std::string& key) const;
   YAML::Node At(const std::string& key) const { return Has(key) ? node_[key] : node_; }
   // the node of a dotted key below this map (the map itself where the path ends early)
   YAML::Node AtPath(const std::string& dotted) const;

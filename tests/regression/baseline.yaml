@@ -55,3 +55,10 @@ cases:
     max_torque_ratio: {statistic: mean, value: 0.371103, tolerance: 0.0185551, spread: 0.000530297, reps: 10}
     max_velocity_ratio: {statistic: each, value: 0.95, tolerance: 1e-09}
     max_measured_velocity_ratio: {statistic: each, value: 1, tolerance: 1e-09}
+measured:
+  I: {duration_s: 17.3}
+  II: {duration_s: 17.3}
+  III: {duration_s: 17.3}
+  IV: {duration_s: 17.3}
+  V: {duration_s: 17.3}
+  VI: {duration_s: 17.3}

@@ -54,3 +54,10 @@ cases:
     max_torque_ratio: {statistic: mean, value: 0.433637, tolerance: 0.0216819, spread: 0.00460564, reps: 10}
     max_velocity_ratio: {statistic: each, value: 0.95, tolerance: 1e-09}
     max_measured_velocity_ratio: {statistic: each, value: 1, tolerance: 1e-09}
+measured:
+  I: {duration_s: 17.3}
+  II: {duration_s: 17.3}
+  III: {duration_s: 17.3}
+  IV: {duration_s: 17.3}
+  V: {duration_s: 17.3}
+  VI: {duration_s: 17.3}

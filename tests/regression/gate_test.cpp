@@ -49,6 +49,7 @@ fs::path BaselineOf(const std::string& name, const fs::path& dir) {
   YAML::Node all = YAML::LoadFile(kBaseline);
   YAML::Node one;
   one["cases"][name] = all["cases"][name];
+  one["measured"][name] = all["measured"][name];
   YAML::Emitter e;
   e << one;
   fs::create_directories(dir);
@@ -219,6 +220,9 @@ TEST(Gate, UpdateWritesTheMeansTheirSpreadsAndTolerancesAndACollapseFailsTheGate
               1e-5 * mean);
   EXPECT_EQ(Shell(kTestbed + " check " + out.string() + " --baseline " + baseline.string()).code,
             0);
+  // and what it was measured from: runs of 17.3 s
+  EXPECT_DOUBLE_EQ(YAML::LoadFile(baseline.string())["measured"]["III"]["duration_s"].as<double>(),
+                   17.3);
 
   // a figure that collapses to zero is not "better": the gate fails and says what to do
   for (int r = 0; r < 5; ++r) {
@@ -287,6 +291,23 @@ TEST(Gate, UpdateRefusesRunsThatStoppedAndDroppedCasesLeavingTheBaselineAsItWas)
   EXPECT_NE(update.output.find("case_I/rep_00: tracking_failed"), std::string::npos)
       << update.output;
   EXPECT_EQ(Slurp(one), taken);
+}
+
+// runs shorter than those the baseline was measured from (a quick CI run) are not judged against
+// it: their figures are of another experiment
+TEST(Gate, RefusesRunsOfAnotherLengthThanTheBaselinesOwn) {
+  const fs::path out = Fresh("gate_short");
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_1.yaml", 1, out,
+                        "--set simulation.duration_s=3 --set circle.duration_s=3"))
+                .code,
+            0);
+  const std::string one = BaselineOf("I", Fresh("gate_short_baseline")).string();
+  const Outcome check = Shell(kTestbed + " check " + out.string() + " --baseline " + one);
+  EXPECT_EQ(check.code, 2) << check.output;
+  EXPECT_NE(check.output.find("case_I/rep_00 simulated 3 s, and the baseline " + one +
+                              " was measured from runs of 17.3 s: not comparable"),
+            std::string::npos)
+      << check.output;
 }
 
 // a case fails naming its first run that stopped and why; a case of the results that the

@@ -86,6 +86,12 @@ TEST(Scenario, ALemniscateIsSelectableInsteadOfTheCircle) {
   EXPECT_FALSE(s.resolved["circle"]);
   ExpectError(Write("both.yaml", Minimal("lemniscate: {}\ncircle: {}\n")), {},
               {"both.yaml", "not both"});
+  // the one a --set added is named, on either side
+  const std::string eight = Write("eight_set.yaml", Minimal("lemniscate: {}\n"));
+  ExpectError(eight, {"circle={radius_m: 0.1}"},
+              {"eight_set.yaml: --set 'circle': expected either circle or lemniscate, not both"});
+  ExpectError(Case1(), {"lemniscate={}"},
+              {"case_1.yaml: --set 'lemniscate': expected either circle or lemniscate"});
   ExpectError(Write("wide.yaml", Minimal("lemniscate: {half_width_m: 5}\n")), {},
               {"wide.yaml:7", "lemniscate.half_width_m", "(0, 2] m"});
 }

@@ -336,7 +336,10 @@ int Check(const GateOptions& o, std::string* report) {
             w.figure + " (" + w.statistic + ") " +
             (found ? Format(current) : std::string("missing")) + " against " + Format(w.value) +
             " +/- " + Format(w.tolerance) +
-            (below ? " (lower than the baseline: if that is meant, testbed check --update)" : ""));
+            (below ? " (lower than the baseline: if the change is meant, testbed check --update; "
+                     "runs of another set-up, e.g. another profile, are checked against their "
+                     "own baseline)"
+                   : ""));
       }
     }
     cases_xml << "    <testcase classname=\"testbed.regression\" name=\"case_" << Xml(name)

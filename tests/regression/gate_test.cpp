@@ -238,6 +238,10 @@ TEST(Gate, UpdateWritesTheMeansTheirSpreadsAndTolerancesAndACollapseFailsTheGate
   EXPECT_EQ(collapsed.code, 1) << collapsed.output;
   EXPECT_NE(collapsed.output.find("CHANGED (lower)"), std::string::npos) << collapsed.output;
   EXPECT_NE(collapsed.output.find("--update"), std::string::npos) << collapsed.output;
+  // (or that these are runs of another set-up than the baseline's)
+  EXPECT_NE(collapsed.output.find("another profile, are checked against their own baseline"),
+            std::string::npos)
+      << collapsed.output;
 }
 
 // a run's summary.json with `key` set to `value` (a run that stopped or did not track its path,

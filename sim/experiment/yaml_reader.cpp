@@ -254,8 +254,11 @@ void MapReader::Finish() const {
       if (d < best_distance) best = known, best_distance = d;
     }
     // else a key written without its unit (observer_gain for observer_gain_per_s)
-    for (const std::string& known : used_) {
-      if (best.empty() && known.rfind(key + "_", 0) == 0) best = known;
+    if (best.empty()) {
+      const auto unit = std::find_if(used_.begin(), used_.end(), [&key](const std::string& k) {
+        return k.rfind(key + "_", 0) == 0;
+      });
+      if (unit != used_.end()) best = *unit;
     }
     std::string what = "unknown key";
     if (!best.empty()) what += " (did you mean '" + Path(best) + "'?)";

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -54,9 +55,67 @@ constexpr DefaultWatch kDefaults[] = {
     {"max_measured_velocity_ratio", "each", 0.0, 1.0},  // the true joint speeds
 };
 
-using CaseRuns = std::map<std::string, std::vector<RunSummary>>;
+// What of a run's scenario describes the robot and its surroundings, not the experiment on them
+// (the start, the tasks, the path, the pushes and hands, the seed, the length, the error bound):
+// the robot and its servo, the interface, the plant, the board, the periods and the noise. A
+// profile changes these. Keys dotted as in --set, each value as YAML flow text, a URDF by its file
+// name (clones differ in their paths).
+using SetUp = std::map<std::string, std::string>;
+constexpr const char* kSetUpSections[] = {"robot", "simulation", "interface", "plant", "board"};
+constexpr const char* kNotSetUp[] = {"robot.start_q_deg", "simulation.seed",
+                                     "simulation.duration_s", "simulation.max_circle_error_m"};
 
-CaseRuns ReadResults(const std::string& dir) {
+std::string FlowText(const YAML::Node& node) {
+  YAML::Emitter e;
+  e << YAML::Flow << node;
+  return e.c_str();
+}
+
+void Flatten(const YAML::Node& node, const std::string& key, SetUp* setup) {
+  if (node.IsMap()) {
+    for (const auto& entry : node) Flatten(entry.second, key + "." + entry.first.Scalar(), setup);
+    return;
+  }
+  if (std::find(std::begin(kNotSetUp), std::end(kNotSetUp), key) != std::end(kNotSetUp)) return;
+  const bool urdf = key.size() >= 5 && key.compare(key.size() - 5, 5, ".urdf") == 0;
+  (*setup)[key] =
+      urdf && node.IsScalar() ? fs::path(node.Scalar()).filename().string() : FlowText(node);
+}
+
+SetUp SetUpOf(const YAML::Node& scenario) {
+  SetUp setup;
+  for (const char* section : kSetUpSections) {
+    if (scenario[section]) Flatten(scenario[section], section, &setup);
+  }
+  return setup;
+}
+
+// where two set-ups differ: the first key with both values, and how many more
+std::string Difference(const SetUp& runs, const SetUp& baseline) {
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : runs) {
+    const auto b = baseline.find(key);
+    if (b == baseline.end() || b->second != value) keys.push_back(key);
+  }
+  for (const auto& [key, value] : baseline) {
+    if (!runs.count(key)) keys.push_back(key);
+  }
+  if (keys.empty()) return "";
+  std::sort(keys.begin(), keys.end());
+  const auto shown = [](const SetUp& s, const std::string& key) {
+    const auto it = s.find(key);
+    return it == s.end() ? std::string("(none)") : it->second;
+  };
+  std::string text = keys.front() + " " + shown(runs, keys.front()) +
+                     " (the baseline: " + shown(baseline, keys.front()) + ")";
+  if (keys.size() > 1) text += " and " + std::to_string(keys.size() - 1) + " more key(s)";
+  return text;
+}
+
+using CaseRuns = std::map<std::string, std::vector<RunSummary>>;
+using CaseSetUps = std::map<std::string, std::vector<SetUp>>;  // in the order of the runs
+
+CaseRuns ReadResults(const std::string& dir, CaseSetUps* setups) {
   if (!fs::is_directory(dir)) throw GateError(dir + ": no such results directory");
   CaseRuns cases;
   for (const RunLocation& run : FindRuns(dir)) {
@@ -66,6 +125,14 @@ CaseRuns ReadResults(const std::string& dir) {
       cases[run.case_name].push_back(ReadRunSummary(file.string()));
     } catch (const std::runtime_error& e) {
       throw GateError(e.what());
+    }
+    const fs::path scenario = run.dir / "scenario.yaml";
+    if (!fs::exists(scenario)) throw GateError(run.dir.string() + ": no scenario.yaml");
+    try {
+      (*setups)[run.case_name].push_back(SetUpOf(YAML::LoadFile(scenario.string())));
+    } catch (const YAML::Exception& e) {
+      throw GateError(scenario.string() + ": cannot read the run's scenario (" + e.msg +
+                      "): its set-up is compared with the baseline's");
     }
   }
   if (cases.empty() && IsSweepResults(dir)) {
@@ -93,10 +160,12 @@ double StandardDeviation(const std::vector<RunSummary>& runs, const std::string&
   return std::sqrt(sum2 / (s.count - 1));
 }
 
-// a baseline: per case its watched figures, and how long its runs simulated (where it says)
+// a baseline: per case its watched figures, and how long its runs simulated and on what set-up
+// (where it says)
 struct Baseline {
   std::map<std::string, std::vector<Watch>> cases;
   std::map<std::string, double> duration_s;
+  std::map<std::string, SetUp> setup;
 };
 
 Baseline ReadBaseline(const std::string& path) {
@@ -138,9 +207,15 @@ Baseline ReadBaseline(const std::string& path) {
     const std::string name = c.first.as<std::string>();
     try {
       baseline.duration_s[name] = c.second["duration_s"].as<double>();
+      if (const YAML::Node setup = c.second["setup"]) {
+        if (!setup.IsMap()) throw YAML::Exception(setup.Mark(), "not a mapping");
+        SetUp& recorded = baseline.setup[name];
+        for (const auto& entry : setup)
+          recorded[entry.first.as<std::string>()] = FlowText(entry.second);
+      }
     } catch (const YAML::Exception&) {
       throw GateError(path + ":" + std::to_string(c.second.Mark().line + 1) + ": 'measured." +
-                      name + "': expected {duration_s: seconds}");
+                      name + "': expected {duration_s: seconds, setup: {key: value, ...}}");
     }
   }
   return baseline;
@@ -177,7 +252,7 @@ std::string Format(double v) {
 
 // what a baseline may not be measured from: a run that stopped or did not track its path, or
 // results without a case the baseline has (the update would drop it); the baseline is left as is
-void RefuseToUpdateFrom(const GateOptions& o, const CaseRuns& cases) {
+void RefuseToUpdateFrom(const GateOptions& o, const CaseRuns& cases, const CaseSetUps& setups) {
   const std::string kept = "; " + o.baseline + " is left as it was";
   for (const auto& [name, runs] : cases) {
     for (const RunSummary& r : runs) {
@@ -204,10 +279,21 @@ void RefuseToUpdateFrom(const GateOptions& o, const CaseRuns& cases) {
                     " have no results here, and an update would drop them from it (run every " +
                     "case of the baseline, or remove the file to start a new one)" + kept);
   }
+  // a baseline of one set-up (the ideal robot, a profile's) is not overwritten with another's
+  for (const auto& [name, recorded] : last.setup) {
+    const std::string difference = Difference(setups.at(name).front(), recorded);
+    if (difference.empty()) continue;
+    throw GateError(o.results_dir + ": " + CaseDirectoryName(name) + "/" +
+                    RepDirectoryName(cases.at(name).front().rep) +
+                    " ran on another set-up than the baseline was measured on: " + difference +
+                    ": an update would put another set-up's figures in its place (write that " +
+                    "baseline to a file of its own, or remove this one to start a new one)" + kept);
+  }
 }
 
-int Update(const GateOptions& o, const CaseRuns& cases, std::string* report) {
-  RefuseToUpdateFrom(o, cases);
+int Update(const GateOptions& o, const CaseRuns& cases, const CaseSetUps& setups,
+           std::string* report) {
+  RefuseToUpdateFrom(o, cases, setups);
   YAML::Emitter e;
   e.SetDoublePrecision(6);
   e << YAML::Comment(
@@ -249,11 +335,26 @@ int Update(const GateOptions& o, const CaseRuns& cases, std::string* report) {
     e << YAML::EndMap;
   }
   e << YAML::EndMap;
-  // what the figures were measured from: a check of runs of another length is refused
+  // what the figures were measured from: a check of runs of another length or set-up is refused
   e << YAML::Key << "measured" << YAML::Value << YAML::BeginMap;
+  std::map<SetUp, std::string> written;  // a set-up written once, its anchor named by the case
   for (const auto& [name, runs] : cases) {
-    e << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
-      << "duration_s" << YAML::Value << runs.front().duration_s << YAML::EndMap;
+    const SetUp& setup = setups.at(name).front();
+    e << YAML::Key << name << YAML::Value << YAML::BeginMap << YAML::Key << "duration_s"
+      << YAML::Value << runs.front().duration_s << YAML::Key << "setup" << YAML::Value;
+    if (const auto same = written.find(setup); same != written.end()) {
+      e << YAML::Alias(same->second) << YAML::EndMap;
+      continue;
+    }
+    written[setup] = "setup_" + name;
+    e << YAML::Anchor("setup_" + name) << YAML::BeginMap;
+    for (const auto& [key, text] : setup) {
+      const YAML::Node value = YAML::Load(text);
+      e << YAML::Key << key << YAML::Value;
+      if (!value.IsScalar()) e << YAML::Flow;
+      e << value;
+    }
+    e << YAML::EndMap << YAML::EndMap;
   }
   e << YAML::EndMap << YAML::EndMap;
   WriteFileAtomic(o.baseline, std::string(e.c_str()) + "\n");
@@ -273,8 +374,9 @@ std::string JunitPath(const GateOptions& o) {
 }
 
 int Check(const GateOptions& o, std::string* report) {
-  const CaseRuns cases = ReadResults(o.results_dir);
-  if (o.update) return Update(o, cases, report);
+  CaseSetUps setups;
+  const CaseRuns cases = ReadResults(o.results_dir, &setups);
+  if (o.update) return Update(o, cases, setups, report);
   const auto baseline = ReadBaseline(o.baseline);
 
   std::ostringstream table, junit;
@@ -300,6 +402,17 @@ int Check(const GateOptions& o, std::string* report) {
                         RepDirectoryName(r.rep) + " simulated " + Format(r.duration_s) +
                         " s, and the baseline " + o.baseline + " was measured from runs of " +
                         Format(d->second) + " s: not comparable (run the case for as long)");
+      }
+    }
+    if (const auto recorded = baseline.setup.find(name); recorded != baseline.setup.end()) {
+      for (std::size_t i = 0; i < runs.size(); ++i) {
+        const std::string difference = Difference(setups.at(name)[i], recorded->second);
+        if (difference.empty()) continue;
+        throw GateError(o.results_dir + ": " + CaseDirectoryName(name) + "/" +
+                        RepDirectoryName(runs[i].rep) + " ran on another set-up than the " +
+                        "baseline " + o.baseline + " was measured on: " + difference +
+                        ": not comparable (the runs of a profile are checked against a baseline " +
+                        "measured with it)");
       }
     }
     std::vector<std::string> failures;

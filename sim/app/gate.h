@@ -8,8 +8,9 @@
 // Every case also requires all its runs to have status ok. The check prints a table of every
 // figure, writes a JUnit XML file (one test case per case) and returns the exit code: 0 when no
 // figure is worse than its tolerance, 1 when some is. Malformed input (no such directory, a case
-// of the baseline missing from the results, an unreadable summary.json or baseline) throws
-// GateError, with a message naming the file.
+// of the baseline missing from the results, an unreadable summary.json or baseline) and runs that
+// are not comparable with the baseline (another length, another robot set-up than it records)
+// throw GateError, with a message naming the file.
 #pragma once
 
 #include <stdexcept>

@@ -56,9 +56,38 @@ cases:
     max_velocity_ratio: {statistic: each, value: 0.95, tolerance: 1e-09}
     max_measured_velocity_ratio: {statistic: each, value: 1, tolerance: 1e-09}
 measured:
-  I: {duration_s: 17.3}
-  II: {duration_s: 17.3}
-  III: {duration_s: 17.3}
-  IV: {duration_s: 17.3}
-  V: {duration_s: 17.3}
-  VI: {duration_s: 17.3}
+  I:
+    duration_s: 17.3
+    setup: &setup_I
+      board.contact: false
+      board.friction: 0.3
+      board.preload_m: 0.0015
+      board.slip_speed_m_s: 0.001
+      board.tip_damping_n_s_m: 1
+      board.tip_radius_m: 0.0025
+      board.tip_stiffness_n_m: 1500
+      interface.command_delay_periods: 0
+      interface.feedforward: exact
+      interface.joint_damping_nm_s_rad: []
+      interface.joint_stiffness_nm_rad: []
+      plant.friction_scale: 1
+      plant.link_mass_scale: [1, 1, 1, 1, 1, 1, 1]
+      plant.tool_mass_scale: 1
+      plant.urdf: iiwa14_pen.urdf
+      robot.servo.kd: [1260, 1260, 1000, 1000, 350, 300, 300]
+      robot.servo.kp: [79000, 79000, 63000, 63000, 22000, 19000, 19000]
+      robot.tool_link: pen_tip
+      robot.urdf: iiwa14_pen.urdf
+      simulation.control_period_s: 0.002
+      simulation.noise.q_quantum_rad: 1e-06
+      simulation.noise.q_std_rad: 2e-06
+      simulation.noise.qd_std_rad_s: 1e-04
+      simulation.noise.tau_offset_nm: [0, 0, 0, 0, 0, 0, 0]
+      simulation.noise.tau_quantum_nm: 0.01
+      simulation.noise.tau_std_nm: 0.05
+      simulation.physics_timestep_s: 5e-04
+  II: {duration_s: 17.3, setup: *setup_I}
+  III: {duration_s: 17.3, setup: *setup_I}
+  IV: {duration_s: 17.3, setup: *setup_I}
+  V: {duration_s: 17.3, setup: *setup_I}
+  VI: {duration_s: 17.3, setup: *setup_I}

@@ -314,6 +314,47 @@ TEST(Gate, RefusesRunsOfAnotherLengthThanTheBaselinesOwn) {
       << check.output;
 }
 
+// runs on another robot set-up than the baseline's (here a profile's latency) are not judged
+// against it, and do not overwrite it: the ideal robot's figures and a profile's are of two
+// experiments, each with a baseline of its own
+TEST(Gate, RefusesRunsOfAnotherSetUpAndWillNotUpdateTheBaselineFromThem) {
+  const fs::path out = Fresh("gate_setup");
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_1.yaml", 1, out,
+                        "--profile " + kSource + "/scenarios/profiles/realistic.yaml:latency"))
+                .code,
+            0);
+  const std::string one = BaselineOf("I", Fresh("gate_setup_baseline")).string();
+  const std::string before = Slurp(one);
+  const Outcome check = Shell(kTestbed + " check " + out.string() + " --baseline " + one);
+  EXPECT_EQ(check.code, 2) << check.output;
+  EXPECT_NE(check.output.find("case_I/rep_00 ran on another set-up than the baseline " + one +
+                              " was measured on: interface.command_delay_periods 1 (the "
+                              "baseline: 0): not comparable"),
+            std::string::npos)
+      << check.output;
+  const Outcome update =
+      Shell(kTestbed + " check " + out.string() + " --baseline " + one + " --update");
+  EXPECT_EQ(update.code, 2) << update.output;
+  EXPECT_NE(update.output.find("interface.command_delay_periods 1 (the baseline: 0): an update "
+                               "would put another set-up's figures in its place"),
+            std::string::npos)
+      << update.output;
+  EXPECT_EQ(Slurp(one), before);
+
+  // a baseline written from them records their set-up, and judges them
+  const fs::path own = Fresh("gate_setup_own") / "baseline.yaml";
+  fs::create_directories(own.parent_path());
+  ASSERT_EQ(
+      Shell(kTestbed + " check " + out.string() + " --baseline " + own.string() + " --update").code,
+      0);
+  const YAML::Node recorded = YAML::LoadFile(own.string())["measured"]["I"]["setup"];
+  EXPECT_EQ(recorded["interface.command_delay_periods"].as<int>(), 1);
+  EXPECT_EQ(recorded["robot.urdf"].as<std::string>(), "iiwa14_pen.urdf");
+  EXPECT_FALSE(recorded["simulation.seed"]);
+  const Outcome judged = Shell(kTestbed + " check " + out.string() + " --baseline " + own.string());
+  EXPECT_EQ(judged.code, 0) << judged.output;
+}
+
 // a case fails naming its first run that stopped and why; a case of the results that the
 // baseline lacks is said to be not judged (and skipped in the JUnit), not passed in silence
 TEST(Gate, NamesTheFirstRunThatStoppedAndTheCasesItDidNotJudge) {

@@ -284,7 +284,7 @@ int RunBatch(const BatchOptions& o) {
     for (size_t k = 0; k < o.sweep.size(); ++k) {
       overrides.push_back(o.sweep[k].OriginOf(points[p][k]) + "\t" + o.sweep[k].key + "=" +
                           points[p][k]);
-      record["parameters"][o.sweep[k].key] = points[p][k];
+      record["parameters"][o.sweep[k].key] = RecordedValue(points[p][k]);
     }
     sweep_record.push_back(record);
     const fs::path dir = is_sweep ? out / PointDirectoryName(p) : out;

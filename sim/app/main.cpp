@@ -98,7 +98,8 @@ int main(int argc, char** argv) {
                   "interface profiles')");
   run->add_flag("--quiet", quiet, "print nothing on success");
   run->add_flag("--no-jitter", no_jitter,
-                "run the pushes exactly as the file writes them (every repetition)");
+                "the pushes' start, size and direction as the file writes them, in every "
+                "repetition (not jittered within repetitions.jitter)");
   run->add_flag("--no-timeseries", no_timeseries,
                 "write no time series (the figures are the same)");
   run->add_flag("--no-push-free", no_push_free,
@@ -133,7 +134,8 @@ int main(int argc, char** argv) {
                     "write the run commands to FILE, one per line, and run nothing");
   batch->add_flag("--resume", resume, "keep the runs that already finished, run the others");
   batch->add_flag("--no-jitter", no_jitter,
-                  "run the pushes exactly as the files write them (every repetition)");
+                  "the pushes' start, size and direction as the files write them, in every "
+                  "repetition (not jittered within repetitions.jitter)");
   batch->add_flag("--no-timeseries", no_timeseries, "the runs write no time series (large sweeps)");
   batch->add_flag("--no-push-free", no_push_free,
                   "the runs skip their push-free twin: no figures against it (displacements, "
@@ -176,7 +178,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   resolved->add_option("--set", overrides, "override a scenario value: key.path=value");
   resolved->add_option("--profile", profile, "apply a profile's settings first");
-  resolved->add_flag("--no-jitter", no_jitter, "the pushes as the file writes them");
+  resolved->add_flag("--no-jitter", no_jitter, "the pushes as the file writes them (not jittered)");
 
   CLI::App* keys = app.add_subcommand(
       "keys", "print every key of summary.json and every column of the CSV files, with units");

@@ -95,4 +95,19 @@ std::vector<std::vector<std::string>> Grid(const std::vector<SweepParameter>& sw
   return points;
 }
 
+YAML::Node RecordedValue(const std::string& value) {
+  try {
+    return YAML::Load(value);
+  } catch (const YAML::Exception&) {
+    return YAML::Node(value);  // (a value the scenario's reader took as text)
+  }
+}
+
+std::string ValueText(const YAML::Node& value) {
+  if (value.IsScalar()) return value.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << value;
+  return e.c_str();
+}
+
 }  // namespace sim

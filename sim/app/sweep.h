@@ -3,6 +3,8 @@
 // passed as --set.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <string>
 #include <vector>
 
@@ -23,6 +25,11 @@ SweepParameter ParseSweep(const std::string& text);
 std::vector<SweepParameter> ReadSweepFile(const std::string& path);
 // The same from text; `path` names it in messages.
 std::vector<SweepParameter> ParseSweepFile(const std::string& text, const std::string& path);
+
+// A point's value as sweep.yaml records it (a list as a list, a number as a number), and as the
+// tables write it (a scalar's text, a list or mapping in flow style: "[0, 45, 0]").
+YAML::Node RecordedValue(const std::string& value);
+std::string ValueText(const YAML::Node& value);
 
 // The grid: every combination of the parameters' values, the first parameter slowest.
 std::vector<std::vector<std::string>> Grid(const std::vector<SweepParameter>& sweep);

@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "sim/app/sweep.h"
 #include "sim/experiment/figures.h"
 #include "sim/experiment/results.h"
 #include "sim/experiment/run_summary.h"
@@ -96,8 +97,7 @@ std::string WriteBatchSummary(const std::string& out_dir) {
   for (const auto& [key, reps] : groups) {
     if (is_sweep) {
       csv += key.first + ",";
-      for (const std::string& k : keys)
-        csv += Cell(params_of[key.first][k].as<std::string>()) + ",";
+      for (const std::string& k : keys) csv += Cell(ValueText(params_of[key.first][k])) + ",";
     }
     int failed = 0, untracked = 0;
     std::string first_failure;  // the first failed repetition and its recorded reason
@@ -140,7 +140,7 @@ std::string WriteBatchSummary(const std::string& out_dir) {
     tidy += "\n";
     for (const RunRecord& r : runs) {
       tidy += r.point + ",";
-      for (const std::string& k : keys) tidy += Cell(params_of[r.point][k].as<std::string>()) + ",";
+      for (const std::string& k : keys) tidy += Cell(ValueText(params_of[r.point][k])) + ",";
       tidy += r.case_name + "," + std::to_string(r.rep) + "," + std::to_string(r.summary.seed) +
               "," + Cell(r.summary.status) + "," + Cell(r.summary.tracking);
       for (const std::string& f : figures) {

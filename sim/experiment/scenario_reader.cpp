@@ -58,6 +58,7 @@ RobotSection ReadRobot(MapReader& robot, const std::string& path, controller::Ro
     robot.Fail(robot.At("urdf"), "urdf", e.what());
   }
   const int n = model->n;
+  robot.SetRobot(std::filesystem::path(r.urdf).filename().string());
 
   const std::vector<double> q0 = robot.Require<std::vector<double>>("start_q_deg");
   if (static_cast<int>(q0.size()) != n) {
@@ -278,6 +279,7 @@ std::vector<T> ReadList(MapReader& top, Scenario& s, const std::string& key, con
   for (size_t i = 0; i < list.size(); ++i) {
     YAML::Node item(YAML::NodeType::Map);
     MapReader r(s.file, list[i], key + "." + std::to_string(i), item, &s.lines, &s.overridden);
+    r.SetRobot(top.robot());
     out.push_back(read(r));
     resolved.push_back(item);
   }
@@ -324,6 +326,7 @@ Scenario ParseScenarioTree(const std::string& text, const std::string& path,
   MapReader robot = top.Child("robot");
   controller::RobotModel model;
   s.robot = ReadRobot(robot, path, &model);
+  top.SetRobot(robot.robot());
   const int n = model.n;
   MapReader simulation = top.Child("simulation");
   s.simulation = ReadSimulation(simulation, n);

@@ -35,7 +35,7 @@ const char* TypeName() {
   if constexpr (std::is_same_v<T, double>) return "a number";
   if constexpr (std::is_same_v<T, int>) return "an integer";
   if constexpr (std::is_same_v<T, uint64_t>) return "a non-negative integer";
-  if constexpr (std::is_same_v<T, bool>) return "true or false";
+  if constexpr (std::is_same_v<T, bool>) return "true or false (or yes, no, on, off)";
   if constexpr (std::is_same_v<T, std::string>) return "a string";
   return "a list of numbers";
 }
@@ -209,6 +209,12 @@ Eigen::VectorXd MapReader::PerJoint(const std::string& key, const Eigen::VectorX
   } else {
     values = Get<std::vector<double>>(key, {});
   }
+  if (static_cast<int>(values.size()) != n && !(values.empty() && fallback.size() == 0)) {
+    Fail(At(key), key,
+         "expected " + std::to_string(n) + " numbers (one per joint" +
+             (robot_.empty() ? "" : " of " + robot_) + ") or one number; got " +
+             std::to_string(values.size()));
+  }
   return Eigen::Map<Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())) *
          scale;
 }
@@ -218,8 +224,10 @@ MapReader MapReader::Child(const std::string& key) {
   YAML::Node sub = resolved_[key];
   if (!sub.IsMap()) sub = YAML::Node(YAML::NodeType::Map);
   resolved_[key] = sub;
-  return MapReader(file_, Has(key) ? node_[key] : YAML::Node(), Path(key), resolved_[key], lines_,
-                   overrides_);
+  MapReader child(file_, Has(key) ? node_[key] : YAML::Node(), Path(key), resolved_[key], lines_,
+                  overrides_);
+  child.SetRobot(robot_);
+  return child;
 }
 
 void CheckUniqueKeys(const YAML::Node& map, const std::string& file, const std::string& path,

@@ -47,11 +47,16 @@ class MapReader {
   double Number(const std::string& key, double fallback);  // any finite number
   // a vector of 3 numbers
   Eigen::Vector3d Vector3(const std::string& key, const Eigen::Vector3d& fallback);
-  // one number per joint, or one number for all n; `scale` converts the unit (deg to rad)
+  // one number per joint, or one number for all n; `scale` converts the unit (deg to rad). A
+  // list of another length than n is refused here, naming the robot (SetRobot); an empty one
+  // only where the fallback is empty too (for those keys it means none)
   Eigen::VectorXd PerJoint(const std::string& key, const Eigen::VectorXd& fallback, int n,
                            double scale = 1.0);
 
-  MapReader Child(const std::string& key);
+  MapReader Child(const std::string& key);  // (knows the robot this one knows)
+  // the robot's file name, for messages about per-joint lists (its joint count is theirs)
+  void SetRobot(const std::string& urdf_name) { robot_ = urdf_name; }
+  const std::string& robot() const { return robot_; }
   void Finish() const;  // refuses unknown and duplicated keys
 
   // Runs `check`; a controller::ParameterError it throws becomes this file's message at its key.
@@ -82,6 +87,7 @@ class MapReader {
   std::map<std::string, int>* lines_;
   const std::vector<std::string>* overrides_;
   std::set<std::string> used_;
+  std::string robot_;
 };
 
 // The start of a message about `key`: "file:line: 'key': ", or "file: --set 'a.b': " when a

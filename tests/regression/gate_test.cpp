@@ -545,6 +545,12 @@ TEST(Sweep, TwoParametersGiveATidyTableOneRowPerPointAndRepetition) {
   while (std::getline(lines, line)) ++rows;
   EXPECT_EQ(rows, 4);
   EXPECT_NE(tidy.find("point_003,60,\"[0, -100, 0]\",IV,0,"), std::string::npos) << tidy;
+  // sweep.yaml records each point's values as YAML values: a list as a list
+  const YAML::Node grid = YAML::LoadFile((out / "sweep.yaml").string());
+  ASSERT_EQ(grid.size(), 4u);
+  EXPECT_EQ(grid[3]["parameters"]["tasks.1.Cd"].as<double>(), 60.0);
+  EXPECT_EQ(grid[3]["parameters"]["pushes.0.force_n"].as<std::vector<double>>(),
+            (std::vector<double>{0, -100, 0}));
   EXPECT_TRUE(fs::exists(out / "point_000" / "case_IV" / "rep_00" / "summary.json"));
   // the point's run recorded the values it ran with
   const YAML::Node resolved =

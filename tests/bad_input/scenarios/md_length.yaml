@@ -1,4 +1,4 @@
-# expect: 'tasks.1.Md': expected 7 numbers (one per joint) or one number
+# expect: md_length.yaml:9: 'tasks.1.Md': expected 7 numbers (one per joint of iiwa14_pen.urdf) or one number; got 2
 case: T
 robot:
   urdf: ../../../models/iiwa14_pen.urdf

@@ -399,7 +399,10 @@ void SimulationSection::Validate() const {
     throw ParameterError("max_circle_error_m", "expected a bound in (0, 1] m");
   const double ratio = control_period_s / physics_timestep_s;
   if (std::abs(ratio - std::round(ratio)) > 1e-6) {
-    throw ParameterError("physics_timestep_s", "expected a whole fraction of control_period_s");
+    std::ostringstream what;
+    what << "the physics timestep (" << physics_timestep_s << " s) must divide control_period_s ("
+         << control_period_s << " s) a whole number of times";
+    throw ParameterError("physics_timestep_s", what.str(), {"control_period_s"});
   }
   try {
     noise.Validate();

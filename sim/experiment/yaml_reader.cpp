@@ -100,6 +100,14 @@ bool MapReader::Overridden(const std::string& key) const {
   return false;
 }
 
+std::string MapReader::Blamed(const controller::ParameterError& e) const {
+  if (Overridden(e.key())) return e.key();
+  for (const std::string& other : e.with()) {
+    if (Overridden(other)) return other;
+  }
+  return e.key();
+}
+
 MapReader::MapReader(const std::string& file, YAML::Node node, std::string path,
                      YAML::Node resolved, std::map<std::string, int>* lines,
                      const std::vector<std::string>* overrides)

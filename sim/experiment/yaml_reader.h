@@ -59,13 +59,15 @@ class MapReader {
   const std::string& robot() const { return robot_; }
   void Finish() const;  // refuses unknown and duplicated keys
 
-  // Runs `check`; a controller::ParameterError it throws becomes this file's message at its key.
+  // Runs `check`; a controller::ParameterError it throws becomes this file's message at its key,
+  // or, for a rule between keys, at the one of them a --set or a profile gave if its own was not.
   template <typename F>
   void Check(F&& check) const {
     try {
       check();
     } catch (const controller::ParameterError& e) {
-      Fail(AtPath(e.key()), e.key(), e.what());
+      const std::string key = Blamed(e);
+      Fail(AtPath(key), key, e.what());
     }
   }
 
@@ -78,6 +80,7 @@ class MapReader {
  private:
   template <typename T>
   T Convert(const YAML::Node& n, const std::string& key) const;
+  std::string Blamed(const controller::ParameterError& e) const;
   void Note(const std::string& key);
 
   std::string file_;

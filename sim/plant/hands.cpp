@@ -49,20 +49,23 @@ void HandSpec::Validate() const {
     throw ParameterError("damping_n_s_m", "expected [0, 1e5] N s/m");
   // a press no deeper than the hand can give: the force must come within 5 cm of its tissue
   if (kind == HandKind::kPress && force_n / stiffness_n_m > 0.05) {
-    throw ParameterError("force_n", "a press of " + Number(force_n) + " N into " +
-                                        Number(stiffness_n_m) + " N/m (stiffness_n_m) needs " +
-                                        Number(1000.0 * force_n / stiffness_n_m) +
-                                        " mm of the hand's tissue; at most 50 mm");
+    throw ParameterError("force_n",
+                         "a press of " + Number(force_n) + " N into " + Number(stiffness_n_m) +
+                             " N/m (stiffness_n_m) needs " +
+                             Number(1000.0 * force_n / stiffness_n_m) +
+                             " mm of the hand's tissue; at most 50 mm",
+                         {"stiffness_n_m"});
   }
   if (!(mass_kg > 0.0 && mass_kg <= 100.0))
     throw ParameterError("mass_kg", "expected a mass in (0, 100] kg");
   // an impact no deeper than the hand can give: its kinetic energy into the spring
   if (kind == HandKind::kImpact && speed_m_s * std::sqrt(mass_kg / stiffness_n_m) > 0.05) {
-    throw ParameterError("speed_m_s", "an impact at " + Number(speed_m_s) + " m/s of " +
-                                          Number(mass_kg) + " kg (mass_kg) into " +
-                                          Number(stiffness_n_m) +
-                                          " N/m (stiffness_n_m) would go deeper than 50 mm into "
-                                          "the hand");
+    throw ParameterError("speed_m_s",
+                         "an impact at " + Number(speed_m_s) + " m/s of " + Number(mass_kg) +
+                             " kg (mass_kg) into " + Number(stiffness_n_m) +
+                             " N/m (stiffness_n_m) would go deeper than 50 mm into "
+                             "the hand",
+                         {"mass_kg", "stiffness_n_m"});
   }
   if (!(quasi_static_limit_n > 0.0) || !(transient_limit_n > 0.0))
     throw ParameterError("quasi_static_limit_n", "expected limits > 0 N");

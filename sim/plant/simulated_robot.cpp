@@ -1,6 +1,7 @@
 #include "sim/plant/simulated_robot.h"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -10,6 +11,17 @@
 namespace sim {
 
 using controller::ParameterError;
+
+namespace {
+
+// a value as a run's status writes it (1.48353, -320.248, 2.5e-05)
+std::string Value(double v) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", v);
+  return text;
+}
+
+}  // namespace
 
 ServoParams ServoParams::Uniform(int n, double kp, double kd) {
   return {Eigen::VectorXd::Constant(n, kp), Eigen::VectorXd::Constant(n, kd)};
@@ -55,7 +67,8 @@ void InterfaceParams::Validate(int n) const {
   if (joint_damping.size() != 0) {
     if (joint_stiffness.size() == 0)
       throw ParameterError("joint_damping_nm_s_rad",
-                           "needs joint_stiffness_nm_rad (elastic joints)");
+                           "needs joint_stiffness_nm_rad (elastic joints)",
+                           {"joint_stiffness_nm_rad"});
     if (joint_damping.size() != n)
       throw ParameterError("joint_damping_nm_s_rad", per_joint(joint_damping));
     if (!(joint_damping.array() >= 0.0).all() || !joint_damping.allFinite())
@@ -221,12 +234,13 @@ bool SimulatedRobot::Advance(const controller::Command& received) {
     }
     if (ratio > 1.0) {
       return fail("limit_violation", "joint " + std::to_string(i + 1) + " commanded " +
-                                         std::to_string(command.qd(i)) + " rad/s, limit " +
-                                         std::to_string(vlim_(i)) + " rad/s");
+                                         Value(command.qd(i)) + " rad/s, limit " + Value(vlim_(i)) +
+                                         " rad/s");
     }
     if (margin < 0.0) {
       return fail("limit_violation", "joint " + std::to_string(i + 1) + " commanded to " +
-                                         std::to_string(command.q(i)) + " rad, outside its range");
+                                         Value(command.q(i)) + " rad, outside its range (" +
+                                         Value(lower_(i)) + ", " + Value(upper_(i)) + ") rad");
     }
   }
 
@@ -284,8 +298,8 @@ bool SimulatedRobot::Advance(const controller::Command& received) {
       if (std::abs(demand) > effort_(i)) {
         ++monitor_.saturated_steps;
         return fail("limit_violation", "joint " + std::to_string(i + 1) + " servo needs " +
-                                           std::to_string(demand) + " N m, limit " +
-                                           std::to_string(effort_(i)) + " N m");
+                                           Value(demand) + " N m, limit " + Value(effort_(i)) +
+                                           " N m");
       }
       tau_motor_(i) = demand;
       if (elastic) {
@@ -333,8 +347,8 @@ bool SimulatedRobot::Advance(const controller::Command& received) {
       }
       if (std::abs(speed) > vlim_(i)) {  // the true speed, not only the command
         return fail("limit_violation", "joint " + std::to_string(i + 1) + " moves at " +
-                                           std::to_string(speed) + " rad/s, above its limit " +
-                                           std::to_string(vlim_(i)) + " rad/s");
+                                           Value(speed) + " rad/s, above its limit " +
+                                           Value(vlim_(i)) + " rad/s");
       }
     }
   }

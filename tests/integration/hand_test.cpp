@@ -397,11 +397,17 @@ TEST(Hands, BadInputIsRefusedWithItsKey) {
       message("hands.0.force_n=900", "hands.0.stiffness_n_m=10000").find("of the hand's tissue"),
       std::string::npos);
   // (with the stiffness that makes it so, where a --set gave the stiffness and the file the force)
+  // blamed on the key the --set gave: the stiffness, not the file's force
   EXPECT_NE(message("hands.0.stiffness_n_m=500")
-                .find("a press of 30 N into 500 N/m (stiffness_n_m) needs 60 mm of the hand's "
-                      "tissue; at most 50 mm"),
+                .find("--set 'hands.0.stiffness_n_m': a press of 30 N into 500 N/m "
+                      "(stiffness_n_m) needs 60 mm of the hand's tissue; at most 50 mm"),
             std::string::npos)
       << message("hands.0.stiffness_n_m=500");
+  // (and on the force where both came from the command line, the rule's own key)
+  EXPECT_NE(message("hands.0.force_n=900", "hands.0.stiffness_n_m=10000")
+                .find("--set 'hands.0.force_n': a press of 900 N"),
+            std::string::npos)
+      << message("hands.0.force_n=900", "hands.0.stiffness_n_m=10000");
   EXPECT_NE(message("hands.0.stiffness_n_m=-75000").find("stiffness_n_m"), std::string::npos);
   EXPECT_NE(message("hands.0.kind=slap").find("expected press (push and hold) or impact"),
             std::string::npos);

@@ -1,4 +1,4 @@
-# expect: 'simulation.physics_timestep_s': expected a whole fraction of control_period_s
+# expect: timestep_fraction.yaml:9: 'simulation.physics_timestep_s': the physics timestep (0.0007 s) must divide control_period_s (0.002 s) a whole number of times
 case: T
 robot:
   urdf: ../../../models/iiwa14_pen.urdf

@@ -90,6 +90,8 @@ std::vector<PushRecord> PushFigures(const Trace& trace, const Trace* reference,
   int delays = 0, responses = 0, peak_with = 0, settled_with = 0;
   for (size_t p = 0; p < pushes.size(); ++p) {
     const PushSpec& spec = pushes[p];
+    // a push the run ended (or stopped) before is not one of its pushes: it never acted
+    if (N == 0 || spec.start_s >= trace.t(N - 1)) continue;
     const int k0 = index_at(spec.start_s);
     const int k1 = index_at(spec.start_s + spec.duration_s);
     const double next_start = p + 1 < pushes.size() ? pushes[p + 1].start_s : trace.t(N - 1);
@@ -114,8 +116,8 @@ std::vector<PushRecord> PushFigures(const Trace& trace, const Trace* reference,
     const double rms = std::sqrt(err2 / std::max(1, k1 - k0 + 1));
     const double push_min = trace.tau_ext_hat.middleRows(k0, k1 - k0 + 1).minCoeff();
     const double push_max = trace.tau_ext_hat.middleRows(k0, k1 - k0 + 1).maxCoeff();
-    hat_min = p == 0 ? push_min : std::min(hat_min, push_min);
-    hat_max = p == 0 ? push_max : std::max(hat_max, push_max);
+    hat_min = list.empty() ? push_min : std::min(hat_min, push_min);
+    hat_max = list.empty() ? push_max : std::max(hat_max, push_max);
 
     PushRecord r;
     r.start_s = spec.start_s;

@@ -17,7 +17,8 @@ const std::vector<KeyInfo> kSummaryKeys = {
     {"seed", "", "the seed of the noise and the pushes' jitter"},
     {"testbed_version", "", "the testbed's version that wrote the file"},
     {"duration_s", "s", "simulated time (shorter than the scenario's if the run stopped)"},
-    {"pushes", "", "one record per push, in time order (see below)"},
+    {"pushes", "",
+     "one record per push that started before the run ended, in time order (see below)"},
     {"contacts", "", "one record per hand (see below); only in a run with hands"},
     {"board_z_m", "m",
      "height of the pen tip's start: the board's surface (with board.contact the surface is "

@@ -434,6 +434,32 @@ TEST(CommandLine, NoJitterRunsThePushesAsTheFileWritesThemInEveryRepetition) {
   std::filesystem::remove_all(out + "_jittered");
 }
 
+// a run shorter than its scenario's pushes (case IV's six, from 2 to 15 s, in 3 s) records only
+// those that started before it ended: the others never acted, and are not rows of zeros
+TEST(CommandLine, AShortRunRecordsOnlyThePushesThatStartedBeforeItEnded) {
+  const std::string out = (testing_support::TempPath("short_pushes")).string();
+  std::filesystem::remove_all(out);
+  ASSERT_EQ(testing_support::Shell(std::string(testing_support::kTestbedBinary) + " run " +
+                                   Scenario("case_4.yaml") + " --out " + out +
+                                   " --no-jitter --quiet --set simulation.duration_s=3 --set "
+                                   "circle.duration_s=3")
+                .code,
+            0);
+  const nlohmann::json summary = testing_support::ReadJson(out + "/case_IV/rep_00/summary.json");
+  const YAML::Node scenario = YAML::LoadFile(out + "/case_IV/rep_00/scenario.yaml");
+  size_t started = 0;
+  for (const YAML::Node& push : scenario["pushes"])
+    started += push["start_s"].as<double>() < 3.0 ? 1 : 0;
+  ASSERT_GT(started, 0u);
+  ASSERT_LT(started, scenario["pushes"].size());
+  ASSERT_EQ(summary["pushes"].size(), started) << summary["pushes"].dump();
+  for (const nlohmann::json& push : summary["pushes"]) {
+    EXPECT_LT(push["start_s"].get<double>(), 3.0);
+    EXPECT_GT(push["observer_rms_error_fraction"].get<double>(), 0.0);
+  }
+  std::filesystem::remove_all(out);
+}
+
 TEST(CommandLine, ResultsNeverLandWhereTheyWouldReplaceOrMixWithOthers) {
   namespace fs = std::filesystem;
   const std::string out = (testing_support::TempPath("safe_out")).string();

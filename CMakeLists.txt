@@ -85,8 +85,8 @@ testbed_layer(plant
   LINKS PUBLIC Eigen3::Eigen mujoco::mujoco PRIVATE PkgConfig::URDFDOM)
 
 # sim/files/: outputs written whole (staged beside their place, renamed into it), for the layers
-# that write them
-testbed_layer(files SOURCES sim/files/atomic.cpp)
+# that write them, and a file's content by a short name (its digest)
+testbed_layer(files SOURCES sim/files/atomic.cpp sim/files/digest.cpp)
 
 # sim/render/: frames (OSMesa, loaded at run time by a run that renders), ink, whiteboards, PNG
 testbed_layer(render

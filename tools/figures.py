@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """The report's plots from a results directory (testbed report calls this).
 
-    figures.py RESULTS_DIR [--renders RENDERS_DIR] [--out DIR]
+    figures.py RESULTS_DIR [--frames CASE=FRAMES_DIR ...] [--out DIR]
                                       the report's figures, into RESULTS_DIR/figures/ or DIR
-                                      (with the rendered frames: a contact sheet per case)
+                                      (with a case's overview frames: its contact sheet; testbed
+                                      report passes those it found to be of the case's first
+                                      repetition, by the run.json beside them)
     figures.py --run RUN_DIR...       the per-run figures of any runs, into RUN_DIR/figures/
 
 Reads the files the testbed wrote (time series as CSV or NumPy's .npy) and writes PNG and SVG
@@ -25,7 +27,7 @@ figures:
   hand_force          the force a hand feels over time, stiff arm against Voigt against Maxwell,
                       for the press and the impact of RESULTS_DIR/human/ (if present)
   case_<c>_pushes     a contact sheet (the paper's Fig. 4): the first repetition's overview frame
-                      at each push's peak, from RENDERS_DIR/case_<c>/overview/ (if given)
+                      at each push's peak, from the case's FRAMES_DIR (if given)
 """
 import csv
 import json
@@ -364,28 +366,13 @@ def hand_force(results, out):
     return True
 
 
-def contact_sheet(results, renders, out, case):
-    """The overview frames at each push's peak, side by side (rep 0's frames)."""
-    frames_dir = os.path.join(renders, f"case_{case}", "overview")
+def contact_sheet(results, frames_dir, out, case):
+    """The overview frames at each push's peak, side by side (rep 0's frames, from frames_dir)."""
     run = os.path.join(results, f"case_{case}", "rep_00", "summary.json")
     if not os.path.isdir(frames_dir) or not os.path.exists(run):
         return None
     with open(run) as f:
         summary = json.load(f)
-    # only frames of this very run (the renders folder may hold another batch's)
-    made_by = os.path.join(frames_dir, "run.json")
-    ours = os.path.realpath(os.path.dirname(run))
-    theirs = None
-    if os.path.exists(made_by):
-        with open(made_by) as f:
-            theirs = json.load(f)
-    def names_ours(made):  # by its path, or by its path from the frames (both moved together)
-        moved = os.path.normpath(os.path.join(os.path.abspath(frames_dir), made.get("from_frames", "")))
-        return os.path.realpath(made["run"]) == ours or ("from_frames" in made and os.path.realpath(moved) == ours)
-    if theirs is None or not names_ours(theirs) or theirs["seed"] != summary.get("seed"):
-        print(f"figures.py: the frames in {frames_dir} are not of {ours}: no contact sheet of case {case}",
-              file=sys.stderr)
-        return None
     frames = sorted(n for n in os.listdir(frames_dir) if n.startswith("frame_") and n.endswith(".png"))
     pushes = summary.get("pushes", [])
     if not frames or not pushes or summary.get("duration_s", 0) <= 0:
@@ -434,19 +421,23 @@ def main():
     if len(sys.argv) < 2 or sys.argv[1].startswith("-"):
         sys.exit(__doc__)
     results = sys.argv[1]
-    options = {"--renders": None, "--out": os.path.join(results, "figures")}
+    out, frames = os.path.join(results, "figures"), {}
     rest = sys.argv[2:]
     while rest:
-        if len(rest) < 2 or rest[0] not in options:
+        if len(rest) < 2 or rest[0] not in ("--out", "--frames"):
             sys.exit(__doc__)
-        options[rest[0]] = rest[1]
+        if rest[0] == "--out":
+            out = rest[1]
+        elif "=" in rest[1] and rest[1].split("=", 1)[0] in CASES:
+            case, frames[case] = rest[1].split("=", 1)
+        else:
+            sys.exit(f"figures.py: --frames '{rest[1]}': expected CASE=FRAMES_DIR, CASE one of {', '.join(CASES)}")
         rest = rest[2:]
-    renders, out = options["--renders"], options["--out"]
     os.makedirs(out, exist_ok=True)
     # every figure on its own, the slowest first, as many at once as there are cores (each figure
     # is drawn alone in its process, so the files are those of one process drawing them in turn)
     jobs = [(fig11_radial_error, (results, out))] + [(case_figures, (results, out, k)) for k in CASES]
-    jobs += [(contact_sheet, (results, renders, out, k)) for k in (CASES if renders else [])]
+    jobs += [(contact_sheet, (results, frames[k], out, k)) for k in CASES if k in frames]
     jobs += [(f, (results, out)) for f in (fig12, voigt_vs_maxwell, kd_under_the_wag, hand_force)]
     workers = min(len(jobs), len(os.sched_getaffinity(0)))
     pool = None

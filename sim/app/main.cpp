@@ -18,6 +18,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -41,6 +42,39 @@ namespace {
 
 sim::TimeseriesFormat TimeseriesFormatNamed(const std::string& name) {
   return name == "npy" ? sim::TimeseriesFormat::kNpy : sim::TimeseriesFormat::kCsv;
+}
+
+// --size WIDTHxHEIGHT and --cameras a,b as the renderer takes them: "" or what is wrong
+std::string ReadRenderOptions(const std::string& size, const std::string& cameras, bool mp4,
+                              sim::RenderOptions* o) {
+  int w = 0, h = 0;
+  char x = 0;
+  std::istringstream in(size);
+  if (!(in >> w >> x >> h) || x != 'x' || !(in >> std::ws).eof())
+    return "--size '" + size + "': expected WIDTHxHEIGHT, e.g. 1280x720";
+  if (w < 16 || h < 16 || w > 7680 || h > 4320)
+    return "--size '" + size + "': expected a size from 16x16 to 7680x4320";
+  if (mp4 && (w % 2 != 0 || h % 2 != 0))
+    return "--size '" + size + "': --mp4 needs an even width and height (H.264 in 4:2:0)";
+  o->width = w;
+  o->height = h;
+  o->cameras.clear();
+  std::string known;
+  for (const char* c : sim::kSceneCameras) known += (known.empty() ? "" : ", ") + std::string(c);
+  std::istringstream list(cameras);
+  for (std::string c; std::getline(list, c, ',');) {
+    if (c.empty()) continue;
+    if (std::find(std::begin(sim::kSceneCameras), std::end(sim::kSceneCameras), c) ==
+        std::end(sim::kSceneCameras))
+      return "--cameras '" + cameras + "': the scene has no camera '" + c + "' (it has " + known +
+             ")";
+    if (std::find(o->cameras.begin(), o->cameras.end(), c) != o->cameras.end())
+      return "--cameras '" + cameras + "': camera '" + c + "' named twice";
+    o->cameras.push_back(c);
+  }
+  if (o->cameras.empty())
+    return "--cameras '" + cameras + "': expected camera names (" + known + ")";
+  return "";
 }
 
 std::string SelfPath(const char* argv0) {
@@ -190,24 +224,25 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
 
-  // --size WIDTHxHEIGHT, --cameras a,b
+  // the frames' options: checked where they are given, and only with frames asked for
   sim::RenderOptions render_options;
-  {
-    int w = 0, h = 0;
-    char x = 0;
-    std::istringstream in(size);
-    if (!(in >> w >> x >> h) || x != 'x' || w < 16 || h < 16 || w > 7680 || h > 4320) {
-      std::fprintf(stderr, "error: --size '%s': expected WIDTHxHEIGHT, e.g. 1280x720\n",
-                   size.c_str());
+  for (CLI::App* cmd : {run, batch}) {
+    if (!cmd->parsed()) continue;
+    const bool frames = render || render_all;
+    for (const char* option : {"--cameras", "--fps", "--size", "--mp4", "--render-whole"}) {
+      if (!frames && cmd->count(option) > 0) {
+        std::fprintf(stderr, "error: %s without --render%s: no frames to make\n", option,
+                     cmd == batch ? " or --render-all" : "");
+        return 2;
+      }
+    }
+    const std::string wrong = ReadRenderOptions(size, cameras, mp4, &render_options);
+    if (frames && !wrong.empty()) {
+      std::fprintf(stderr, "error: %s\n", wrong.c_str());
       return 2;
     }
-    render_options.width = w;
-    render_options.height = h;
-    render_options.cameras.clear();
-    std::istringstream list(cameras);
-    for (std::string c; std::getline(list, c, ',');) {
-      if (!c.empty()) render_options.cameras.push_back(c);
-    }
+  }
+  {
     render_options.fps = fps;
     render_options.dir = render_dir;
     render_options.mp4 = mp4;
@@ -278,6 +313,8 @@ int main(int argc, char** argv) {
       if (render || render_all) {
         options.render_args = render_args;
         options.render_all = render_all;
+        // (a render folder that cannot be made stops the batch before its runs, not each run)
+        if (emit_jobs.empty()) sim::CreateOutputDirectory(render_dir);
       }
       options.executable = SelfPath(argv[0]);
       return sim::RunBatch(options);

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -17,6 +18,7 @@
 #include "sim/experiment/results.h"
 #include "sim/experiment/run_summary.h"
 #include "sim/files/atomic.h"
+#include "sim/files/digest.h"
 #include "sim/render/whiteboard.h"
 
 namespace fs = std::filesystem;
@@ -161,30 +163,54 @@ void DrawCases(const fs::path& dir, const fs::path& figures) {
   WritePng((figures / "whiteboard_cases.png").string(), DrawCaseGrid(view, panels));
 }
 
-// whether `renders_dir` holds frames of a run of `dir`: a camera's folder whose run.json names
-// the first repetition of one of its cases (sim/render/renderer.h)
-bool HasFramesOf(const fs::path& dir, const std::string& renders_dir) {
-  if (renders_dir.empty()) return false;
+// The frames in `renders_dir` of the first repetition of each case of `dir`, per case the camera
+// folders whose run.json names that run: its folder (or its path from the frames, where results
+// and frames moved together), its seed and its scenario (the digest of its scenario.yaml,
+// sim/render/renderer.h), so that frames another batch or an earlier run of another scenario left
+// there are not taken for its own. A camera folder of another run is said so in `notes`.
+std::map<std::string, std::vector<fs::path>> FramesOf(const fs::path& dir,
+                                                      const std::string& renders_dir,
+                                                      std::string* notes) {
+  std::map<std::string, std::vector<fs::path>> frames;
+  if (renders_dir.empty()) return frames;
   std::error_code ec;
   for (const char* c : kCases) {
     const fs::path run = dir / CaseDirectoryName(c) / RepDirectoryName(0);
     if (!fs::is_directory(run)) continue;
+    uint64_t seed = 0;
+    std::string scenario;
+    try {
+      seed = ReadRunSummary((run / "summary.json").string()).seed;
+      std::ifstream in(run / "scenario.yaml", std::ios::binary);
+      scenario = ContentDigest(std::string(std::istreambuf_iterator<char>(in), {}));
+    } catch (const std::exception&) {
+      continue;  // (a run without its record has no frames to be matched with)
+    }
     // (another run may be replacing these folders as they are read: errors end the search)
-    const fs::path frames = fs::path(renders_dir) / CaseDirectoryName(c);
-    for (fs::directory_iterator camera(frames, ec), end; !ec && camera != end;
-         camera.increment(ec)) {
+    for (fs::directory_iterator camera(fs::path(renders_dir) / CaseDirectoryName(c), ec), end;
+         !ec && camera != end; camera.increment(ec)) {
+      if (!fs::exists(camera->path() / "run.json")) continue;
+      bool ours = false;
       try {
         const YAML::Node made_by = YAML::LoadFile((camera->path() / "run.json").string());
-        if (fs::equivalent(made_by["run"].as<std::string>(), run, ec)) return true;
         const fs::path moved =  // (results and frames moved together)
             (fs::absolute(camera->path()) / made_by["from_frames"].as<std::string>(""))
                 .lexically_normal();
-        if (made_by["from_frames"] && fs::equivalent(moved, run, ec)) return true;
-      } catch (const YAML::Exception&) {  // no run.json, or not one: not this run's frames
+        ours = (fs::equivalent(made_by["run"].as<std::string>(), run, ec) ||
+                (made_by["from_frames"] && fs::equivalent(moved, run, ec))) &&
+               made_by["seed"].as<uint64_t>(0) == seed &&
+               made_by["scenario"].as<std::string>("") == scenario;
+      } catch (const YAML::Exception&) {  // not a run.json: not this run's frames
+      }
+      if (ours) {
+        frames[c].push_back(camera->path());
+      } else {
+        *notes += "report: the frames in " + camera->path().string() + " are not of " +
+                  run.string() + " (another run's, or of another scenario or seed): not used\n";
       }
     }
   }
-  return false;
+  return frames;
 }
 
 }  // namespace
@@ -221,8 +247,15 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   std::string command = python + " '" + kToolsDir + "/figures.py' '" + dir.string() + "' --out '" +
                         staging.string() + "'";
-  if (!renders_dir.empty() && fs::is_directory(renders_dir))
-    command += " --renders '" + fs::absolute(renders_dir).string() + "'";
+  std::string notes;
+  const auto frames = FramesOf(dir, renders_dir, &notes);
+  std::fprintf(stderr, "%s", notes.c_str());
+  for (const auto& [name, cameras] : frames) {  // the contact sheets, from the overview's frames
+    for (const fs::path& camera : cameras) {
+      if (camera.filename() == "overview")
+        command += " --frames " + name + "='" + fs::absolute(camera).string() + "'";
+    }
+  }
   if (std::system(command.c_str()) != 0) {
     throw std::runtime_error("the plotting step failed (" + command +
                              "); it needs python3-matplotlib, which tools/setup.sh installs");
@@ -322,7 +355,7 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
     while (!rows.empty() && rows.back() == '\n') rows.pop_back();
     md << words.Fill("ablation", {{"ablation_table", rows}});
   }
-  if (HasFramesOf(dir, renders_dir)) md << words.Fill("frames", {{"renders", renders_dir}});
+  if (!frames.empty()) md << words.Fill("frames", {{"renders", renders_dir}});
   // in place: the figures, then the report
   CommitAtomicDirectory(staging.string(), figures.string());
   const std::string path = (dir / "report.md").string();

@@ -17,6 +17,7 @@
 #include "sim/experiment/rollout.h"
 #include "sim/experiment/scenario_reader.h"
 #include "sim/files/atomic.h"
+#include "sim/files/digest.h"
 #include "sim/render/whiteboard.h"
 
 namespace sim {
@@ -165,7 +166,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
     renderer->SetRun(
         std::filesystem::absolute(RunDirectory(options.out_dir, s.case_name, options.rep))
             .lexically_normal(),
-        seed);
+        seed, ContentDigest(ResolvedText(s)));
     renderer->SetDesiredPath(SampledPath(*reference, s.simulation.duration_s, kRenderedInkSpacing));
     render_wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }

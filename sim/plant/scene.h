@@ -66,6 +66,9 @@ std::string HandName(size_t k);
 std::string CollisionGeomName(const std::string& body, int index);
 std::string VisualGeomName(const std::string& body, int index);
 
+// the scene's fixed cameras, by name (SceneXml places them; frames are rendered from any of them)
+inline constexpr const char* kSceneCameras[] = {"overview", "side", "top", "board"};
+
 struct SceneParams {
   double timestep_s = 0.0005;
   Eigen::Vector3d board_center{0.61, 0.1, 0.008};  // top surface centre, W

@@ -397,12 +397,29 @@ void FrameRenderer::Finish() {
     std::ofstream out(Staging(c) / "run.json");  // (in the staging: in place with the frames)
     out << "{\"run\": " << quoted(run_dir_)
         << ", \"from_frames\": " << quoted(fs::path(run_dir_).lexically_relative(frames).string())
-        << ", \"seed\": " << seed_ << "}\n";
+        << ", \"seed\": " << seed_ << ", \"scenario\": " << quoted(scenario_digest_) << "}\n";
     if (!out) throw std::runtime_error((Staging(c) / "run.json").string() + ": cannot write");
     out.close();
     CommitAtomicDirectory(Staging(c).string(), (fs::path(out_dir_) / c).string());
     // a video of the last frames is not one of these (a new one is made below if asked)
     if (!options_.mp4) fs::remove(fs::path(out_dir_) / (c + ".mp4"));
+  }
+  // the cameras an earlier run into this run's directory drew and this one did not: their frames
+  // and videos are of that run, and would pass for this one's (their run.json names its folder)
+  const std::string this_run = "{\"run\": " + quoted(run_dir_) + ",";
+  std::error_code ec;
+  for (fs::directory_iterator entry(out_dir_, ec), end; !ec && entry != end; entry.increment(ec)) {
+    const std::string name = entry->path().filename().string();
+    if (name.empty() || name[0] == '.' || !fs::exists(entry->path() / "run.json") ||
+        std::find(options_.cameras.begin(), options_.cameras.end(), name) != options_.cameras.end())
+      continue;
+    std::ifstream in(entry->path() / "run.json");
+    std::string made_by;
+    std::getline(in, made_by);
+    if (made_by.rfind(this_run, 0) != 0) continue;  // (another run's, rendered here: not ours)
+    std::error_code removed;
+    fs::remove_all(entry->path(), removed);
+    fs::remove(fs::path(out_dir_) / (name + ".mp4"), removed);
   }
   finished_ = true;
   for (size_t c = 0; c < videos_.size(); ++c) {

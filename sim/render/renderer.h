@@ -86,8 +86,11 @@ class FrameRenderer {
   // the desired path, drawn on the board under the ink (W)
   void SetDesiredPath(std::vector<Eigen::Vector3d> path) { desired_ = std::move(path); }
   // the run the frames are of: written beside them as <camera>/run.json ({"run": its results
-  // directory, "seed"}), so that what reads them (the report's contact sheets) can tell
-  void SetRun(std::string run_dir, uint64_t seed) { run_dir_ = std::move(run_dir), seed_ = seed; }
+  // directory, "from_frames": the same from the frames, "seed", "scenario": the digest of its
+  // scenario.yaml, sim/files/digest.h}), so that what reads them (the report) can tell
+  void SetRun(std::string run_dir, uint64_t seed, std::string scenario_digest) {
+    run_dir_ = std::move(run_dir), seed_ = seed, scenario_digest_ = std::move(scenario_digest);
+  }
 
  private:
   struct Job {
@@ -122,6 +125,7 @@ class FrameRenderer {
   bool finished_ = false;
   std::string run_dir_;
   uint64_t seed_ = 0;
+  std::string scenario_digest_;
 
   std::mutex mutex_;
   std::condition_variable cv_;

@@ -166,30 +166,16 @@ class ContactSheet(unittest.TestCase):
                 json.dump({"duration_s": 2.0, "pushes": pushes, "seed": 3}, f)
             out = os.path.join(results, "figures")
             os.makedirs(out)
-            # frames that say they are of another run (another batch's, another seed): no sheet
-            for made_by in ({"run": os.path.join(root, "elsewhere", "case_IV", "rep_00"), "seed": 3},
-                            {"run": run, "seed": 4}):
-                with open(os.path.join(frames, "run.json"), "w") as f:
-                    json.dump(made_by, f)
-                self.assertIsNone(figures.contact_sheet(results, renders, out, "IV"))
-            # results and frames moved together: the run's old path is gone, its path from the
-            # frames still names it (and one that names another does not)
-            for from_frames, drawn in ((os.path.relpath(run, frames), True), ("../elsewhere", False)):
-                with open(os.path.join(frames, "run.json"), "w") as f:
-                    json.dump({"run": "/moved/away/case_IV/rep_00", "from_frames": from_frames, "seed": 3}, f)
-                self.assertEqual(figures.contact_sheet(results, renders, out, "IV") is not None, drawn)
-            os.remove(os.path.join(frames, "run.json"))
-            self.assertIsNone(figures.contact_sheet(results, renders, out, "IV"))  # nor of no run
-            with open(os.path.join(frames, "run.json"), "w") as f:
-                json.dump({"run": run, "seed": 3}, f)
-            fig = figures.contact_sheet(results, renders, out, "IV")
+            # (which frames are the run's is testbed report's to say: it passes their folder)
+            fig = figures.contact_sheet(results, frames, out, "IV")
             self.assertIsNotNone(fig)
             shown = [ax.images[0].get_array() for ax in fig.axes if ax.images]
             self.assertEqual(len(shown), 2)
             for image, expected in zip(shown, (15, 39)):  # 0.5 s and 1.3 s at 30 fps
                 self.assertAlmostEqual(float(image[4, 8, 0]), expected / 60.0, delta=1.0 / 255)
             self.assertTrue(os.path.exists(os.path.join(out, "case_IV_pushes.png")))
-            self.assertIsNone(figures.contact_sheet(results, renders, out, "I"))  # no frames
+            self.assertIsNone(figures.contact_sheet(results, frames, out, "I"))  # no run
+            self.assertIsNone(figures.contact_sheet(results, os.path.join(renders, "none"), out, "IV"))
         finally:
             figures.plt.close("all")
             shutil.rmtree(root)

@@ -76,6 +76,28 @@ TEST(BadInput, EveryCommandLineOfTheCorpusGetsItsMessageAndExitCodeTwo) {
   EXPECT_GE(cases, 7);
 }
 
+// a batch checks its frames' options before any run starts, as a run does: a camera the scene
+// lacks and a render folder it cannot make stop it with exit 2, nothing written (they were each
+// run's failure, recorded in its summary, and the batch's exit 3)
+TEST(BadInput, ABatchChecksItsFramesOptionsBeforeItsRuns) {
+  const fs::path out = testing_support::TempPath("bad_batch_frames");
+  const std::string batch = std::string(testing_support::kTestbedBinary) + " batch " +
+                            testing_support::kSourceDir + "/scenarios/case_1.yaml --reps 2 --out " +
+                            out.string() + " --render ";
+  for (const auto& [extra, expected] :
+       {std::pair<std::string, std::string>{
+            "--cameras side,fron --render-dir " + (out.string() + "_renders"),
+            "the scene has no camera 'fron'"},
+        {"--render-dir /proc/testbed_cannot_write",
+         "/proc/testbed_cannot_write: cannot create the output directory"}}) {
+    fs::remove_all(out);
+    const Outcome o = Shell(batch + extra);
+    EXPECT_EQ(o.code, 2) << extra << "\n" << o.output;
+    EXPECT_NE(o.output.find(expected), std::string::npos) << extra << "\n" << o.output;
+    EXPECT_FALSE(fs::exists(out)) << extra;
+  }
+}
+
 // a batch (or its emitted jobs) into a folder it cannot create says so, as a run does
 TEST(BadInput, ABatchIntoAFolderItCannotCreateSaysSo) {
   const std::string batch = std::string(testing_support::kTestbedBinary) + " batch " +

@@ -459,6 +459,29 @@ TEST(Render, AFailedVideoLeavesTheLastOneAsItWas) {
   fs::remove_all(dir);
 }
 
+// a rendered run owns its cameras' folders: those an earlier run into the same results folder
+// drew and this one does not are removed with their videos (their run.json would name this run);
+// another run's, rendered into the same place, are left as they are
+TEST(Render, ARunRemovesTheCamerasItsEarlierSelfDrewAndItDoesNot) {
+  const fs::path dir = testing_support::TempPath("render_cameras");
+  fs::remove_all(dir);
+  auto run = [&](const std::string& results, const std::string& cameras) {
+    return RunCommand("--force --out " + (dir / results).string() +
+                      " --set simulation.duration_s=0.2 --render --fps 10 --size 160x120 " +
+                      "--cameras " + cameras + " --render-dir " + (dir / "renders").string());
+  };
+  ASSERT_EQ(testing_support::Shell(run("other", "side")).code, 0);
+  ASSERT_EQ(testing_support::Shell(run("results", "overview,board")).code, 0);
+  const fs::path frames = dir / "renders/case_I";
+  ASSERT_TRUE(fs::exists(frames / "board" / "frame_00000.png"));
+  ASSERT_TRUE(fs::exists(frames / "side" / "frame_00000.png"));
+  ASSERT_EQ(testing_support::Shell(run("results", "overview")).code, 0);
+  EXPECT_TRUE(fs::exists(frames / "overview" / "frame_00000.png"));
+  EXPECT_FALSE(fs::exists(frames / "board")) << "the run before's camera";
+  EXPECT_TRUE(fs::exists(frames / "side" / "frame_00000.png")) << "another run's camera";
+  fs::remove_all(dir);
+}
+
 // a sequence replaces the last one whole: a shorter run leaves none of a longer one's frames
 // behind, and a run killed while it renders leaves the last sequence as it was
 TEST(Render, ASequenceReplacesTheLastOneWhole) {

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "sim/experiment/run_summary.h"
+#include "sim/files/digest.h"
 #include "support/process.h"
 #include "support/source_paths.h"
 
@@ -687,7 +688,9 @@ TEST(Report, AReportReplacesTheLastOneWholeAndOneThatFailsLeavesItAsItWas) {
       testing_support::ReadJson((out / "case_III" / "rep_00" / "summary.json").string());
   std::ofstream(renders / "case_III" / "overview" / "run.json") << nlohmann::json{
       {"run", fs::absolute(out / "case_III" / "rep_00").string()},
-      {"seed", run.at("seed")}}.dump();
+      {"seed", run.at("seed")},
+      {"scenario", sim::ContentDigest(Slurp(out / "case_III" / "rep_00" /
+                                            "scenario.yaml"))}}.dump();
   const Outcome failed =
       Shell(kTestbed + " report " + out.string() + " --render-dir " + renders.string());
   EXPECT_NE(failed.code, 0) << failed.output;
@@ -902,6 +905,18 @@ TEST(Report, AContactSheetShowsTheBatchsOwnFramesOnly) {
   ASSERT_EQ(again.code, 0) << again.output;
   EXPECT_TRUE(fs::exists(moved / b.filename() / "figures" / "case_III_pushes.png")) << again.output;
   EXPECT_NE(Slurp(moved / b.filename() / "report.md").find("## Frames"), std::string::npos);
+  // the run made again in its folder, of another scenario (longer, the same seed) and without
+  // frames: the frames left there are of the run before it, and the report does not take them
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_3.yaml", 1, moved / b.filename(),
+                        "--force --set simulation.duration_s=3.5 --set simulation.seed=9"))
+                .code,
+            0);
+  const Outcome stale = Shell(kTestbed + " report " + (moved / b.filename()).string() +
+                              " --render-dir " + (moved / renders.filename()).string());
+  ASSERT_EQ(stale.code, 0) << stale.output;
+  EXPECT_FALSE(fs::exists(moved / b.filename() / "figures" / "case_III_pushes.png"));
+  EXPECT_NE(stale.output.find("are not of"), std::string::npos) << stale.output;
+  EXPECT_EQ(Slurp(moved / b.filename() / "report.md").find("## Frames"), std::string::npos);
   fs::remove_all(moved);
 }
 

@@ -3,9 +3,9 @@
 // leave these digests alone too.
 //
 // Each case runs as a user runs it (repetition 1: jittered pushes, seeded noise); the digest is
-// FNV-1a (64 bits) of timeseries.csv's bytes and of summary.json without its timing and path
-// fields. A change that is meant to change a figure updates the table below, and says why in its
-// commit: GOLDEN_PRINT=1 prints the new table.
+// FNV-1a (64 bits, sim/files/digest.h) of timeseries.csv's bytes and of summary.json without its
+// timing and path fields. A change that is meant to change a figure updates the table below, and
+// says why in its commit: GOLDEN_PRINT=1 prints the new table.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -17,6 +17,7 @@
 #include <string>
 
 #include "sim/experiment/run_summary.h"
+#include "sim/files/digest.h"
 #include "support/process.h"
 #include "support/source_paths.h"
 
@@ -28,14 +29,7 @@ namespace fs = std::filesystem;
 using testing_support::Shell;
 using testing_support::Slurp;
 
-uint64_t Fnv1a(const std::string& bytes) {
-  uint64_t h = 14695981039346656037ULL;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
+using sim::Fnv1a64;
 
 struct Golden {
   const char* file;
@@ -90,11 +84,11 @@ TEST(Golden, TheSixCasesAndTheHandsWriteTheSameTimeSeriesAndFigures) {
     const auto o = Shell(cmd);
     ASSERT_EQ(o.code, 0) << cmd << "\n" << o.output;
     const fs::path run = out / (std::string("case_") + g.case_name) / "rep_01";
-    const uint64_t timeseries = Fnv1a(Slurp(run / "timeseries.csv"));
+    const uint64_t timeseries = Fnv1a64(Slurp(run / "timeseries.csv"));
     nlohmann::json summary = nlohmann::json::parse(Slurp(run / "summary.json"));
     for (const std::string& key : kTimingKeys) summary.erase(key);
     summary.erase("scenario");
-    const uint64_t figures = Fnv1a(summary.dump());
+    const uint64_t figures = Fnv1a64(summary.dump());
     if (print) {
       std::printf("    {\"%s\", \"%s\", 0x%016" PRIx64 "ULL, 0x%016" PRIx64 "ULL},\n", g.file,
                   g.case_name, timeseries, figures);

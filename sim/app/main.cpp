@@ -34,6 +34,7 @@
 #include "sim/experiment/rollout.h"
 #include "sim/experiment/run.h"
 #include "sim/experiment/scenario_reader.h"
+#include "sim/experiment/yaml_reader.h"
 #include "sim/files/atomic.h"
 #include "sim/plant/plant_model.h"
 #include "sim/plant/scene.h"
@@ -249,7 +250,7 @@ int main(int argc, char** argv) {
     render_options.redraw_changed_only = !render_whole;
   }
   std::vector<std::string> render_args = {
-      "--cameras", cameras, "--fps",        std::to_string(fps),
+      "--cameras", cameras, "--fps",        sim::Shortest(fps),
       "--size",    size,    "--render-dir", std::filesystem::absolute(render_dir).string()};
   if (mp4) render_args.push_back("--mp4");
   if (render_whole) render_args.push_back("--render-whole");

@@ -163,6 +163,32 @@ void DrawCases(const fs::path& dir, const fs::path& figures) {
   WritePng((figures / "whiteboard_cases.png").string(), DrawCaseGrid(view, panels));
 }
 
+// a run's task levels in a few words, highest priority first, from its scenario.yaml ("circle,
+// joint-1 wag, Maxwell"): what the case ran, whatever its name promises; "" where it has none
+std::string TaskLevels(const fs::path& run) {
+  YAML::Node scenario;
+  try {
+    scenario = YAML::LoadFile((run / "scenario.yaml").string());
+  } catch (const YAML::Exception&) {
+    return "";
+  }
+  std::string levels;
+  for (const YAML::Node& task : scenario["tasks"]) {
+    const std::string type = task["type"] ? task["type"].as<std::string>("") : "";
+    const std::string path = scenario["lemniscate"] ? "lemniscate" : "circle";
+    const std::string level =
+        type == "tip_position" ? path
+        : type == "tip_pose"   ? path + " with the pen's orientation"
+        : type == "joint_tracking"
+            ? "joint-" + (task["joint"] ? task["joint"].as<std::string>("?") : "?") + " wag"
+        : type == "voigt"   ? "Voigt"
+        : type == "maxwell" ? "Maxwell"
+                            : type;
+    levels += (levels.empty() ? "" : ", ") + level;
+  }
+  return levels;
+}
+
 // The frames in `renders_dir` of the first repetition of each case of `dir`, per case the camera
 // folders whose run.json names that run: its folder (or its path from the frames, where results
 // and frames moved together), its seed and its scenario (the digest of its scenario.yaml,
@@ -261,12 +287,21 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
                              "); it needs python3-matplotlib, which tools/setup.sh installs");
   }
 
-  // the table of every case
+  // the table of every case, and its RMS error with the wag in the null space and without
   const auto rows = ReadSummaryCsv(dir / "summary.csv");
   std::ostringstream table;
+  std::map<bool, std::pair<std::string, std::pair<double, double>>> by_wag;  // cases, range
   for (const auto& entry : rows) {
     const std::string& name = entry.first;
     const auto& r = entry.second;  // (clang 14 lambdas cannot capture structured bindings)
+    const std::string levels = TaskLevels(dir / CaseDirectoryName(name) / RepDirectoryName(0));
+    if (!levels.empty() && r.count("circle_error_rms_m_mean")) {
+      const double mean = std::strtod(r.at("circle_error_rms_m_mean").c_str(), nullptr);
+      auto& [cases, range] = by_wag[levels.find(" wag") != std::string::npos];
+      range = cases.empty() ? std::pair{mean, mean}
+                            : std::pair{std::min(range.first, mean), std::max(range.second, mean)};
+      cases += (cases.empty() ? "" : ", ") + name;
+    }
     auto get = [&](const std::string& key) {
       return r.count(key) ? Sci(r.at(key)) : std::string("—");
     };
@@ -275,7 +310,7 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
                 std::strtod(r.at("max_observer_rms_error_fraction_max").c_str(), nullptr) > 0
             ? get("max_observer_rms_error_fraction_max")
             : "—";
-    table << "| " << name << " | " << words.Entry("tasks", name, "") << " | "
+    table << "| " << name << " | " << (levels.empty() ? "—" : levels) << " | "
           << get("circle_error_rms_m_mean") << " (" << get("circle_error_rms_m_min") << " – "
           << get("circle_error_rms_m_max") << ") | " << words.Entry("paper_fig12", name, "—")
           << " | " << get("circle_error_max_m_max") << " | " << obs << " | "
@@ -318,7 +353,19 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
        {"version", TESTBED_VERSION},
        {"reps", std::to_string(rows.empty() ? 0 : std::stoi(rows.begin()->second.at("reps")))},
        {"table", table_rows}});
-  if (drawn("fig12_circle_error.png")) md << words.Fill("fig12");
+  if (drawn("fig12_circle_error.png")) {
+    auto group = [&](bool wag) {
+      const auto& [cases, range] = by_wag.at(wag);
+      return "(case" + std::string(cases.find(',') != std::string::npos ? "s " : " ") + cases +
+             ") " + Sci(range.first) +
+             (range.second > range.first ? " to " + Sci(range.second) : "") + " m";
+    };
+    const std::string wag = by_wag.count(true) && by_wag.count(false)
+                                ? "The mean RMS error with the wag in the null space " +
+                                      group(true) + ", without it " + group(false) + "."
+                                : "";
+    md << words.Fill("fig12", {{"wag", wag}});
+  }
   if (drawn("whiteboard_cases.png")) md << words.Fill("whiteboards");
   if (drawn("fig11_radial_error.png")) md << words.Fill("fig11_radial");
   if (!paper_rows.empty()) md << words.Fill("paper_figures", {{"paper_table", paper_rows}});
@@ -327,7 +374,9 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
     const std::string name = std::string("case_") + c;
     if (!drawn(name + "_joints.png")) continue;
     const std::map<std::string, std::string> values{
-        {"case", c}, {"tasks", words.Entry("tasks", c, "")}, {"base", base}};
+        {"case", c},
+        {"tasks", TaskLevels(dir / CaseDirectoryName(c) / RepDirectoryName(0))},
+        {"base", base}};
     md << words.Fill("case_joints", values);
     if (drawn(name + "_torques.png")) md << words.Fill("case_torques", values);
     if (drawn(name + "_pushes.png")) md << words.Fill("case_sheet", values);

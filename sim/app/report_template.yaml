@@ -1,15 +1,6 @@
 # The report's words (testbed report DIR -> DIR/report.md): each block is Markdown with
 # {placeholders} that sim/app/report.cpp fills in. Edit the prose here, not in the code.
 
-# what each of the paper's cases runs (Table 2)
-tasks:
-  I: circle
-  II: circle, joint-1 wag
-  III: circle, Voigt
-  IV: circle, Maxwell
-  V: circle, wag, Voigt
-  VI: circle, wag, Maxwell
-
 # the paper's Fig. 12 (real robot): RMS circle error, m, mean (min - max)
 paper_fig12:
   III: 2.81e-5 (2.73e-5 – 2.93e-5)
@@ -59,7 +50,7 @@ header: |
 fig12: |
   ![Fig. 12](figures/fig12_circle_error.png)
 
-  **Fig. 12.** The RMS circle error of each case over its repetitions (dots: mean, bars: min to max), on a log scale, with the paper's published values for cases III and V (squares). The error grows once the wag runs in the null space (cases II, V, VI).
+  **Fig. 12.** The RMS circle error of each case over its repetitions (dots: mean, bars: min to max), on a log scale, with the paper's published values for cases III and V (squares). {wag}
 
 whiteboards: |
   ## The whiteboard (Fig. 11)

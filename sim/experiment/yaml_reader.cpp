@@ -47,12 +47,6 @@ YAML::Node Recorded(const T& value) {
   return YAML::Node(value);
 }
 
-std::string Shortest(double v) {
-  char text[32];
-  const auto r = std::to_chars(text, text + sizeof(text), v);
-  return std::string(text, r.ptr);
-}
-
 template <>
 YAML::Node Recorded<double>(const double& value) {
   return YAML::Node(Shortest(value));
@@ -72,6 +66,12 @@ bool IsIndex(const std::string& s) {
 }
 
 }  // namespace
+
+std::string Shortest(double v) {
+  char text[32];
+  const auto r = std::to_chars(text, text + sizeof(text), v);
+  return std::string(text, r.ptr);
+}
 
 std::pair<std::string, std::string> SplitOrigin(const std::string& assignment) {
   const size_t tab = assignment.find('\t');

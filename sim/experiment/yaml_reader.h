@@ -99,6 +99,10 @@ class MapReader {
 std::string Locate(const std::string& file, const std::string& key, int mark_line,
                    const std::vector<std::string>* overrides);
 
+// A number in the shortest text that reads back to the same double (17.3, 29.97, 30): how the
+// resolved scenario records numbers, and the runs' command lines pass them.
+std::string Shortest(double v);
+
 // An assignment may say where it came from: "<origin>\t<key.path=value>" (a profile's, e.g.
 // "profile realistic.yaml:11, group 'latency'"); without one it is a --set. Messages name the
 // origin.

@@ -822,6 +822,38 @@ std::vector<std::string> MissingFigures(const fs::path& dir) {
   return missing;
 }
 
+// the report says what each case ran, from its runs' scenario.yaml, not what the case's name
+// promises: case II with its wag taken out is a circle alone, and Fig. 12's sentence compares the
+// cases with the wag and without it only where both ran
+TEST(Report, ItsTaskColumnAndFig12SayWhatTheCasesRan) {
+  const fs::path out = Fresh("report_tasks");
+  const std::string cases =
+      kSource + "/scenarios/case_1.yaml " + kSource + "/scenarios/case_2.yaml";
+  const std::string short_run =
+      "--no-push-free --set simulation.duration_s=2 --set circle.duration_s=2";
+  ASSERT_EQ(Shell(Batch(cases, 1, out, short_run)).code, 0);
+  ASSERT_EQ(Shell(kTestbed + " report " + out.string()).code, 0);
+  std::string md = Slurp(out / "report.md");
+  EXPECT_NE(md.find("| I | circle |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| II | circle, joint-1 wag |"), std::string::npos) << md;
+  EXPECT_NE(md.find("## Case II (circle, joint-1 wag)"), std::string::npos) << md;
+  EXPECT_NE(md.find("The mean RMS error with the wag in the null space (case II) "),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find(", without it (case I) "), std::string::npos) << md;
+
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_2.yaml", 1, out,
+                        short_run + " --force --set 'tasks=[{type: tip_position}]'"))
+                .code,
+            0);
+  fs::remove_all(out / "case_I");
+  ASSERT_EQ(Shell(kTestbed + " report " + out.string()).code, 0);
+  md = Slurp(out / "report.md");
+  EXPECT_NE(md.find("| II | circle |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("joint-1 wag"), std::string::npos) << md;
+  EXPECT_EQ(md.find("with the wag in the null space"), std::string::npos) << md;
+}
+
 // A report of a batch without push-free twins (--no-push-free), of another shape (the
 // lemniscate: no whiteboards of the paper's cases) or without frames of its own links only what
 // it drew; a sweep's folder is refused, naming its points, and nothing is written into it (by the

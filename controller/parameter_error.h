@@ -1,7 +1,8 @@
 // The error a parameter struct throws from its Validate(): the key that is wrong, relative to the
 // struct (e.g. "Cd"), and what was expected; a rule between keys also names the others it read
 // (`with`), so that the reader can blame the one the user changed. The scenario reader adds the
-// file, the line and the key's path (tasks.2.Cd); no other code validates the same rule again.
+// file, the line and the key's path (tasks.2.Cd); no other code validates the same rule again,
+// but for a per-joint list's length, which the reader checks where it reads it, to name the URDF.
 #pragma once
 
 #include <stdexcept>

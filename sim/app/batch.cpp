@@ -367,6 +367,7 @@ int RunBatch(const BatchOptions& o) {
   }
 
   // one batch at a time in a results directory: the second refuses, never interleaves its tables
+  if (!o.render_dir.empty()) CreateOutputDirectory(o.render_dir);
   CreateOutputDirectory(out);
   const BatchLock lock(out);
   refuse_mixing();

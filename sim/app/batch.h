@@ -33,6 +33,8 @@ struct BatchOptions {
   std::string emit_jobs;                 // if set: write the command lines here, run nothing
   std::vector<std::string> render_args;  // if set: `testbed run` rendering options, for rep 0
   bool render_all = false;               // ... or for every repetition
+  std::string render_dir;  // where the runs' frames go: made once every job is checked, before
+                           // any runs (a folder that cannot be made stops the batch, not each run)
   bool resume = false;     // skip the runs already finished with the same resolved scenario
   bool force = false;      // run even where out_dir holds runs this batch would mix with
   bool timeseries = true;  // false: the runs write no time series (--no-timeseries)

@@ -78,8 +78,8 @@ void Flatten(const YAML::Node& node, const std::string& key, SetUp* setup) {
   }
   if (std::find(std::begin(kNotSetUp), std::end(kNotSetUp), key) != std::end(kNotSetUp)) return;
   const bool urdf = key.size() >= 5 && key.compare(key.size() - 5, 5, ".urdf") == 0;
-  (*setup)[key] =
-      urdf && node.IsScalar() ? fs::path(node.Scalar()).filename().string() : FlowText(node);
+  (*setup)[key] = FlowText(
+      urdf && node.IsScalar() ? YAML::Node(fs::path(node.Scalar()).filename().string()) : node);
 }
 
 SetUp SetUpOf(const YAML::Node& scenario) {
@@ -90,12 +90,15 @@ SetUp SetUpOf(const YAML::Node& scenario) {
   return setup;
 }
 
-// where two set-ups differ: the first key with both values, and how many more
-std::string Difference(const SetUp& runs, const SetUp& baseline) {
+// where the runs' set-up differs from a recorded one: the first key with both values, and how
+// many more ("" where they agree). A key the record lacks is not compared: the record was made
+// before the testbed had it.
+std::string Difference(const SetUp& runs, const SetUp& baseline,
+                       const std::string& recorded_by = "the baseline") {
   std::vector<std::string> keys;
   for (const auto& [key, value] : runs) {
     const auto b = baseline.find(key);
-    if (b == baseline.end() || b->second != value) keys.push_back(key);
+    if (b != baseline.end() && b->second != value) keys.push_back(key);
   }
   for (const auto& [key, value] : baseline) {
     if (!runs.count(key)) keys.push_back(key);
@@ -106,8 +109,8 @@ std::string Difference(const SetUp& runs, const SetUp& baseline) {
     const auto it = s.find(key);
     return it == s.end() ? std::string("(none)") : it->second;
   };
-  std::string text = keys.front() + " " + shown(runs, keys.front()) +
-                     " (the baseline: " + shown(baseline, keys.front()) + ")";
+  std::string text = keys.front() + " " + shown(runs, keys.front()) + " (" + recorded_by + ": " +
+                     shown(baseline, keys.front()) + ")";
   if (keys.size() > 1) text += " and " + std::to_string(keys.size() - 1) + " more key(s)";
   return text;
 }
@@ -254,6 +257,19 @@ std::string Format(double v) {
 // results without a case the baseline has (the update would drop it); the baseline is left as is
 void RefuseToUpdateFrom(const GateOptions& o, const CaseRuns& cases, const CaseSetUps& setups) {
   const std::string kept = "; " + o.baseline + " is left as it was";
+  // (the baseline records one set-up a case: its runs must share it)
+  for (const auto& [name, runs] : cases) {
+    const std::vector<SetUp>& each = setups.at(name);
+    for (std::size_t i = 1; i < each.size(); ++i) {
+      const std::string difference =
+          Difference(each[i], each.front(), RepDirectoryName(runs.front().rep));
+      if (difference.empty()) continue;
+      throw GateError(o.results_dir + ": " + CaseDirectoryName(name) + "/" +
+                      RepDirectoryName(runs[i].rep) + " ran on another set-up than " +
+                      RepDirectoryName(runs.front().rep) + ": " + difference +
+                      ": a baseline is measured from runs of one set-up" + kept);
+    }
+  }
   for (const auto& [name, runs] : cases) {
     for (const RunSummary& r : runs) {
       if (r.ok() && r.tracked()) continue;
@@ -281,11 +297,13 @@ void RefuseToUpdateFrom(const GateOptions& o, const CaseRuns& cases, const CaseS
   }
   // a baseline of one set-up (the ideal robot, a profile's) is not overwritten with another's
   for (const auto& [name, recorded] : last.setup) {
+    if (!setups.count(name)) continue;
     const std::string difference = Difference(setups.at(name).front(), recorded);
     if (difference.empty()) continue;
     throw GateError(o.results_dir + ": " + CaseDirectoryName(name) + "/" +
                     RepDirectoryName(cases.at(name).front().rep) +
-                    " ran on another set-up than the baseline was measured on: " + difference +
+                    " ran on another set-up than the baseline " + o.baseline +
+                    " was measured on: " + difference +
                     ": an update would put another set-up's figures in its place (write that " +
                     "baseline to a file of its own, or remove this one to start a new one)" + kept);
   }
@@ -411,8 +429,9 @@ int Check(const GateOptions& o, std::string* report) {
         throw GateError(o.results_dir + ": " + CaseDirectoryName(name) + "/" +
                         RepDirectoryName(runs[i].rep) + " ran on another set-up than the " +
                         "baseline " + o.baseline + " was measured on: " + difference +
-                        ": not comparable (the runs of a profile are checked against a baseline " +
-                        "measured with it)");
+                        ": not comparable (a profile, a --set of the robot's keys or changed "
+                        "defaults; check them against a baseline measured on their set-up, or "
+                        "measure one: remove the file and --update)");
       }
     }
     std::vector<std::string> failures;

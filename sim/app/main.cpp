@@ -314,8 +314,7 @@ int main(int argc, char** argv) {
       if (render || render_all) {
         options.render_args = render_args;
         options.render_all = render_all;
-        // (a render folder that cannot be made stops the batch before its runs, not each run)
-        if (emit_jobs.empty()) sim::CreateOutputDirectory(render_dir);
+        options.render_dir = render_dir;
       }
       options.executable = SelfPath(argv[0]);
       return sim::RunBatch(options);

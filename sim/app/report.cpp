@@ -164,8 +164,9 @@ void DrawCases(const fs::path& dir, const fs::path& figures) {
 }
 
 // a run's task levels in a few words, highest priority first, from its scenario.yaml ("circle,
-// joint-1 wag, Maxwell"): what the case ran, whatever its name promises; "" where it has none
-std::string TaskLevels(const fs::path& run) {
+// joint-1 wag, Maxwell"): what the case ran, whatever its name promises; "" where it has none.
+// `null_space_wag`: whether a wag runs below the first level.
+std::string TaskLevels(const fs::path& run, bool* null_space_wag = nullptr) {
   YAML::Node scenario;
   try {
     scenario = YAML::LoadFile((run / "scenario.yaml").string());
@@ -173,6 +174,7 @@ std::string TaskLevels(const fs::path& run) {
     return "";
   }
   std::string levels;
+  if (null_space_wag != nullptr) *null_space_wag = false;
   for (const YAML::Node& task : scenario["tasks"]) {
     const std::string type = task["type"] ? task["type"].as<std::string>("") : "";
     const std::string path = scenario["lemniscate"] ? "lemniscate" : "circle";
@@ -184,6 +186,8 @@ std::string TaskLevels(const fs::path& run) {
         : type == "voigt"   ? "Voigt"
         : type == "maxwell" ? "Maxwell"
                             : type;
+    if (null_space_wag != nullptr && !levels.empty() && type == "joint_tracking")
+      *null_space_wag = true;
     levels += (levels.empty() ? "" : ", ") + level;
   }
   return levels;
@@ -216,23 +220,30 @@ std::map<std::string, std::vector<fs::path>> FramesOf(const fs::path& dir,
     for (fs::directory_iterator camera(fs::path(renders_dir) / CaseDirectoryName(c), ec), end;
          !ec && camera != end; camera.increment(ec)) {
       if (!fs::exists(camera->path() / "run.json")) continue;
-      bool ours = false;
+      std::string why;  // why they are not the run's ("" where they are)
       try {
         const YAML::Node made_by = YAML::LoadFile((camera->path() / "run.json").string());
         const fs::path moved =  // (results and frames moved together)
             (fs::absolute(camera->path()) / made_by["from_frames"].as<std::string>(""))
                 .lexically_normal();
-        ours = (fs::equivalent(made_by["run"].as<std::string>(), run, ec) ||
-                (made_by["from_frames"] && fs::equivalent(moved, run, ec))) &&
-               made_by["seed"].as<uint64_t>(0) == seed &&
-               made_by["scenario"].as<std::string>("") == scenario;
-      } catch (const YAML::Exception&) {  // not a run.json: not this run's frames
+        if (!fs::equivalent(made_by["run"].as<std::string>(""), run, ec) &&
+            !(made_by["from_frames"] && fs::equivalent(moved, run, ec))) {
+          why = "another run's (" + made_by["run"].as<std::string>("?") + ")";
+        } else if (made_by["seed"].as<uint64_t>(0) != seed) {
+          why = "of another seed";
+        } else if (!made_by["scenario"]) {
+          why = "rendered without the digest of their scenario (by an older testbed)";
+        } else if (made_by["scenario"].as<std::string>("") != scenario) {
+          why = "of another scenario (an earlier run in its place)";
+        }
+      } catch (const YAML::Exception&) {
+        why = "their run.json cannot be read";
       }
-      if (ours) {
+      if (why.empty()) {
         frames[c].push_back(camera->path());
       } else {
         *notes += "report: the frames in " + camera->path().string() + " are not of " +
-                  run.string() + " (another run's, or of another scenario or seed): not used\n";
+                  run.string() + ": " + why + "; not used\n";
       }
     }
   }
@@ -294,10 +305,14 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
   for (const auto& entry : rows) {
     const std::string& name = entry.first;
     const auto& r = entry.second;  // (clang 14 lambdas cannot capture structured bindings)
-    const std::string levels = TaskLevels(dir / CaseDirectoryName(name) / RepDirectoryName(0));
-    if (!levels.empty() && r.count("circle_error_rms_m_mean")) {
-      const double mean = std::strtod(r.at("circle_error_rms_m_mean").c_str(), nullptr);
-      auto& [cases, range] = by_wag[levels.find(" wag") != std::string::npos];
+    bool null_space_wag = false;
+    const std::string levels =
+        TaskLevels(dir / CaseDirectoryName(name) / RepDirectoryName(0), &null_space_wag);
+    const double mean = r.count("circle_error_rms_m_mean")
+                            ? std::strtod(r.at("circle_error_rms_m_mean").c_str(), nullptr)
+                            : NAN;
+    if (!levels.empty() && std::isfinite(mean)) {  // (no mean where every run stopped)
+      auto& [cases, range] = by_wag[null_space_wag];
       range = cases.empty() ? std::pair{mean, mean}
                             : std::pair{std::min(range.first, mean), std::max(range.second, mean)};
       cases += (cases.empty() ? "" : ", ") + name;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -399,10 +401,16 @@ void SimulationSection::Validate() const {
     throw ParameterError("max_circle_error_m", "expected a bound in (0, 1] m");
   const double ratio = control_period_s / physics_timestep_s;
   if (std::abs(ratio - std::round(ratio)) > 1e-6) {
-    std::ostringstream what;
-    what << "the physics timestep (" << physics_timestep_s << " s) must divide control_period_s ("
-         << control_period_s << " s) a whole number of times";
-    throw ParameterError("physics_timestep_s", what.str(), {"control_period_s"});
+    auto exact = [](double v) {  // six digits where they are the value (0.0005), else all
+      char text[32];
+      std::snprintf(text, sizeof(text), "%g", v);
+      return std::strtod(text, nullptr) == v ? std::string(text) : Shortest(v);
+    };
+    throw ParameterError("physics_timestep_s",
+                         "the physics timestep (" + exact(physics_timestep_s) +
+                             " s) must divide control_period_s (" + exact(control_period_s) +
+                             " s) a whole number of times",
+                         {"control_period_s"});
   }
   try {
     noise.Validate();

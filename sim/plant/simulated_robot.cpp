@@ -21,6 +21,9 @@ std::string Value(double v) {
   return text;
 }
 
+// by how much a value is past its bound: what six digits of both may not show
+std::string Over(double by) { return " (" + Value(by) + " over)"; }
+
 }  // namespace
 
 ServoParams ServoParams::Uniform(int n, double kp, double kd) {
@@ -235,12 +238,13 @@ bool SimulatedRobot::Advance(const controller::Command& received) {
     if (ratio > 1.0) {
       return fail("limit_violation", "joint " + std::to_string(i + 1) + " commanded " +
                                          Value(command.qd(i)) + " rad/s, limit " + Value(vlim_(i)) +
-                                         " rad/s");
+                                         " rad/s" + Over(std::abs(command.qd(i)) - vlim_(i)));
     }
     if (margin < 0.0) {
       return fail("limit_violation", "joint " + std::to_string(i + 1) + " commanded to " +
                                          Value(command.q(i)) + " rad, outside its range (" +
-                                         Value(lower_(i)) + ", " + Value(upper_(i)) + ") rad");
+                                         Value(lower_(i)) + ", " + Value(upper_(i)) + ") rad" +
+                                         Over(-margin));
     }
   }
 
@@ -299,7 +303,7 @@ bool SimulatedRobot::Advance(const controller::Command& received) {
         ++monitor_.saturated_steps;
         return fail("limit_violation", "joint " + std::to_string(i + 1) + " servo needs " +
                                            Value(demand) + " N m, limit " + Value(effort_(i)) +
-                                           " N m");
+                                           " N m" + Over(std::abs(demand) - effort_(i)));
       }
       tau_motor_(i) = demand;
       if (elastic) {
@@ -348,7 +352,8 @@ bool SimulatedRobot::Advance(const controller::Command& received) {
       if (std::abs(speed) > vlim_(i)) {  // the true speed, not only the command
         return fail("limit_violation", "joint " + std::to_string(i + 1) + " moves at " +
                                            Value(speed) + " rad/s, above its limit " +
-                                           Value(vlim_(i)) + " rad/s");
+                                           Value(vlim_(i)) + " rad/s" +
+                                           Over(std::abs(speed) - vlim_(i)));
       }
     }
   }

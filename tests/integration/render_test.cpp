@@ -471,13 +471,15 @@ TEST(Render, ARunRemovesTheCamerasItsEarlierSelfDrewAndItDoesNot) {
                       "--cameras " + cameras + " --render-dir " + (dir / "renders").string());
   };
   ASSERT_EQ(testing_support::Shell(run("other", "side")).code, 0);
-  ASSERT_EQ(testing_support::Shell(run("results", "overview,board")).code, 0);
+  ASSERT_EQ(testing_support::Shell(run("results", "overview,board --mp4")).code, 0);
   const fs::path frames = dir / "renders/case_I";
   ASSERT_TRUE(fs::exists(frames / "board" / "frame_00000.png"));
+  ASSERT_TRUE(fs::exists(frames / "board.mp4"));
   ASSERT_TRUE(fs::exists(frames / "side" / "frame_00000.png"));
   ASSERT_EQ(testing_support::Shell(run("results", "overview")).code, 0);
   EXPECT_TRUE(fs::exists(frames / "overview" / "frame_00000.png"));
   EXPECT_FALSE(fs::exists(frames / "board")) << "the run before's camera";
+  EXPECT_FALSE(fs::exists(frames / "board.mp4")) << "and its video";
   EXPECT_TRUE(fs::exists(frames / "side" / "frame_00000.png")) << "another run's camera";
   fs::remove_all(dir);
 }

@@ -354,6 +354,57 @@ TEST(Gate, RefusesRunsOfAnotherSetUpAndWillNotUpdateTheBaselineFromThem) {
   EXPECT_FALSE(recorded["simulation.seed"]);
   const Outcome judged = Shell(kTestbed + " check " + out.string() + " --baseline " + own.string());
   EXPECT_EQ(judged.code, 0) << judged.output;
+
+  // a key the baseline does not record (it was measured before the testbed had it) is not compared
+  YAML::Node older = YAML::LoadFile(own.string());
+  older["measured"]["I"]["setup"].remove("board.friction");
+  {
+    YAML::Emitter e;
+    e << older;
+    std::ofstream(own) << e.c_str();
+  }
+  const Outcome older_check =
+      Shell(kTestbed + " check " + out.string() + " --baseline " + own.string());
+  EXPECT_EQ(older_check.code, 0) << older_check.output;
+
+  // a URDF whose name YAML reads as something else ("#" opens a comment) is recorded as text
+  const fs::path odd = Fresh("gate_setup_urdf");
+  fs::create_directories(odd);
+  fs::copy_file(kSource + "/models/iiwa14_pen.urdf", odd / "arm #2.urdf");
+  const fs::path odd_runs = Fresh("gate_setup_odd");
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_1.yaml", 1, odd_runs,
+                        "--set 'robot.urdf=\"" + (odd / "arm #2.urdf").string() + "\"'"))
+                .code,
+            0);
+  const fs::path odd_baseline = odd / "baseline.yaml";
+  ASSERT_EQ(Shell(kTestbed + " check " + odd_runs.string() + " --baseline " +
+                  odd_baseline.string() + " --update")
+                .code,
+            0);
+  EXPECT_EQ(YAML::LoadFile(odd_baseline.string())["measured"]["I"]["setup"]["robot.urdf"]
+                .as<std::string>(),
+            "arm #2.urdf");
+  const Outcome odd_check =
+      Shell(kTestbed + " check " + odd_runs.string() + " --baseline " + odd_baseline.string());
+  EXPECT_EQ(odd_check.code, 0) << odd_check.output;
+
+  // a baseline records one set-up a case: an update from runs of two is refused
+  const fs::path mixed = Fresh("gate_setup_mixed");
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_1.yaml", 2, mixed)).code, 0);
+  const fs::path second = mixed / "case_I" / "rep_01" / "scenario.yaml";
+  std::string text = Slurp(second);
+  text.replace(text.find("command_delay_periods: 0"), 24, "command_delay_periods: 2");
+  std::ofstream(second) << text;
+  const fs::path mixed_baseline = Fresh("gate_setup_mixed_baseline") / "baseline.yaml";
+  fs::create_directories(mixed_baseline.parent_path());
+  const Outcome mixed_update = Shell(kTestbed + " check " + mixed.string() + " --baseline " +
+                                     mixed_baseline.string() + " --update");
+  EXPECT_EQ(mixed_update.code, 2) << mixed_update.output;
+  EXPECT_NE(mixed_update.output.find("case_I/rep_01 ran on another set-up than rep_00: "
+                                     "interface.command_delay_periods 2 (rep_00: 0)"),
+            std::string::npos)
+      << mixed_update.output;
+  EXPECT_FALSE(fs::exists(mixed_baseline));
 }
 
 // a case fails naming its first run that stopped and why; a case of the results that the
@@ -922,7 +973,10 @@ TEST(Report, AContactSheetShowsTheBatchsOwnFramesOnly) {
       Shell(kTestbed + " report " + a.string() + " --render-dir " + renders.string());
   ASSERT_EQ(first.code, 0) << first.output;
   EXPECT_FALSE(fs::exists(a / "figures" / "case_III_pushes.png"));
-  EXPECT_NE(first.output.find("are not of"), std::string::npos) << first.output;
+  EXPECT_NE(
+      first.output.find("are not of " + (a / "case_III" / "rep_00").string() + ": another run's ("),
+      std::string::npos)
+      << first.output;
   ASSERT_EQ(Shell(kTestbed + " report " + b.string() + " --render-dir " + renders.string()).code,
             0);
   EXPECT_TRUE(fs::exists(b / "figures" / "case_III_pushes.png"));
@@ -947,7 +1001,9 @@ TEST(Report, AContactSheetShowsTheBatchsOwnFramesOnly) {
                               " --render-dir " + (moved / renders.filename()).string());
   ASSERT_EQ(stale.code, 0) << stale.output;
   EXPECT_FALSE(fs::exists(moved / b.filename() / "figures" / "case_III_pushes.png"));
-  EXPECT_NE(stale.output.find("are not of"), std::string::npos) << stale.output;
+  EXPECT_NE(stale.output.find(": of another scenario (an earlier run in its place); not used"),
+            std::string::npos)
+      << stale.output;
   EXPECT_EQ(Slurp(moved / b.filename() / "report.md").find("## Frames"), std::string::npos);
   fs::remove_all(moved);
 }

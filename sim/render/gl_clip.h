@@ -73,6 +73,8 @@ class Backdrop {
             int height);
   // puts what Save copied back into `frame_buffer`; false where nothing is saved for `rect`
   bool Restore(const PixelRect& rect, unsigned frame_buffer) const;
+  // whether Restore would put `rect` back
+  bool Holds(const PixelRect& rect) const { return valid_ && rect == saved_; }
   void Forget() { valid_ = false; }
   // frees its GL objects (before the context goes; the destructor does it otherwise)
   void Release();

@@ -98,6 +98,12 @@ PixelRect OverlayBound(const std::string& labels, const std::string& values, con
 
 }  // namespace
 
+int OverlayFontScale(int height) {
+  const int proportional = 150 * height / 720;
+  return std::clamp(proportional / 50 * 50, static_cast<int>(mjFONTSCALE_50),
+                    static_cast<int>(mjFONTSCALE_300));
+}
+
 struct FrameRenderer::Gl {
   OSMesaContext context = nullptr;
   std::vector<uint8_t> buffer;
@@ -138,7 +144,7 @@ FrameRenderer::FrameRenderer(const mjModel* m, const RenderOptions& options,
   mjv_defaultCamera(&gl_->camera);
   mjr_defaultContext(&gl_->render);
   mjv_makeScene(m, &gl_->scene, m->ngeom + 12000);
-  mjr_makeContext(m, &gl_->render, mjFONTSCALE_150);
+  mjr_makeContext(m, &gl_->render, OverlayFontScale(options.height));
   mjr_setBuffer(mjFB_OFFSCREEN, &gl_->render);
   copy_ = mj_makeData(m);
   rgb_.resize(static_cast<size_t>(options.width) * options.height * 3);
@@ -306,18 +312,21 @@ std::vector<PixelRect> FrameRenderer::RenderScene(mjvScene* scn, const PixelRect
         scn->ngeom = static_cast<int>(kept_.size());
         mjr_render(viewport, scn, &con);
       };
-      if (!changed.empty()) redraw(changed);
-      redrawn_pixels_ += changed.area();
-      std::vector<PixelRect> out{changed};
+      // (the scene under the text first, what changed last: a redraw's edge rows may not be
+      // those of the frame drawn whole where it cuts through what moved, and the edges of what
+      // changed lie clear of it, by its margin)
       const PixelRect under = text.United(last_text);
-      if (under.empty()) return out;
-      if (text == last_text && changed.Intersected(text).empty() &&
-          gl_->backdrop.Restore(text, con.offFBO)) {
+      const bool restore = !under.empty() && text == last_text &&
+                           changed.Intersected(text).empty() && gl_->backdrop.Holds(text);
+      const PixelRect rest = under.empty() || restore ? PixelRect{} : damage.WithWholeLines(under);
+      if (!rest.empty()) redraw(rest);
+      if (!changed.empty()) redraw(changed);
+      redrawn_pixels_ += changed.area() + rest.area() - rest.Intersected(changed).area();
+      std::vector<PixelRect> out{changed};
+      if (restore) {
+        gl_->backdrop.Restore(text, con.offFBO);
         out.push_back(text);
-      } else {
-        const PixelRect rest = damage.WithWholeLines(under);
-        redraw(rest);
-        redrawn_pixels_ += rest.area() - rest.Intersected(changed).area();
+      } else if (!rest.empty()) {
         if (!text.empty()) {
           gl_->backdrop.Save(text, con.offFBO, con.offColor, options_.width, options_.height);
         }

@@ -33,6 +33,11 @@ namespace sim {
 // the frames' zlib level: a quarter of level 6's time, for files a few per cent larger
 constexpr int kFramePngCompression = 3;
 
+// the overlay's font (MuJoCo's mjtFontScale) for frames `height` pixels high: 150 % at 720, in
+// proportion elsewhere, rounded down to MuJoCo's sizes (50 % to 300 %): the text keeps its share
+// of a frame, and does not cover a small one
+int OverlayFontScale(int height);
+
 struct RenderOptions {
   bool enabled = false;
   std::string dir = "renders";  // frames: <dir>/case_<c>/<camera>/frame_NNNNN.png

@@ -193,6 +193,38 @@ TEST(Render, APushArrowEndsAtItsPointOfApplicationFourMillimetresANewton) {
   }
 }
 
+// the overlay's text keeps its share of the frame: 150 % at 720 pixels high (the main job's), in
+// proportion elsewhere within MuJoCo's sizes; on a 640x360 frame the caption leaves most of it
+TEST(Render, TheOverlaysTextKeepsItsShareOfTheFrame) {
+  EXPECT_EQ(OverlayFontScale(720), mjFONTSCALE_150);
+  EXPECT_EQ(OverlayFontScale(1080), mjFONTSCALE_200);
+  EXPECT_EQ(OverlayFontScale(480), mjFONTSCALE_100);
+  EXPECT_EQ(OverlayFontScale(360), mjFONTSCALE_50);
+  EXPECT_EQ(OverlayFontScale(120), mjFONTSCALE_50);
+  EXPECT_EQ(OverlayFontScale(4320), mjFONTSCALE_300);
+  Fixture f;
+  RenderOptions options;
+  options.width = 640;
+  options.height = 360;
+  FrameRenderer renderer(f.model.get(), options, "V", testing_support::TempPath("small").string());
+  renderer.SetCaption(
+      {{"law", "Voigt: Md 2, Cd 60, Kd 100"}, {"levels", "tip position > joint 1 wag > Voigt"}});
+  const Image frame = renderer.Capture(f.data.get(), "overview", {}, InkTrail(0.0));
+  const Image bare = [&] {
+    FrameRenderer plain(f.model.get(), options, "V", testing_support::TempPath("small").string());
+    return plain.Capture(f.data.get(), "overview", {}, InkTrail(0.0));
+  }();
+  // the pixels the caption's two lines changed (their rows, and the box widened for the longest):
+  // at 150 % about a quarter of this frame (53 000 pixels), in proportion about a ninth
+  int covered = 0;
+  for (size_t i = 0; i < frame.pixels.size(); i += 3) {
+    covered += frame.pixels[i] != bare.pixels[i] || frame.pixels[i + 1] != bare.pixels[i + 1] ||
+               frame.pixels[i + 2] != bare.pixels[i + 2];
+  }
+  EXPECT_GT(covered, 0);
+  EXPECT_LT(covered, frame.width * frame.height / 6) << covered;
+}
+
 // The desired circle is drawn on the board where the camera projects it, and the overlay carries
 // the law and the levels.
 TEST(Render, TheDesiredCircleShowsOnTheBoardAndTheOverlayNamesTheLawAndTheLevels) {

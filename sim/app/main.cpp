@@ -345,11 +345,10 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
-  } catch (const sim::ScenarioError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+  } catch (const std::exception& e) {  // (a scenario's errors, one a line)
+    std::istringstream lines(e.what());
+    for (std::string line; std::getline(lines, line);)
+      std::fprintf(stderr, "error: %s\n", line.c_str());
     return 2;
   }
   return 1;

@@ -280,7 +280,8 @@ std::vector<T> ReadList(MapReader& top, Scenario& s, const std::string& key, con
   YAML::Node resolved(YAML::NodeType::Sequence);
   for (size_t i = 0; i < list.size(); ++i) {
     YAML::Node item(YAML::NodeType::Map);
-    MapReader r(s.file, list[i], key + "." + std::to_string(i), item, &s.lines, &s.overridden);
+    MapReader r(s.file, list[i], key + "." + std::to_string(i), item, &s.lines, &s.overridden,
+                top.unknown());
     r.SetRobot(top.robot());
     out.push_back(read(r));
     resolved.push_back(item);
@@ -315,74 +316,92 @@ Scenario ParseScenarioTree(const std::string& text, const std::string& path,
   }
 
   s.resolved = YAML::Node(YAML::NodeType::Map);
-  MapReader top(path, root, "", s.resolved, &s.lines, &s.overridden);
-  s.case_name = top.Require<std::string>("case");
-  if (s.case_name.empty() ||
-      s.case_name.find_first_not_of(
-          "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-") !=
-          std::string::npos) {
-    top.Fail(top.At("case"), "case", "expected letters, digits, '_' or '-'");
+  // the unknown keys of the whole file, in one message (a copied scenario's misspellings are
+  // found at once, not one a run), before any other error found after them
+  std::vector<std::string> unknown;
+  auto with_unknown = [&unknown](const std::string& then) {
+    std::string all;
+    for (const std::string& message : unknown) all += message + "\n";
+    return all + then;
+  };
+  MapReader top(path, root, "", s.resolved, &s.lines, &s.overridden, &unknown);
+  try {
+    s.case_name = top.Require<std::string>("case");
+    if (s.case_name.empty() ||
+        s.case_name.find_first_not_of(
+            "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-") !=
+            std::string::npos) {
+      top.Fail(top.At("case"), "case", "expected letters, digits, '_' or '-'");
+    }
+    s.description = top.Get<std::string>("description", "");
+
+    MapReader robot = top.Child("robot");
+    controller::RobotModel model;
+    s.robot = ReadRobot(robot, path, &model);
+    top.SetRobot(robot.robot());
+    const int n = model.n;
+    MapReader simulation = top.Child("simulation");
+    s.simulation = ReadSimulation(simulation, n);
+    MapReader interface = top.Child("interface");
+    s.interface = ReadInterface(interface, n);
+    MapReader plant = top.Child("plant");
+    s.plant = ReadPlant(plant, n, path, s.robot.urdf);
+    MapReader board = top.Child("board");
+    s.board.contact = board.Get<bool>("contact", s.board.contact);
+    ReadNumbers(board, {{"tip_stiffness_n_m", &s.board.tip_stiffness_n_m},
+                        {"tip_damping_n_s_m", &s.board.tip_damping_n_s_m},
+                        {"tip_radius_m", &s.board.tip_radius_m},
+                        {"friction", &s.board.friction},
+                        {"preload_m", &s.board.preload_m},
+                        {"slip_speed_m_s", &s.board.slip_speed_m_s}});
+    board.Check([&] { s.board.Validate(); });
+    board.Finish();
+    s.reference = ReadReference(top, s.simulation.duration_s);
+    MapReader ctrl = top.Child("controller");
+    s.controller = ReadController(ctrl, n, s.simulation.control_period_s);
+
+    // tasks, highest priority first
+    if (!top.Has("tasks")) top.Fail(root, "tasks", "required key is missing");
+    const YAML::Node tasks = top.Raw("tasks");
+    if (!tasks.IsSequence() || tasks.size() == 0) {
+      top.Fail(tasks, "tasks", "expected a list of task levels, highest priority first");
+    }
+    s.tasks = ReadList<controller::TaskParams>(top, s, "tasks", tasks,
+                                               [n](MapReader& r) { return ReadTask(r, n); });
+    top.Check([&] { controller::ValidateTaskStack(s.tasks, n); });
+
+    const YAML::Node pushes = top.Raw("pushes");
+    if (pushes && !pushes.IsNull() && !pushes.IsSequence())
+      top.Fail(pushes, "pushes", "expected a list of pushes");
+    s.pushes = ReadList<PushSpec>(
+        top, s, "pushes",
+        pushes && pushes.IsSequence() ? pushes : YAML::Node(YAML::NodeType::Sequence), ReadPush);
+
+    const YAML::Node hands = top.Raw("hands");
+    if (hands && !hands.IsNull() && !hands.IsSequence())
+      top.Fail(hands, "hands", "expected a list of hands");
+    s.hands = ReadList<HandSpec>(
+        top, s, "hands", hands && hands.IsSequence() ? hands : YAML::Node(YAML::NodeType::Sequence),
+        ReadHand);
+
+    MapReader reps = top.Child("repetitions");
+    MapReader jitter = reps.Child("jitter");
+    ReadNumbers(jitter, {{"time_s", &s.jitter.time_s},
+                         {"amplitude_fraction", &s.jitter.amplitude_fraction},
+                         {"direction_deg", &s.jitter.direction_deg}});
+    jitter.Check([&] { s.jitter.Validate(); });
+    jitter.Finish();
+    reps.Finish();
+    top.Finish();
+  } catch (const ScenarioError& e) {
+    if (unknown.empty()) throw;
+    throw ScenarioError(with_unknown(e.what()));
   }
-  s.description = top.Get<std::string>("description", "");
-
-  MapReader robot = top.Child("robot");
-  controller::RobotModel model;
-  s.robot = ReadRobot(robot, path, &model);
-  top.SetRobot(robot.robot());
-  const int n = model.n;
-  MapReader simulation = top.Child("simulation");
-  s.simulation = ReadSimulation(simulation, n);
-  MapReader interface = top.Child("interface");
-  s.interface = ReadInterface(interface, n);
-  MapReader plant = top.Child("plant");
-  s.plant = ReadPlant(plant, n, path, s.robot.urdf);
-  MapReader board = top.Child("board");
-  s.board.contact = board.Get<bool>("contact", s.board.contact);
-  ReadNumbers(board, {{"tip_stiffness_n_m", &s.board.tip_stiffness_n_m},
-                      {"tip_damping_n_s_m", &s.board.tip_damping_n_s_m},
-                      {"tip_radius_m", &s.board.tip_radius_m},
-                      {"friction", &s.board.friction},
-                      {"preload_m", &s.board.preload_m},
-                      {"slip_speed_m_s", &s.board.slip_speed_m_s}});
-  board.Check([&] { s.board.Validate(); });
-  board.Finish();
-  s.reference = ReadReference(top, s.simulation.duration_s);
-  MapReader ctrl = top.Child("controller");
-  s.controller = ReadController(ctrl, n, s.simulation.control_period_s);
-
-  // tasks, highest priority first
-  if (!top.Has("tasks")) top.Fail(root, "tasks", "required key is missing");
-  const YAML::Node tasks = top.Raw("tasks");
-  if (!tasks.IsSequence() || tasks.size() == 0) {
-    top.Fail(tasks, "tasks", "expected a list of task levels, highest priority first");
+  if (!unknown.empty()) {
+    std::string all = with_unknown("");
+    all.pop_back();
+    throw ScenarioError(all);
   }
-  s.tasks = ReadList<controller::TaskParams>(top, s, "tasks", tasks,
-                                             [n](MapReader& r) { return ReadTask(r, n); });
-  top.Check([&] { controller::ValidateTaskStack(s.tasks, n); });
-
-  const YAML::Node pushes = top.Raw("pushes");
-  if (pushes && !pushes.IsNull() && !pushes.IsSequence())
-    top.Fail(pushes, "pushes", "expected a list of pushes");
-  s.pushes = ReadList<PushSpec>(
-      top, s, "pushes",
-      pushes && pushes.IsSequence() ? pushes : YAML::Node(YAML::NodeType::Sequence), ReadPush);
-
-  const YAML::Node hands = top.Raw("hands");
-  if (hands && !hands.IsNull() && !hands.IsSequence())
-    top.Fail(hands, "hands", "expected a list of hands");
-  s.hands = ReadList<HandSpec>(
-      top, s, "hands", hands && hands.IsSequence() ? hands : YAML::Node(YAML::NodeType::Sequence),
-      ReadHand);
-
-  MapReader reps = top.Child("repetitions");
-  MapReader jitter = reps.Child("jitter");
-  ReadNumbers(jitter, {{"time_s", &s.jitter.time_s},
-                       {"amplitude_fraction", &s.jitter.amplitude_fraction},
-                       {"direction_deg", &s.jitter.direction_deg}});
-  jitter.Check([&] { s.jitter.Validate(); });
-  jitter.Finish();
-  reps.Finish();
-  top.Finish();
   return s;
 }
 

@@ -110,13 +110,14 @@ std::string MapReader::Blamed(const controller::ParameterError& e) const {
 
 MapReader::MapReader(const std::string& file, YAML::Node node, std::string path,
                      YAML::Node resolved, std::map<std::string, int>* lines,
-                     const std::vector<std::string>* overrides)
+                     const std::vector<std::string>* overrides, std::vector<std::string>* unknown)
     : file_(file),
       node_(node),
       path_(std::move(path)),
       resolved_(resolved),
       lines_(lines),
-      overrides_(overrides) {
+      overrides_(overrides),
+      unknown_(unknown) {
   if (node_ && !node_.IsNull() && !node_.IsMap()) Fail(node_, "", "expected a mapping");
 }
 
@@ -233,7 +234,7 @@ MapReader MapReader::Child(const std::string& key) {
   if (!sub.IsMap()) sub = YAML::Node(YAML::NodeType::Map);
   resolved_[key] = sub;
   MapReader child(file_, Has(key) ? node_[key] : YAML::Node(), Path(key), resolved_[key], lines_,
-                  overrides_);
+                  overrides_, unknown_);
   child.SetRobot(robot_);
   return child;
 }
@@ -281,7 +282,9 @@ void MapReader::Finish() const {
     what += "; known keys here: ";
     bool first = true;
     for (const std::string& known : used_) what += (first ? "" : ", ") + known, first = false;
-    throw ScenarioError(Locate(file_, Path(key), kv.first.Mark().line, overrides_) + what);
+    const std::string message = Locate(file_, Path(key), kv.first.Mark().line, overrides_) + what;
+    if (unknown_ == nullptr) throw ScenarioError(message);
+    unknown_->push_back(message);
   }
 }
 

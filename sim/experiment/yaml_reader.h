@@ -21,9 +21,12 @@ namespace sim {
 class MapReader {
  public:
   // `lines` (may be null) collects key path -> line for every key read; `overrides` (may be
-  // null) are the key paths a --set replaced: a message about them names the option, not a line
+  // null) are the key paths a --set replaced: a message about them names the option, not a line;
+  // `unknown` (may be null) collects the messages about unknown keys, for the caller to give all
+  // at once (else Finish throws the first)
   MapReader(const std::string& file, YAML::Node node, std::string path, YAML::Node resolved,
-            std::map<std::string, int>* lines, const std::vector<std::string>* overrides = nullptr);
+            std::map<std::string, int>* lines, const std::vector<std::string>* overrides = nullptr,
+            std::vector<std::string>* unknown = nullptr);
 
   [[noreturn]] void Fail(const YAML::Node& at, const std::string& key,
                          const std::string& what) const;
@@ -58,6 +61,7 @@ class MapReader {
   void SetRobot(const std::string& urdf_name) { robot_ = urdf_name; }
   const std::string& robot() const { return robot_; }
   void Finish() const;  // refuses unknown and duplicated keys
+  std::vector<std::string>* unknown() const { return unknown_; }
 
   // Runs `check`; a controller::ParameterError it throws becomes this file's message at its key,
   // or, for a rule between keys, at the one of them a --set or a profile gave if its own was not.
@@ -89,6 +93,7 @@ class MapReader {
   YAML::Node resolved_;
   std::map<std::string, int>* lines_;
   const std::vector<std::string>* overrides_;
+  std::vector<std::string>* unknown_;
   std::set<std::string> used_;
   std::string robot_;
 };

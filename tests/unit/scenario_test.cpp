@@ -131,6 +131,18 @@ TEST(Scenario, APerJointListIsCountedAgainstTheUrdfAndNamedByItsOwnKey) {
   ExpectError(Write("kp.yaml", kp), {}, {"kp.yaml:5", "'robot.servo.kp'", "expected 7 numbers"});
 }
 
+// a copied scenario's misspelt keys come in one message, each on its line, before an error found
+// after them (a run at a time would find them one by one)
+TEST(Scenario, EveryUnknownKeyOfAFileIsNamedAtOnce) {
+  const std::string text = Minimal("    gain_per_sec: 3\n") + "simulation:\n  sead: 3\n";
+  ExpectError(Write("unknowns.yaml", text), {},
+              {"unknowns.yaml:7: 'tasks.0.gain_per_sec': unknown key", "\n",
+               "unknowns.yaml:9: 'simulation.sead': unknown key"});
+  // (the sections are read in turn: what comes before the error is named with it)
+  ExpectError(Write("unknowns.yaml", text), {"circle.radius_m=-1"},
+              {"'simulation.sead': unknown key", "\n", "--set 'circle.radius_m'"});
+}
+
 TEST(Scenario, BadInputNamesTheFileTheLineAndTheKey) {
   ExpectError(Write("unknown.yaml", Minimal("    gain_per_sec: 3\n")), {},
               {"unknown.yaml:7", "tasks.0.gain_per_sec", "did you mean 'tasks.0.gain_per_s'"});

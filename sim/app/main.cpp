@@ -324,6 +324,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*report) {
+      if (report->count("--render-dir") > 0 && !std::filesystem::is_directory(render_dir)) {
+        std::fprintf(stderr, "note: --render-dir %s: no such folder: the report has no frames\n",
+                     render_dir.c_str());
+      }
       std::printf("%s\n", sim::WriteReport(out_dir, render_dir).c_str());
       return 0;
     }

@@ -1005,6 +1005,13 @@ TEST(Report, AContactSheetShowsTheBatchsOwnFramesOnly) {
             std::string::npos)
       << stale.output;
   EXPECT_EQ(Slurp(moved / b.filename() / "report.md").find("## Frames"), std::string::npos);
+  // a frames' folder that is not there is said so
+  const Outcome nowhere = Shell(kTestbed + " report " + (moved / b.filename()).string() +
+                                " --render-dir " + (moved / "no_frames").string());
+  EXPECT_EQ(nowhere.code, 0) << nowhere.output;
+  EXPECT_NE(nowhere.output.find("no_frames: no such folder: the report has no frames"),
+            std::string::npos)
+      << nowhere.output;
   fs::remove_all(moved);
 }
 

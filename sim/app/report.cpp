@@ -369,15 +369,18 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
        {"reps", std::to_string(rows.empty() ? 0 : std::stoi(rows.begin()->second.at("reps")))},
        {"table", table_rows}});
   if (drawn("fig12_circle_error.png")) {
-    auto group = [&](bool wag) {
-      const auto& [cases, range] = by_wag.at(wag);
-      return "(case" + std::string(cases.find(',') != std::string::npos ? "s " : " ") + cases +
-             ") " + Sci(range.first) +
-             (range.second > range.first ? " to " + Sci(range.second) : "") + " m";
+    auto range = [&](bool wag) {  // "3.87e-05 to 3.99e-05 m"
+      const auto& r = by_wag.at(wag).second;
+      return Sci(r.first) + (r.second > r.first ? " to " + Sci(r.second) : "") + " m";
+    };
+    auto cases = [&](bool wag) {  // "(cases II, V, VI)"
+      const std::string& names = by_wag.at(wag).first;
+      return "(case" + std::string(names.find(',') != std::string::npos ? "s " : " ") + names + ")";
     };
     const std::string wag = by_wag.count(true) && by_wag.count(false)
-                                ? "The mean RMS error with the wag in the null space " +
-                                      group(true) + ", without it " + group(false) + "."
+                                ? "The mean RMS error is " + range(true) +
+                                      " with the wag in the null space " + cases(true) + ", " +
+                                      range(false) + " without it " + cases(false) + "."
                                 : "";
     md << words.Fill("fig12", {{"wag", wag}});
   }

@@ -888,10 +888,9 @@ TEST(Report, ItsTaskColumnAndFig12SayWhatTheCasesRan) {
   EXPECT_NE(md.find("| I | circle |"), std::string::npos) << md;
   EXPECT_NE(md.find("| II | circle, joint-1 wag |"), std::string::npos) << md;
   EXPECT_NE(md.find("## Case II (circle, joint-1 wag)"), std::string::npos) << md;
-  EXPECT_NE(md.find("The mean RMS error with the wag in the null space (case II) "),
-            std::string::npos)
-      << md;
-  EXPECT_NE(md.find(", without it (case I) "), std::string::npos) << md;
+  EXPECT_NE(md.find("The mean RMS error is "), std::string::npos) << md;
+  EXPECT_NE(md.find(" m with the wag in the null space (case II), "), std::string::npos) << md;
+  EXPECT_NE(md.find(" m without it (case I)."), std::string::npos) << md;
 
   ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_2.yaml", 1, out,
                         short_run + " --force --set 'tasks=[{type: tip_position}]'"))

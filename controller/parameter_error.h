@@ -5,12 +5,20 @@
 // but for a per-joint list's length, which the reader checks where it reads it, to name the URDF.
 #pragma once
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace controller {
+
+// a value as a message writes it: six digits, no trailing zeros (30, 0.25, -320.248, 7.5e+04)
+inline std::string MessageNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", v);
+  return text;
+}
 
 class ParameterError : public std::invalid_argument {
  public:

@@ -13,6 +13,7 @@
 #include "sim/experiment/figures.h"
 #include "sim/experiment/results.h"
 #include "sim/experiment/run_summary.h"
+#include "sim/experiment/yaml_reader.h"
 #include "sim/files/atomic.h"
 
 namespace fs = std::filesystem;
@@ -64,12 +65,6 @@ using SetUp = std::map<std::string, std::string>;
 constexpr const char* kSetUpSections[] = {"robot", "simulation", "interface", "plant", "board"};
 constexpr const char* kNotSetUp[] = {"robot.start_q_deg", "simulation.seed",
                                      "simulation.duration_s", "simulation.max_circle_error_m"};
-
-std::string FlowText(const YAML::Node& node) {
-  YAML::Emitter e;
-  e << YAML::Flow << node;
-  return e.c_str();
-}
 
 void Flatten(const YAML::Node& node, const std::string& key, SetUp* setup) {
   if (node.IsMap()) {

@@ -166,7 +166,7 @@ void DrawCases(const fs::path& dir, const fs::path& figures) {
 // a run's task levels in a few words, highest priority first, from its scenario.yaml ("circle,
 // joint-1 wag, Maxwell"): what the case ran, whatever its name promises; "" where it has none.
 // `null_space_wag`: whether a wag runs below the first level.
-std::string TaskLevels(const fs::path& run, bool* null_space_wag = nullptr) {
+std::string TaskLevels(const fs::path& run, bool* null_space_wag) {
   YAML::Node scenario;
   try {
     scenario = YAML::LoadFile((run / "scenario.yaml").string());
@@ -174,7 +174,7 @@ std::string TaskLevels(const fs::path& run, bool* null_space_wag = nullptr) {
     return "";
   }
   std::string levels;
-  if (null_space_wag != nullptr) *null_space_wag = false;
+  *null_space_wag = false;
   for (const YAML::Node& task : scenario["tasks"]) {
     const std::string type = task["type"] ? task["type"].as<std::string>("") : "";
     const std::string path = scenario["lemniscate"] ? "lemniscate" : "circle";
@@ -186,8 +186,7 @@ std::string TaskLevels(const fs::path& run, bool* null_space_wag = nullptr) {
         : type == "voigt"   ? "Voigt"
         : type == "maxwell" ? "Maxwell"
                             : type;
-    if (null_space_wag != nullptr && !levels.empty() && type == "joint_tracking")
-      *null_space_wag = true;
+    if (!levels.empty() && type == "joint_tracking") *null_space_wag = true;
     levels += (levels.empty() ? "" : ", ") + level;
   }
   return levels;
@@ -302,11 +301,12 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
   const auto rows = ReadSummaryCsv(dir / "summary.csv");
   std::ostringstream table;
   std::map<bool, std::pair<std::string, std::pair<double, double>>> by_wag;  // cases, range
+  std::map<std::string, std::string> levels_of;  // per case, for its section below too
   for (const auto& entry : rows) {
     const std::string& name = entry.first;
     const auto& r = entry.second;  // (clang 14 lambdas cannot capture structured bindings)
     bool null_space_wag = false;
-    const std::string levels =
+    const std::string levels = levels_of[name] =
         TaskLevels(dir / CaseDirectoryName(name) / RepDirectoryName(0), &null_space_wag);
     const double mean = r.count("circle_error_rms_m_mean")
                             ? std::strtod(r.at("circle_error_rms_m_mean").c_str(), nullptr)
@@ -392,9 +392,7 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
     const std::string name = std::string("case_") + c;
     if (!drawn(name + "_joints.png")) continue;
     const std::map<std::string, std::string> values{
-        {"case", c},
-        {"tasks", TaskLevels(dir / CaseDirectoryName(c) / RepDirectoryName(0))},
-        {"base", base}};
+        {"case", c}, {"tasks", levels_of[c]}, {"base", base}};
     md << words.Fill("case_joints", values);
     if (drawn(name + "_torques.png")) md << words.Fill("case_torques", values);
     if (drawn(name + "_pushes.png")) md << words.Fill("case_sheet", values);

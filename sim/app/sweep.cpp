@@ -104,10 +104,7 @@ YAML::Node RecordedValue(const std::string& value) {
 }
 
 std::string ValueText(const YAML::Node& value) {
-  if (value.IsScalar()) return value.Scalar();
-  YAML::Emitter e;
-  e << YAML::Flow << value;
-  return e.c_str();
+  return value.IsScalar() ? value.Scalar() : FlowText(value);
 }
 
 }  // namespace sim

@@ -421,9 +421,8 @@ void SimulationSection::Validate() const {
   const double ratio = control_period_s / physics_timestep_s;
   if (std::abs(ratio - std::round(ratio)) > 1e-6) {
     auto exact = [](double v) {  // six digits where they are the value (0.0005), else all
-      char text[32];
-      std::snprintf(text, sizeof(text), "%g", v);
-      return std::strtod(text, nullptr) == v ? std::string(text) : Shortest(v);
+      const std::string six = controller::MessageNumber(v);
+      return std::strtod(six.c_str(), nullptr) == v ? six : Shortest(v);
     };
     throw ParameterError("physics_timestep_s",
                          "the physics timestep (" + exact(physics_timestep_s) +

@@ -24,12 +24,6 @@ int EditDistance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
-std::string Flow(const YAML::Node& n) {
-  YAML::Emitter e;
-  e << YAML::Flow << n;
-  return e.c_str();
-}
-
 template <typename T>
 const char* TypeName() {
   if constexpr (std::is_same_v<T, double>) return "a number";
@@ -66,6 +60,12 @@ bool IsIndex(const std::string& s) {
 }
 
 }  // namespace
+
+std::string FlowText(const YAML::Node& node) {
+  YAML::Emitter e;
+  e << YAML::Flow << node;
+  return e.c_str();
+}
 
 std::string Shortest(double v) {
   char text[32];
@@ -168,7 +168,7 @@ T MapReader::Convert(const YAML::Node& n, const std::string& key) const {
     }
     return n.as<T>();
   } catch (const YAML::Exception&) {
-    Fail(n, key, std::string("expected ") + TypeName<T>() + ", got '" + Flow(n) + "'");
+    Fail(n, key, std::string("expected ") + TypeName<T>() + ", got '" + FlowText(n) + "'");
   }
 }
 

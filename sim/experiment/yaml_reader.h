@@ -104,6 +104,9 @@ class MapReader {
 std::string Locate(const std::string& file, const std::string& key, int mark_line,
                    const std::vector<std::string>* overrides);
 
+// A node as YAML text on one line ("[0, 45, 0]", "own_model", "{a: 1}").
+std::string FlowText(const YAML::Node& node);
+
 // A number in the shortest text that reads back to the same double (17.3, 29.97, 30): how the
 // resolved scenario records numbers, and the runs' command lines pass them.
 std::string Shortest(double v);

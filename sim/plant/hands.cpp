@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "controller/parameter_error.h"
@@ -12,16 +11,7 @@ namespace sim {
 
 using controller::ParameterError;
 
-namespace {
-
-// a value as a message writes it (30, 0.25, 7.5e+04)
-std::string Number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%g", v);
-  return text;
-}
-
-}  // namespace
+using controller::MessageNumber;
 
 void HandSpec::Validate() const {
   if (body.empty()) throw ParameterError("body", "expected the name of a link");
@@ -50,9 +40,9 @@ void HandSpec::Validate() const {
   // a press no deeper than the hand can give: the force must come within 5 cm of its tissue
   if (kind == HandKind::kPress && force_n / stiffness_n_m > 0.05) {
     throw ParameterError("force_n",
-                         "a press of " + Number(force_n) + " N into " + Number(stiffness_n_m) +
-                             " N/m (stiffness_n_m) needs " +
-                             Number(1000.0 * force_n / stiffness_n_m) +
+                         "a press of " + MessageNumber(force_n) + " N into " +
+                             MessageNumber(stiffness_n_m) + " N/m (stiffness_n_m) needs " +
+                             MessageNumber(1000.0 * force_n / stiffness_n_m) +
                              " mm of the hand's tissue; at most 50 mm",
                          {"stiffness_n_m"});
   }
@@ -61,8 +51,9 @@ void HandSpec::Validate() const {
   // an impact no deeper than the hand can give: its kinetic energy into the spring
   if (kind == HandKind::kImpact && speed_m_s * std::sqrt(mass_kg / stiffness_n_m) > 0.05) {
     throw ParameterError("speed_m_s",
-                         "an impact at " + Number(speed_m_s) + " m/s of " + Number(mass_kg) +
-                             " kg (mass_kg) into " + Number(stiffness_n_m) +
+                         "an impact at " + MessageNumber(speed_m_s) + " m/s of " +
+                             MessageNumber(mass_kg) + " kg (mass_kg) into " +
+                             MessageNumber(stiffness_n_m) +
                              " N/m (stiffness_n_m) would go deeper than 50 mm into "
                              "the hand",
                          {"mass_kg", "stiffness_n_m"});

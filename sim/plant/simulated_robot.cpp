@@ -1,7 +1,6 @@
 #include "sim/plant/simulated_robot.h"
 
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -10,19 +9,13 @@
 
 namespace sim {
 
+using controller::MessageNumber;
 using controller::ParameterError;
 
 namespace {
 
-// a value as a run's status writes it (1.48353, -320.248, 2.5e-05)
-std::string Value(double v) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%g", v);
-  return text;
-}
-
 // by how much a value is past its bound: what six digits of both may not show
-std::string Over(double by) { return " (" + Value(by) + " over)"; }
+std::string Over(double by) { return " (" + MessageNumber(by) + " over)"; }
 
 }  // namespace
 
@@ -237,14 +230,15 @@ bool SimulatedRobot::Advance(const controller::Command& received) {
     }
     if (ratio > 1.0) {
       return fail("limit_violation", "joint " + std::to_string(i + 1) + " commanded " +
-                                         Value(command.qd(i)) + " rad/s, limit " + Value(vlim_(i)) +
-                                         " rad/s" + Over(std::abs(command.qd(i)) - vlim_(i)));
+                                         MessageNumber(command.qd(i)) + " rad/s, limit " +
+                                         MessageNumber(vlim_(i)) + " rad/s" +
+                                         Over(std::abs(command.qd(i)) - vlim_(i)));
     }
     if (margin < 0.0) {
       return fail("limit_violation", "joint " + std::to_string(i + 1) + " commanded to " +
-                                         Value(command.q(i)) + " rad, outside its range (" +
-                                         Value(lower_(i)) + ", " + Value(upper_(i)) + ") rad" +
-                                         Over(-margin));
+                                         MessageNumber(command.q(i)) + " rad, outside its range (" +
+                                         MessageNumber(lower_(i)) + ", " +
+                                         MessageNumber(upper_(i)) + ") rad" + Over(-margin));
     }
   }
 
@@ -302,8 +296,9 @@ bool SimulatedRobot::Advance(const controller::Command& received) {
       if (std::abs(demand) > effort_(i)) {
         ++monitor_.saturated_steps;
         return fail("limit_violation", "joint " + std::to_string(i + 1) + " servo needs " +
-                                           Value(demand) + " N m, limit " + Value(effort_(i)) +
-                                           " N m" + Over(std::abs(demand) - effort_(i)));
+                                           MessageNumber(demand) + " N m, limit " +
+                                           MessageNumber(effort_(i)) + " N m" +
+                                           Over(std::abs(demand) - effort_(i)));
       }
       tau_motor_(i) = demand;
       if (elastic) {
@@ -351,8 +346,8 @@ bool SimulatedRobot::Advance(const controller::Command& received) {
       }
       if (std::abs(speed) > vlim_(i)) {  // the true speed, not only the command
         return fail("limit_violation", "joint " + std::to_string(i + 1) + " moves at " +
-                                           Value(speed) + " rad/s, above its limit " +
-                                           Value(vlim_(i)) + " rad/s" +
+                                           MessageNumber(speed) + " rad/s, above its limit " +
+                                           MessageNumber(vlim_(i)) + " rad/s" +
                                            Over(std::abs(speed) - vlim_(i)));
       }
     }

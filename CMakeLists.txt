@@ -91,7 +91,7 @@ testbed_layer(files SOURCES sim/files/atomic.cpp sim/files/digest.cpp)
 # sim/render/: frames (OSMesa, loaded at run time by a run that renders), ink, whiteboards, PNG
 testbed_layer(render
   SOURCES sim/render/damage.cpp sim/render/gl_clip.cpp sim/render/image.cpp sim/render/ink.cpp
-    sim/render/renderer.cpp sim/render/video.cpp sim/render/whiteboard.cpp
+    sim/render/offscreen.cpp sim/render/renderer.cpp sim/render/video.cpp sim/render/whiteboard.cpp
   LINKS PUBLIC plant PRIVATE files PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
 target_include_directories(render PRIVATE ${OSMESA_INCLUDE_DIRS})
 # MuJoCo looks OSMesa's GL functions up through the executable's own OSMesaGetProcAddress

@@ -177,25 +177,6 @@ void WrappedBindFramebuffer(GLenum target, GLuint buffer) {
 
 }  // namespace
 
-RedrawOnly::RedrawOnly(const PixelRect& rect, unsigned frame_buffer, unsigned shadow_buffer,
-                       const std::vector<Capsule>& casters, int shadow_size) {
-  clip.open = true;
-  clip.rect = clip.current = rect;
-  clip.frame_buffer = frame_buffer;
-  clip.shadow_buffer = shadow_buffer;
-  clip.casters = &casters;
-  clip.shadow_size = shadow_size;
-  RealGl().bind_framebuffer(GL_FRAMEBUFFER, frame_buffer);
-  ScissorOn(clip.rect);
-}
-
-RedrawOnly::~RedrawOnly() {
-  clip.open = false;
-  clip.casters = nullptr;
-  RealGl().bind_framebuffer(GL_FRAMEBUFFER, clip.frame_buffer);
-  RealGl().disable(GL_SCISSOR_TEST);
-}
-
 namespace {
 
 void Blit(GLuint from, GLuint to, const PixelRect& r) {
@@ -204,7 +185,38 @@ void Blit(GLuint from, GLuint to, const PixelRect& r) {
   RealGl().blit(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
+// the pixels next to `r` that llvmpipe's scissor lets through (see the header): the row below it
+// and the column left of it, with their common corner
+std::vector<PixelRect> Leaks(const PixelRect& r) {
+  return {{r.x0 - 1, r.y0 - 1, r.x1, r.y0}, {r.x0 - 1, r.y0, r.x0, r.y1}};
+}
+
 }  // namespace
+
+RedrawOnly::RedrawOnly(const PixelRect& rect, const FrameBuffers& buffers,
+                       const std::vector<Capsule>& casters, Backdrop* edges)
+    : edges_(edges) {
+  // (blits pass the scissor test: it is off for the copy)
+  RealGl().disable(GL_SCISSOR_TEST);
+  saved_ = edges_ != nullptr &&
+           edges_->Save(Leaks(rect), buffers.frame, buffers.color, buffers.width, buffers.height);
+  clip.open = true;
+  clip.rect = clip.current = rect;
+  clip.frame_buffer = buffers.frame;
+  clip.shadow_buffer = buffers.shadow;
+  clip.casters = &casters;
+  clip.shadow_size = buffers.shadow_size;
+  RealGl().bind_framebuffer(GL_FRAMEBUFFER, buffers.frame);
+  ScissorOn(clip.rect);
+}
+
+RedrawOnly::~RedrawOnly() {
+  clip.open = false;
+  clip.casters = nullptr;
+  RealGl().bind_framebuffer(GL_FRAMEBUFFER, clip.frame_buffer);
+  RealGl().disable(GL_SCISSOR_TEST);
+  if (saved_) edges_->Restore(clip.frame_buffer);
+}
 
 Backdrop::~Backdrop() { Release(); }
 
@@ -215,11 +227,16 @@ void Backdrop::Release() {
   valid_ = false;
 }
 
-bool Backdrop::Save(const PixelRect& rect, unsigned frame_buffer, unsigned color_renderbuffer,
-                    int width, int height) {
+bool Backdrop::Save(const std::vector<PixelRect>& rects, unsigned frame_buffer,
+                    unsigned color_renderbuffer, int width, int height) {
   const Real& gl = RealGl();
   valid_ = false;
-  if (!gl.complete || rect.empty()) return false;
+  saved_.clear();
+  const PixelRect frame{0, 0, width, height};
+  for (const PixelRect& r : rects) {
+    if (!r.Intersected(frame).empty()) saved_.push_back(r.Intersected(frame));
+  }
+  if (!gl.complete || saved_.empty()) return false;
   if (frame_buffer_ == 0 || width != width_ || height != height_) {
     // a colour buffer of the frame's format, size and samples
     GLint format = 0, samples = 0;
@@ -237,16 +254,15 @@ bool Backdrop::Save(const PixelRect& rect, unsigned frame_buffer, unsigned color
     if (!complete) return false;
     width_ = width, height_ = height;
   }
-  Blit(frame_buffer, frame_buffer_, rect);
+  for (const PixelRect& r : saved_) Blit(frame_buffer, frame_buffer_, r);
   gl.bind_framebuffer(GL_FRAMEBUFFER, frame_buffer);
-  saved_ = rect;
   valid_ = true;
   return true;
 }
 
-bool Backdrop::Restore(const PixelRect& rect, unsigned frame_buffer) const {
-  if (!valid_ || !(rect == saved_)) return false;
-  Blit(frame_buffer_, frame_buffer, rect);
+bool Backdrop::Restore(unsigned frame_buffer) const {
+  if (!valid_) return false;
+  for (const PixelRect& r : saved_) Blit(frame_buffer_, frame_buffer, r);
   RealGl().bind_framebuffer(GL_FRAMEBUFFER, frame_buffer);
   return true;
 }

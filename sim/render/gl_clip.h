@@ -45,36 +45,33 @@ struct Capsule {
   float a[3], b[3], radius;
 };
 
-// While it lives, GL draws into the framebuffer `frame_buffer` only inside `rect`, and into the
-// shadow map's `shadow_buffer` (`shadow_size` texels square) only where `casters` project under
-// the matrices set when it is bound; into any other buffer whole (the calling thread's GL
-// context; one scope at a time per thread).
-class RedrawOnly {
- public:
-  RedrawOnly(const PixelRect& rect, unsigned frame_buffer, unsigned shadow_buffer,
-             const std::vector<Capsule>& casters, int shadow_size);
-  ~RedrawOnly();
-  RedrawOnly(const RedrawOnly&) = delete;
-  RedrawOnly& operator=(const RedrawOnly&) = delete;
-};
-
-// A copy of part of a multisampled framebuffer's colour, its samples as they are, to put back
-// later: the scene under the frame's text, which the text is blended over in every frame. Made and
-// used in the calling thread's GL context.
+// A copy of parts of a multisampled framebuffer's colour, their samples as they are, to put back
+// later (the scene under the frame's text, which the text is blended over in every frame; the
+// edges of a redraw). Made and used in the calling thread's GL context.
 class Backdrop {
  public:
   Backdrop() = default;
   ~Backdrop();
   Backdrop(const Backdrop&) = delete;
   Backdrop& operator=(const Backdrop&) = delete;
-  // copies `rect` of the colour of `frame_buffer`, whose colour buffer is `color_renderbuffer`
-  // (a frame of `width` x `height`); false where GL cannot
+  // copies `rects` (each clipped to the frame) of the colour of `frame_buffer`, whose colour buffer
+  // is `color_renderbuffer` (a frame of `width` x `height`); false where GL cannot
+  bool Save(const std::vector<PixelRect>& rects, unsigned frame_buffer, unsigned color_renderbuffer,
+            int width, int height);
   bool Save(const PixelRect& rect, unsigned frame_buffer, unsigned color_renderbuffer, int width,
-            int height);
-  // puts what Save copied back into `frame_buffer`; false where nothing is saved for `rect`
-  bool Restore(const PixelRect& rect, unsigned frame_buffer) const;
+            int height) {
+    return Save(std::vector<PixelRect>{rect}, frame_buffer, color_renderbuffer, width, height);
+  }
+  // puts what Save copied back into `frame_buffer`: all of it, or `rect` where it is what was
+  // saved; false where nothing is saved (for `rect`)
+  bool Restore(unsigned frame_buffer) const;
+  bool Restore(const PixelRect& rect, unsigned frame_buffer) const {
+    return Holds(rect) && Restore(frame_buffer);
+  }
   // whether Restore would put `rect` back
-  bool Holds(const PixelRect& rect) const { return valid_ && rect == saved_; }
+  bool Holds(const PixelRect& rect) const {
+    return valid_ && saved_.size() == 1 && rect == saved_.front();
+  }
   void Forget() { valid_ = false; }
   // frees its GL objects (before the context goes; the destructor does it otherwise)
   void Release();
@@ -82,8 +79,36 @@ class Backdrop {
  private:
   unsigned frame_buffer_ = 0, color_ = 0;
   int width_ = 0, height_ = 0;
-  PixelRect saved_;
+  std::vector<PixelRect> saved_;
   bool valid_ = false;
+};
+
+// the buffers MuJoCo draws a frame into (mjrContext's offFBO, offColor, shadowFBO, shadowSize)
+struct FrameBuffers {
+  unsigned frame = 0, color = 0;  // the multisampled framebuffer, its colour renderbuffer
+  int width = 0, height = 0;
+  unsigned shadow = 0;  // the shadow map's framebuffer, `shadow_size` texels square
+  int shadow_size = 0;
+};
+
+// While it lives, GL draws into the frame's buffer only inside `rect`, and into the shadow map
+// only where `casters` project under the matrices set when it is bound; into any other buffer
+// whole (the calling thread's GL context; one scope at a time per thread). Mesa 22.3's llvmpipe,
+// with 4x multisampling, also writes half the samples of the column left of and the row below a
+// scissor rectangle wherever a triangle or a line crosses them: the scope copies that row and
+// column into `edges` when it opens and puts them back when it closes, so that no pixel outside
+// `rect` changes (render_test checks every pixel outside it).
+class RedrawOnly {
+ public:
+  RedrawOnly(const PixelRect& rect, const FrameBuffers& buffers,
+             const std::vector<Capsule>& casters, Backdrop* edges);
+  ~RedrawOnly();
+  RedrawOnly(const RedrawOnly&) = delete;
+  RedrawOnly& operator=(const RedrawOnly&) = delete;
+
+ private:
+  Backdrop* edges_;
+  bool saved_ = false;
 };
 
 // whether MuJoCo has taken its GL functions from this unit (after its first rendering context)

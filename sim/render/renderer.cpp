@@ -1,8 +1,5 @@
 #include "sim/render/renderer.h"
 
-#include <GL/osmesa.h>
-#include <dlfcn.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,44 +10,13 @@
 
 #include "sim/files/atomic.h"
 #include "sim/render/damage.h"
+#include "sim/render/offscreen.h"
 
 namespace fs = std::filesystem;
 
 namespace sim {
 
 namespace {
-
-// OSMesa, loaded when the first renderer is made: it brings LLVM (about 50 MB resident and 80 ms
-// of relocations), which a run without frames should not pay. MuJoCo finds the GL functions in it
-// by itself (OSMesaGetProcAddress).
-struct OsMesa {
-  decltype(&OSMesaCreateContextExt) create_context = nullptr;
-  decltype(&OSMesaMakeCurrent) make_current = nullptr;
-  decltype(&OSMesaDestroyContext) destroy_context = nullptr;
-};
-
-const OsMesa& LoadOsMesa() {
-  static const OsMesa api = [] {
-    void* lib = nullptr;
-    for (const char* name : kOsMesaLibraries) {
-      if ((lib = dlopen(name, RTLD_NOW | RTLD_GLOBAL)) != nullptr) break;
-    }
-    if (lib == nullptr)
-      throw std::runtime_error(std::string("OSMesa: cannot load libOSMesa: ") + dlerror());
-    OsMesa a;
-    a.create_context =
-        reinterpret_cast<decltype(a.create_context)>(dlsym(lib, "OSMesaCreateContextExt"));
-    a.make_current = reinterpret_cast<decltype(a.make_current)>(dlsym(lib, "OSMesaMakeCurrent"));
-    a.destroy_context =
-        reinterpret_cast<decltype(a.destroy_context)>(dlsym(lib, "OSMesaDestroyContext"));
-    if (!a.create_context || !a.make_current || !a.destroy_context) {
-      dlclose(lib);
-      throw std::runtime_error("OSMesa: libOSMesa lacks the context functions");
-    }
-    return a;
-  }();
-  return api;
-}
 
 // a polyline as line geoms of `width` pixels, `lift` metres above its points (leaving room for
 // the arrows and hands drawn after it); specular < 0: MuJoCo's default
@@ -105,40 +71,29 @@ int OverlayFontScale(int height) {
 }
 
 struct FrameRenderer::Gl {
-  OSMesaContext context = nullptr;
-  std::vector<uint8_t> buffer;
+  Gl(int width, int height) : context(width, height) {}
+  OffscreenContext context;  // (made first, gone last)
   mjvScene scene;
   mjvOption option;
   mjvCamera camera;
   mjrContext render;
   SceneDamage damage;
   Backdrop backdrop;  // the scene under the text
+  Backdrop edges;     // the pixels around a redraw (gl_clip.h)
 };
 
 FrameRenderer::FrameRenderer(const mjModel* m, const RenderOptions& options,
                              const std::string& case_name, const std::string& out_dir)
-    : model_(m),
-      options_(options),
-      case_name_(case_name),
-      out_dir_(out_dir),
-      gl_(std::make_unique<Gl>()) {
+    : model_(m), options_(options), case_name_(case_name), out_dir_(out_dir) {
   if (options.width > m->vis.global.offwidth || options.height > m->vis.global.offheight) {
     throw std::runtime_error("render size exceeds the scene's off-screen buffer");
   }
   for (const std::string& c : options.cameras) {
     if (CameraId(c) < 0) throw std::runtime_error("the scene has no camera '" + c + "'");
   }
+  gl_ = std::make_unique<Gl>(options.width, options.height);
 
-  // the OSMesa context first, then MuJoCo's rendering context in it
-  const OsMesa& osmesa = LoadOsMesa();
-  gl_->context = osmesa.create_context(OSMESA_RGBA, 24, 8, 0, nullptr);
-  if (gl_->context == nullptr) throw std::runtime_error("OSMesa: cannot create a context");
-  gl_->buffer.resize(static_cast<size_t>(options.width) * options.height * 4);
-  if (!osmesa.make_current(gl_->context, gl_->buffer.data(), GL_UNSIGNED_BYTE, options.width,
-                           options.height)) {
-    osmesa.destroy_context(gl_->context);
-    throw std::runtime_error("OSMesa: cannot make the context current");
-  }
+  // (the OSMesa context first, then MuJoCo's rendering context in it)
   mjv_defaultScene(&gl_->scene);
   mjv_defaultOption(&gl_->option);
   mjv_defaultCamera(&gl_->camera);
@@ -190,10 +145,10 @@ FrameRenderer::~FrameRenderer() {
     }
   }
   gl_->backdrop.Release();
+  gl_->edges.Release();
   mjr_freeContext(&gl_->render);
   mjv_freeScene(&gl_->scene);
   if (copy_ != nullptr) mj_deleteData(copy_);
-  LoadOsMesa().destroy_context(gl_->context);
 }
 
 fs::path FrameRenderer::Staging(const std::string& camera) const {
@@ -299,8 +254,10 @@ std::vector<PixelRect> FrameRenderer::RenderScene(mjvScene* scn, const PixelRect
     if (!(changed == whole)) {
       // the scene without the lines that cannot draw in `rect` (each line is a draw of its own,
       // in two passes: most of what a small redraw costs)
+      const FrameBuffers buffers{con.offFBO,      con.offColor,  options_.width,
+                                 options_.height, con.shadowFBO, con.shadowSize};
       auto redraw = [&](const PixelRect& rect) {
-        const RedrawOnly only(rect, con.offFBO, con.shadowFBO, damage.moved(), con.shadowSize);
+        const RedrawOnly only(rect, buffers, damage.moved(), &gl_->edges);
         damage.KeptFor(rect, *scn, &kept_);
         struct Swap {  // the scene's own geoms back, whatever mjr_render does
           mjvScene* scn;
@@ -312,9 +269,7 @@ std::vector<PixelRect> FrameRenderer::RenderScene(mjvScene* scn, const PixelRect
         scn->ngeom = static_cast<int>(kept_.size());
         mjr_render(viewport, scn, &con);
       };
-      // (the scene under the text first, what changed last: a redraw's edge rows may not be
-      // those of the frame drawn whole where it cuts through what moved, and the edges of what
-      // changed lie clear of it, by its margin)
+      // (each redraw changes its rectangle's pixels alone, so the two may come in any order)
       const PixelRect under = text.United(last_text);
       const bool restore = !under.empty() && text == last_text &&
                            changed.Intersected(text).empty() && gl_->backdrop.Holds(text);

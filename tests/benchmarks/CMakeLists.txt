@@ -7,7 +7,7 @@ target_link_libraries(controller_bench PRIVATE app benchmark::benchmark ${orocos
 target_include_directories(controller_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 
 add_executable(render_bench render_bench.cpp)
-target_link_libraries(render_bench PRIVATE app benchmark::benchmark PkgConfig::OSMESA)
+target_link_libraries(render_bench PRIVATE app benchmark::benchmark)
 
 add_executable(batch_bench batch_bench.cpp)
 target_link_libraries(batch_bench PRIVATE benchmark::benchmark)

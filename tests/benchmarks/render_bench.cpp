@@ -9,7 +9,6 @@
 // and a rendered run (case VI, 3 s at 30 frames/s) against the bare time of its frames and against
 // the same run with every frame drawn whole, which tools/bench.sh reads from these figures. They
 // report; they do not fail.
-#include <GL/osmesa.h>
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
@@ -25,6 +24,7 @@
 #include "sim/plant/plant_model.h"
 #include "sim/plant/scene.h"
 #include "sim/render/image.h"
+#include "sim/render/offscreen.h"
 #include "sim/render/renderer.h"
 #include "tests/benchmarks/scratch.h"
 
@@ -89,13 +89,8 @@ void SizeArgs(benchmark::internal::Benchmark* b) {
 void BM_BareMujocoFrame(benchmark::State& state) {
   const Scene& s = TheScene();
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
-  OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
-  std::vector<uint8_t> buffer(static_cast<size_t>(w) * h * 4), rgb(static_cast<size_t>(w) * h * 3);
-  if (context == nullptr || !OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, w, h)) {
-    if (context != nullptr) OSMesaDestroyContext(context);
-    state.SkipWithError("OSMesa: no context");
-    return;
-  }
+  const sim::OffscreenContext context(w, h);
+  std::vector<uint8_t> rgb(static_cast<size_t>(w) * h * 3);
   mjvScene scene;
   mjvOption option;
   mjvCamera camera;
@@ -118,7 +113,6 @@ void BM_BareMujocoFrame(benchmark::State& state) {
   }
   mjr_freeContext(&render);
   mjv_freeScene(&scene);
-  OSMesaDestroyContext(context);
 }
 BENCHMARK(BM_BareMujocoFrame)->Apply(SizeArgs);
 

@@ -16,6 +16,7 @@
 #include "sim/experiment/scenario_reader.h"
 #include "sim/plant/plant_model.h"
 #include "sim/plant/scene.h"
+#include "sim/render/offscreen.h"
 #include "sim/render/renderer.h"
 #include "sim/render/whiteboard.h"
 #include "support/process.h"
@@ -365,6 +366,85 @@ TEST(Render, AnUnchangedSceneIsNotDrawnAgainAndTheTextIsBlendedOverTheSceneOnly)
   }
   EXPECT_EQ(frame(dir / "part", 0), frame(dir / "whole", 0));
   EXPECT_TRUE(frame(dir / "part", 3) == frame(dir / "whole", 1)) << "the narrower text's frame";
+}
+
+// A redraw confined to a rectangle (sim/render/gl_clip.h) changes the pixels of the rectangle, each
+// as the whole frame has it, and no pixel outside it: every geom recoloured, redrawn in
+// rectangles that cut through the arm, the board and the table, at even and odd offsets.
+// (Mesa 22.3's llvmpipe, with 4x multisampling, writes half the samples of the column left of and
+// the row below a scissor rectangle wherever a triangle or a line crosses them.)
+TEST(Render, ARedrawInARectangleChangesItsPixelsAndNoOthers) {
+  Fixture f;
+  constexpr int kWidth = 320, kHeight = 240;
+  const OffscreenContext context(kWidth, kHeight);
+  mjvScene scn;
+  mjvOption option;
+  mjvCamera camera;
+  mjrContext con;
+  mjv_defaultScene(&scn);
+  mjv_defaultOption(&option);
+  mjv_defaultCamera(&camera);
+  mjr_defaultContext(&con);
+  mjv_makeScene(f.model.get(), &scn, f.model->ngeom + 100);
+  mjr_makeContext(f.model.get(), &con, mjFONTSCALE_100);
+  mjr_setBuffer(mjFB_OFFSCREEN, &con);
+  ASSERT_TRUE(Intercepting()) << "MuJoCo takes its GL functions through gl_clip";
+  ASSERT_GT(f.model->vis.quality.offsamples, 1) << "the frames are multisampled";
+  camera.type = mjCAMERA_FIXED;
+  camera.fixedcamid = mj_name2id(f.model.get(), mjOBJ_CAMERA, "overview");
+  mjv_updateScene(f.model.get(), f.data.get(), &option, nullptr, &camera, mjCAT_ALL, &scn);
+  const mjrRect viewport{0, 0, kWidth, kHeight};
+  const auto pixels = [&] {
+    std::vector<uint8_t> rgb(static_cast<size_t>(kWidth) * kHeight * 3);
+    mjr_readPixels(rgb.data(), nullptr, viewport, &con);
+    return rgb;
+  };
+  std::vector<mjvGeom> plain(scn.geoms, scn.geoms + scn.ngeom), recoloured = plain;
+  for (mjvGeom& g : recoloured) {
+    for (int k = 0; k < 3; ++k) g.rgba[k] = 1.0f - 0.8f * g.rgba[k];
+  }
+  const auto draw = [&](const std::vector<mjvGeom>& geoms) {
+    std::copy(geoms.begin(), geoms.end(), scn.geoms);
+    mjr_render(viewport, &scn, &con);
+  };
+  draw(plain);
+  const std::vector<uint8_t> before = pixels();
+  draw(recoloured);
+  const std::vector<uint8_t> after = pixels();
+  ASSERT_NE(before, after);
+  const FrameBuffers buffers{con.offFBO, con.offColor,  kWidth,
+                             kHeight,    con.shadowFBO, con.shadowSize};
+  Backdrop edges;
+  for (const PixelRect& rect : {PixelRect{100, 60, 220, 180}, PixelRect{101, 33, 187, 97},
+                                PixelRect{0, 0, 160, 121}, PixelRect{57, 90, 320, 200}}) {
+    SCOPED_TRACE(testing::Message() << "columns " << rect.x0 << "-" << rect.x1 << ", rows "
+                                    << rect.y0 << "-" << rect.y1);
+    draw(plain);
+    std::copy(recoloured.begin(), recoloured.end(), scn.geoms);
+    {
+      const RedrawOnly only(rect, buffers, {}, &edges);
+      mjr_render(viewport, &scn, &con);
+    }
+    const std::vector<uint8_t> redrawn = pixels();
+    int outside = 0, inside = 0, changed = 0;
+    for (int y = 0; y < kHeight; ++y) {
+      for (int x = 0; x < kWidth; ++x) {
+        const size_t i = (static_cast<size_t>(y) * kWidth + x) * 3;
+        const bool in = x >= rect.x0 && x < rect.x1 && y >= rect.y0 && y < rect.y1;
+        const std::vector<uint8_t>& expected = in ? after : before;
+        if (!std::equal(expected.begin() + i, expected.begin() + i + 3, redrawn.begin() + i)) {
+          ++(in ? inside : outside);
+        }
+        changed += in && !std::equal(before.begin() + i, before.begin() + i + 3, after.begin() + i);
+      }
+    }
+    EXPECT_EQ(outside, 0) << "pixels outside the rectangle changed";
+    EXPECT_EQ(inside, 0) << "pixels inside it are not the whole frame's";
+    EXPECT_GT(changed, rect.area() / 2) << "(the recolouring shows in the rectangle)";
+  }
+  edges.Release();
+  mjr_freeContext(&con);
+  mjv_freeScene(&scn);
 }
 
 // A frame redraws only what changed since the frame before (sim/render/damage.h): the arm, its

@@ -92,7 +92,8 @@ testbed_layer(files SOURCES sim/files/atomic.cpp sim/files/digest.cpp)
 testbed_layer(render
   SOURCES sim/render/damage.cpp sim/render/gl_clip.cpp sim/render/image.cpp sim/render/ink.cpp
     sim/render/offscreen.cpp sim/render/renderer.cpp sim/render/video.cpp sim/render/whiteboard.cpp
-  LINKS PUBLIC plant PRIVATE files PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
+  LINKS PUBLIC plant PRIVATE files nlohmann_json::nlohmann_json PNG::PNG Threads::Threads
+    ${CMAKE_DL_LIBS})
 target_include_directories(render PRIVATE ${OSMESA_INCLUDE_DIRS})
 # MuJoCo looks OSMesa's GL functions up through the executable's own OSMesaGetProcAddress
 # (sim/render/gl_clip.h): every program that renders exports it

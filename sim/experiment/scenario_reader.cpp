@@ -134,6 +134,8 @@ ModelMismatch ReadPlant(MapReader& r, int n, const std::string& scenario_path,
     r.Record("urdf",
              (ec ? std::filesystem::path(robot_urdf) : absolute).lexically_normal().string());
   }
+  // (the plant's URDF has the robot's joints: a list of another length names the plant's file)
+  if (r.Has("urdf")) r.SetRobot(std::filesystem::path(p.urdf).filename().string());
   p.link_mass_scale = r.PerJoint("link_mass_scale", Eigen::VectorXd::Ones(n), n);
   ReadNumbers(r, {{"tool_mass_scale", &p.tool_mass_scale}, {"friction_scale", &p.friction_scale}});
   r.Check([&] { p.Validate(n); });

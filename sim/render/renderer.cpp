@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "sim/files/atomic.h"
@@ -349,19 +350,16 @@ void FrameRenderer::Finish() {
   cv_.notify_all();
   if (writer_.joinable()) writer_.join();
   if (!writer_error_.empty()) throw std::runtime_error(writer_error_);
-  auto quoted = [](const std::string& text) {
-    std::string q = "\"";
-    for (const char ch : text)
-      q += ch == '"' || ch == '\\' ? std::string("\\") + ch : std::string(1, ch);
-    return q + "\"";
-  };
   for (const std::string& c : options_.cameras) {
     // the run's directory, and the same from the frames' (found again once both have moved)
     const fs::path frames = fs::absolute(fs::path(out_dir_) / c).lexically_normal();
     std::ofstream out(Staging(c) / "run.json");  // (in the staging: in place with the frames)
-    out << "{\"run\": " << quoted(run_dir_)
-        << ", \"from_frames\": " << quoted(fs::path(run_dir_).lexically_relative(frames).string())
-        << ", \"seed\": " << seed_ << ", \"scenario\": " << quoted(scenario_digest_) << "}\n";
+    const nlohmann::ordered_json made_by = {
+        {"run", run_dir_},
+        {"from_frames", fs::path(run_dir_).lexically_relative(frames).string()},
+        {"seed", seed_},
+        {"scenario", scenario_digest_}};
+    out << made_by.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     if (!out) throw std::runtime_error((Staging(c) / "run.json").string() + ": cannot write");
     out.close();
     CommitAtomicDirectory(Staging(c).string(), (fs::path(out_dir_) / c).string());
@@ -369,8 +367,8 @@ void FrameRenderer::Finish() {
     if (!options_.mp4) fs::remove(fs::path(out_dir_) / (c + ".mp4"));
   }
   // the cameras an earlier run into this run's directory drew and this one did not: their frames
-  // and videos are of that run, and would pass for this one's (their run.json names its folder)
-  const std::string this_run = "{\"run\": " + quoted(run_dir_) + ",";
+  // and videos are of that run, and would pass for this one's (their run.json names its folder,
+  // maybe by another path: through a link)
   std::error_code ec;
   for (fs::directory_iterator entry(out_dir_, ec), end; !ec && entry != end; entry.increment(ec)) {
     const std::string name = entry->path().filename().string();
@@ -378,9 +376,11 @@ void FrameRenderer::Finish() {
         std::find(options_.cameras.begin(), options_.cameras.end(), name) != options_.cameras.end())
       continue;
     std::ifstream in(entry->path() / "run.json");
-    std::string made_by;
-    std::getline(in, made_by);
-    if (made_by.rfind(this_run, 0) != 0) continue;  // (another run's, rendered here: not ours)
+    const nlohmann::json made_by = nlohmann::json::parse(in, nullptr, false);
+    if (!made_by.is_object() || !made_by.contains("run") || !made_by["run"].is_string()) continue;
+    const std::string run = made_by["run"].get<std::string>();
+    std::error_code same;
+    if (run != run_dir_ && !fs::equivalent(run, run_dir_, same)) continue;  // (another run's)
     std::error_code removed;
     fs::remove_all(entry->path(), removed);
     fs::remove(fs::path(out_dir_) / (name + ".mp4"), removed);

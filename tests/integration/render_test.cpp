@@ -593,6 +593,12 @@ TEST(Render, ARunRemovesTheCamerasItsEarlierSelfDrewAndItDoesNot) {
   EXPECT_FALSE(fs::exists(frames / "board")) << "the run before's camera";
   EXPECT_FALSE(fs::exists(frames / "board.mp4")) << "and its video";
   EXPECT_TRUE(fs::exists(frames / "side" / "frame_00000.png")) << "another run's camera";
+  // and the same where the results folder was reached by another path (a link)
+  fs::create_directory_symlink(dir / "results", dir / "link");
+  ASSERT_EQ(testing_support::Shell(run("link", "overview,board")).code, 0);
+  ASSERT_TRUE(fs::exists(frames / "board" / "frame_00000.png"));
+  ASSERT_EQ(testing_support::Shell(run("results", "overview")).code, 0);
+  EXPECT_FALSE(fs::exists(frames / "board")) << "the run before's camera, through the link";
   fs::remove_all(dir);
 }
 

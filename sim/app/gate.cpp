@@ -290,7 +290,9 @@ void RefuseToUpdateFrom(const GateOptions& o, const CaseRuns& cases, const CaseS
                     " have no results here, and an update would drop them from it (run every " +
                     "case of the baseline, or remove the file to start a new one)" + kept);
   }
-  // a baseline of one set-up (the ideal robot, a profile's) is not overwritten with another's
+  // a baseline of one set-up (the ideal robot, a profile's) is not overwritten with another's,
+  // unless the set-up was meant to change (--new-setup)
+  if (o.new_setup) return;
   for (const auto& [name, recorded] : last.setup) {
     if (!setups.count(name)) continue;
     const std::string difference = Difference(setups.at(name).front(), recorded);
@@ -300,7 +302,9 @@ void RefuseToUpdateFrom(const GateOptions& o, const CaseRuns& cases, const CaseS
                     " ran on another set-up than the baseline " + o.baseline +
                     " was measured on: " + difference +
                     ": an update would put another set-up's figures in its place (write that " +
-                    "baseline to a file of its own, or remove this one to start a new one)" + kept);
+                    "baseline to a file of its own; where the set-up itself was meant to change, "
+                    "--update --new-setup)" +
+                    kept);
   }
 }
 
@@ -425,8 +429,9 @@ int Check(const GateOptions& o, std::string* report) {
                         RepDirectoryName(runs[i].rep) + " ran on another set-up than the " +
                         "baseline " + o.baseline + " was measured on: " + difference +
                         ": not comparable (a profile, a --set of the robot's keys or changed "
-                        "defaults; check them against a baseline measured on their set-up, or "
-                        "measure one: remove the file and --update)");
+                        "defaults; check them against a baseline measured on their set-up, or, "
+                        "where the set-up itself was meant to change, measure this one again "
+                        "with --update --new-setup)");
       }
     }
     std::vector<std::string> failures;

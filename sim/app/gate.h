@@ -26,8 +26,9 @@ class GateError : public std::runtime_error {
 struct GateOptions {
   std::string results_dir;
   std::string baseline;
-  std::string junit;    // default: <results_dir>/junit.xml
-  bool update = false;  // rewrite the baseline from the results (values, spreads, tolerances)
+  std::string junit;       // default: <results_dir>/junit.xml
+  bool update = false;     // rewrite the baseline from the results (values, spreads, tolerances)
+  bool new_setup = false;  // an update may replace the baseline's set-up with the runs'
 };
 
 int CheckRegression(const GateOptions& options, std::string* report);

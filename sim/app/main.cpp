@@ -6,7 +6,7 @@
 //                 [--sweep key.path=v1,v2 ...] [--sweep-file FILE] [--emit-jobs FILE]
 //   testbed summary DIR                          the tables of the runs under DIR
 //   testbed report DIR                           report.md with the figures
-//   testbed check DIR --baseline FILE [--junit FILE] [--update]   the regression gate
+//   testbed check DIR --baseline FILE [--junit FILE] [--update [--new-setup]]   the regression gate
 //   testbed scene SCENARIO [-o scene.xml]      the generated MuJoCo scene, for viewing
 //   testbed scenario SCENARIO [--set ...]      the scenario as it runs, every default included
 //   testbed keys                               every key and column of the output files
@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
   std::string scenario_path, out_dir = "results", scene_out, emit_jobs, sweep_file, baseline, junit;
   std::vector<std::string> overrides, scenarios, sweeps;
   std::string profile;
-  bool update = false, resume = false;
+  bool update = false, new_setup = false, resume = false;
   // rendering
   bool render = false, render_all = false, mp4 = false, render_whole = false;
   std::string cameras = "overview", size = "1280x720", render_dir = "renders";
@@ -195,7 +195,13 @@ int main(int argc, char** argv) {
   check->add_option("dir", out_dir, "results directory")->required();
   check->add_option("--baseline", baseline, "baseline YAML file")->required();
   check->add_option("--junit", junit, "JUnit XML output (default: DIR/junit.xml)");
-  check->add_flag("--update", update, "rewrite the baseline from the results");
+  CLI::Option* update_flag =
+      check->add_flag("--update", update, "rewrite the baseline from the results");
+  check
+      ->add_flag("--new-setup", new_setup,
+                 "with --update: the runs' set-up replaces the baseline's (after a change of the "
+                 "set-up's defaults)")
+      ->needs(update_flag);
 
   CLI::App* scene = app.add_subcommand("scene", "write the generated MuJoCo scene of a scenario");
   scene->add_option("scenario", scenario_path, "scenario YAML file")
@@ -332,7 +338,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*check) {
-      sim::GateOptions options{out_dir, baseline, junit, update};
+      sim::GateOptions options{out_dir, baseline, junit, update, new_setup};
       std::string report;
       const int code = sim::CheckRegression(options, &report);
       std::printf("%s", report.c_str());

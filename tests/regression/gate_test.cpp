@@ -341,6 +341,27 @@ TEST(Gate, RefusesRunsOfAnotherSetUpAndWillNotUpdateTheBaselineFromThem) {
             std::string::npos)
       << update.output;
   EXPECT_EQ(Slurp(one), before);
+  EXPECT_NE(update.output.find("where the set-up itself was meant to change, --update --new-setup"),
+            std::string::npos)
+      << update.output;
+  // --new-setup is an update's alone
+  EXPECT_EQ(Shell(kTestbed + " check " + out.string() + " --baseline " + one + " --new-setup").code,
+            2);
+  EXPECT_EQ(Slurp(one), before);
+  // where the set-up itself was meant to change (a changed default), --update --new-setup puts
+  // the runs' set-up and figures in the baseline's place, which then judges them
+  const fs::path changed = Fresh("gate_setup_changed") / "baseline.yaml";
+  fs::create_directories(changed.parent_path());
+  fs::copy_file(one, changed);
+  ASSERT_EQ(Shell(kTestbed + " check " + out.string() + " --baseline " + changed.string() +
+                  " --update --new-setup")
+                .code,
+            0);
+  EXPECT_EQ(
+      YAML::LoadFile(changed.string())["measured"]["I"]["setup"]["interface.command_delay_periods"]
+          .as<int>(),
+      1);
+  EXPECT_EQ(Shell(kTestbed + " check " + out.string() + " --baseline " + changed.string()).code, 0);
 
   // a baseline written from them records their set-up, and judges them
   const fs::path own = Fresh("gate_setup_own") / "baseline.yaml";

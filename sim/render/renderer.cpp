@@ -196,9 +196,22 @@ void FrameRenderer::Draw(const mjData* d, int camera, const std::vector<PushArro
     g->category = mjCAT_DECOR;
   }
 
-  // the text
+  // the text: the case, the caption's lines where they fit in 60 % of the frame's width and half
+  // its height with the lines below them (a small frame shows the case, the time and the error
+  // alone: MuJoCo's font is no smaller than 50 %), the time and the circle error
   std::string labels = "case", values = case_name_;
-  for (const auto& [label, value] : caption_) labels += "\n" + label, values += "\n" + value;
+  {
+    std::string with_labels = labels, with_values = values;
+    for (const auto& [label, value] : caption_) {
+      with_labels += "\n" + label, with_values += "\n" + value;
+    }
+    const PixelRect bound =
+        OverlayBound(with_labels + "\ntime\ncircle error", with_values + "\n0.000 s\n0.0 um",
+                     gl_->render, options_.width, options_.height);
+    if (bound.x1 <= 0.6 * options_.width && bound.y1 - bound.y0 <= 0.5 * options_.height) {
+      labels = with_labels, values = with_values;
+    }
+  }
   char now[64];
   std::snprintf(now, sizeof(now), "\n%.3f s\n%.1f um", d->time, circle_error * 1e6);
   labels += "\ntime\ncircle error";

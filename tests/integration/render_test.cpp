@@ -224,6 +224,18 @@ TEST(Render, TheOverlaysTextKeepsItsShareOfTheFrame) {
   }
   EXPECT_GT(covered, 0);
   EXPECT_LT(covered, frame.width * frame.height / 6) << covered;
+  // at 320 x 180 (the font no smaller) the caption's lines would cover most of the frame: the
+  // case, the time and the error alone
+  options.width = 320;
+  options.height = 180;
+  FrameRenderer thumbnail(f.model.get(), options, "V", testing_support::TempPath("small").string());
+  thumbnail.SetCaption(
+      {{"law", "Voigt: Md 2, Cd 60, Kd 100"}, {"levels", "tip position > joint 1 wag > Voigt"}});
+  FrameRenderer uncaptioned(f.model.get(), options, "V",
+                            testing_support::TempPath("small").string());
+  const Image small = thumbnail.Capture(f.data.get(), "overview", {}, InkTrail(0.0));
+  EXPECT_TRUE(small.pixels ==
+              uncaptioned.Capture(f.data.get(), "overview", {}, InkTrail(0.0)).pixels);
 }
 
 // The desired circle is drawn on the board where the camera projects it, and the overlay carries

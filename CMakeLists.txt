@@ -23,6 +23,17 @@ if(TESTBED_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# the sanitizers' options and LeakSanitizer's suppressions, built into each program of a
+# sanitized build (tests/sanitizer/defaults.cpp)
+if(TESTBED_SANITIZE OR TESTBED_FUZZ)
+  add_library(sanitizer_defaults OBJECT tests/sanitizer/defaults.cpp)
+endif()
+function(testbed_sanitizer_defaults target)
+  if(TARGET sanitizer_defaults)
+    target_link_libraries(${target} PRIVATE sanitizer_defaults)
+  endif()
+endfunction()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml)
@@ -120,6 +131,7 @@ set_source_files_properties(sim/app/source_paths.cpp PROPERTIES SKIP_UNITY_BUILD
 
 add_executable(testbed sim/app/main.cpp)
 target_link_libraries(testbed PRIVATE app CLI11::CLI11)
+testbed_sanitizer_defaults(testbed)
 target_compile_options(testbed PRIVATE ${TESTBED_WARNINGS})
 
 if(TESTBED_FUZZ)
@@ -127,6 +139,7 @@ if(TESTBED_FUZZ)
   foreach(target scenario_fuzzer urdf_fuzzer set_fuzzer)
     add_executable(${target} tests/fuzz/${target}.cpp)
     target_link_libraries(${target} PRIVATE app)
+    testbed_sanitizer_defaults(${target})
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
     target_compile_definitions(${target} PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()

@@ -20,14 +20,9 @@ function(testbed_add_test name label)
   # the test files of a suite compiled together (each file's helpers in a namespace of its
   # name): gtest's and Eigen's templates are instantiated once a batch, not once a file
   set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${TESTBED_TEST_BATCH})
-  set(environment "")
-  if(TESTBED_SANITIZE)
-    # Mesa's OSMesa keeps a few allocations for the process's life; everything else must be clean
-    set(environment "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp:print_suppressions=0"
-                    "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
-  endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT "${environment}"
-                       DISCOVERY_TIMEOUT 60)
+  # (under the sanitizers, their options are built in: tests/sanitizer/defaults.cpp)
+  testbed_sanitizer_defaults(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # the references the tests compare with (Eigen's decompositions), compiled once for every suite,

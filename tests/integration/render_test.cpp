@@ -427,6 +427,7 @@ TEST(Render, ARedrawInARectangleChangesItsPixelsAndNoOthers) {
   const FrameBuffers buffers{con.offFBO, con.offColor,  kWidth,
                              kHeight,    con.shadowFBO, con.shadowSize};
   Backdrop edges;
+  const std::vector<Capsule> no_casters;  // (the shadows as they were)
   for (const PixelRect& rect : {PixelRect{100, 60, 220, 180}, PixelRect{101, 33, 187, 97},
                                 PixelRect{0, 0, 160, 121}, PixelRect{57, 90, 320, 200}}) {
     SCOPED_TRACE(testing::Message() << "columns " << rect.x0 << "-" << rect.x1 << ", rows "
@@ -434,7 +435,7 @@ TEST(Render, ARedrawInARectangleChangesItsPixelsAndNoOthers) {
     draw(plain);
     std::copy(recoloured.begin(), recoloured.end(), scn.geoms);
     {
-      const RedrawOnly only(rect, buffers, {}, &edges);
+      const RedrawOnly only(rect, buffers, no_casters, &edges);
       mjr_render(viewport, &scn, &con);
     }
     const std::vector<uint8_t> redrawn = pixels();

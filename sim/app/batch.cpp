@@ -38,6 +38,8 @@ namespace {
 struct Job {
   std::vector<std::string> args;  // the whole command line
   std::string label;
+  std::string source;  // the scenario file as given
+  std::string case_name;
   fs::path dir;  // the run's directory
   int rep = 0;
   std::string scenario;                              // its resolved scenario, as the run records it
@@ -154,6 +156,7 @@ void RecordCrash(const Job& job, int status, const std::string& said) {
   }
   RunSummary record;
   record.complete = false;
+  record.tracking = "not judged: the run stopped";
   const std::string reason = said.rfind("error: ", 0) == 0 ? said.substr(7) : said;
   record.status =
       WIFSIGNALED(status)
@@ -320,9 +323,24 @@ int RunBatch(const BatchOptions& o) {
         job.label = (is_sweep ? PointDirectoryName(p) + "/" : "") + CaseDirectoryName(s.case_name) +
                     "/" + RepDirectoryName(r);
         job.scenario = ResolvedText(s);
+        job.source = path;
+        job.case_name = s.case_name;
         jobs.push_back(job);
       }
     }
+  }
+  // one run a directory: two scenarios of one case name would write over each other's runs
+  std::map<fs::path, const Job*> by_dir;
+  for (const Job& job : jobs) {
+    const auto [first, fresh] = by_dir.emplace(job.dir, &job);
+    if (fresh) continue;
+    const Job& other = *first->second;
+    throw ScenarioError(
+        (other.source == job.source
+             ? job.source + " is given twice"
+             : other.source + " and " + job.source + " are both case '" + job.case_name + "'") +
+        ": their runs would write into one directory, " + job.dir.string() +
+        "; give each scenario its own case name (or run them into separate --out folders)");
   }
   // never mixed into what is there (--resume reruns what differs, --force runs regardless)
   auto refuse_mixing = [&] {

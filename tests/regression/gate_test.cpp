@@ -847,6 +847,38 @@ TEST(Batch, NeverMixesItsRunsWithOthers) {
 
 // --resume runs again what differs, in place of what was there; a run that fails in place of
 // another leaves its record alone in the directory, and the tables count it as failed
+// two scenarios of one case name (a copy with one law changed) would write into one run's
+// directory, one run over the other: the batch refuses them before anything runs, as it does one
+// file given twice
+TEST(Batch, RefusesTwoScenariosOfOneCaseName) {
+  const fs::path dir = Fresh("same_case");
+  fs::create_directories(dir);
+  std::string text = Slurp(kSource + "/scenarios/case_3.yaml");
+  text.replace(text.find("type: voigt"), 11, "type: maxwell");
+  text.replace(text.find("../models/"), 10, std::string(kSource) + "/models/");
+  std::ofstream(dir / "maxwell.yaml") << text;
+  const std::string voigt = kSource + "/scenarios/case_3.yaml",
+                    maxwell = (dir / "maxwell.yaml").string();
+  const fs::path out = dir / "out";
+  for (const std::string& jobs :
+       {std::string(""), std::string("--emit-jobs ") + (dir / "jobs.txt").string()}) {
+    SCOPED_TRACE(jobs);
+    const Outcome o = Shell(Batch(voigt + " " + maxwell, 2, out, jobs));
+    EXPECT_EQ(o.code, 2) << o.output;
+    EXPECT_NE(o.output.find(voigt + " and " + maxwell +
+                            " are both case 'III': their runs would "
+                            "write into one directory, " +
+                            (out / "case_III" / "rep_00").string()),
+              std::string::npos)
+        << o.output;
+    EXPECT_FALSE(fs::exists(out)) << "nothing is written";
+  }
+  const Outcome twice = Shell(Batch(voigt + " " + voigt, 1, out));
+  EXPECT_EQ(twice.code, 2) << twice.output;
+  EXPECT_NE(twice.output.find(voigt + " is given twice"), std::string::npos) << twice.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Batch, AResumedOrForcedRunReplacesTheLastOneWhole) {
   const std::string one = kSource + "/scenarios/case_1.yaml";
   const fs::path out = Fresh("replace_run");
@@ -869,6 +901,7 @@ TEST(Batch, AResumedOrForcedRunReplacesTheLastOneWhole) {
   const nlohmann::json killed =
       testing_support::ReadJson((out / "case_I" / "rep_00" / "summary.json").string());
   EXPECT_EQ(killed.at("status").get<std::string>().rfind("crashed: signal 9", 0), 0u) << killed;
+  EXPECT_EQ(killed.at("tracking").get<std::string>(), "not judged: the run stopped") << killed;
   EXPECT_FALSE(fs::exists(out / "case_I" / "rep_00" / "timeseries.csv"));
   EXPECT_NE(Slurp(out / "summary.csv").find("I,2,1,"), std::string::npos)
       << Slurp(out / "summary.csv");

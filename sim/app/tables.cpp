@@ -117,9 +117,9 @@ std::string WriteBatchSummary(const std::string& out_dir) {
     for (const std::string& f : figures) {
       const Spread spread = SpreadOf(summaries, f);
       const bool any = spread.count > 0;
-      for (double v : {any ? spread.mean : NAN, any ? spread.min : NAN, any ? spread.max : NAN}) {
+      for (double v : {spread.mean, spread.min, spread.max}) {
         csv += ',';
-        AppendNumber(csv, v);
+        if (any) AppendNumber(csv, v);  // (empty: no repetition gave the figure)
       }
     }
     csv += ',';

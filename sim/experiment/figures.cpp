@@ -84,8 +84,9 @@ std::vector<PushRecord> PushFigures(const Trace& trace, const Trace* reference,
   auto index_at = [&](double time) {
     return std::clamp(static_cast<int>(std::lround((time - trace.t(0)) / dt)), 0, N - 1);
   };
-  double worst_observer = 0.0, worst_ratio = 0.0;
-  double largest_peak = 0.0, largest_settled = 0.0;
+  // (NaN: no push gave the figure; written as null)
+  double worst_observer = NAN, worst_ratio = NAN;
+  double largest_peak = NAN, largest_settled = NAN;
   double hat_min = 0.0, hat_max = 0.0, delay_sum = 0.0;
   int delays = 0, responses = 0, peak_with = 0, settled_with = 0;
   for (size_t p = 0; p < pushes.size(); ++p) {
@@ -120,6 +121,9 @@ std::vector<PushRecord> PushFigures(const Trace& trace, const Trace* reference,
     hat_max = list.empty() ? push_max : std::max(hat_max, push_max);
 
     PushRecord r;
+    // a push still acting when the run ended (or stopped) has no settled figures: what follows
+    // it was not seen
+    r.ended = spec.start_s + spec.duration_s <= trace.t(N - 1) + 0.5 * dt;
     r.start_s = spec.start_s;
     r.duration_s = spec.duration_s;
     r.body = spec.body;
@@ -130,10 +134,10 @@ std::vector<PushRecord> PushFigures(const Trace& trace, const Trace* reference,
     r.observer_rms_error_fraction = peak_norm > 0.0 ? rms / peak_norm : 0.0;
     r.tau_ext_hat_min_nm = push_min;
     r.tau_ext_hat_max_nm = push_max;
-    worst_observer = std::max(worst_observer, r.observer_rms_error_fraction);
+    worst_observer = std::fmax(worst_observer, r.observer_rms_error_fraction);
 
     // displacement against the push-free reference run
-    if (reference != nullptr && reference->size == N) {
+    if (reference != nullptr && reference->size == N && r.ended) {
       auto offset = [&](int k) -> Eigen::VectorXd {
         return (trace.q_true.row(k) - reference->q_true.row(k)).transpose();
       };
@@ -166,8 +170,8 @@ std::vector<PushRecord> PushFigures(const Trace& trace, const Trace* reference,
         ++delays;
       }
       r.response = response;
-      largest_peak = std::max(largest_peak, peak);
-      largest_settled = std::max(largest_settled, settled);
+      largest_peak = std::fmax(largest_peak, peak);
+      largest_settled = std::fmax(largest_settled, settled);
       if (Cd.size() == n) {
         const double commanded = (trace.law_motion.row(k2) - trace.law_motion.row(k0)).norm();
         r.commanded = PushRecord::Commanded{commanded, commanded > 0.0 ? settled / commanded : 0.0};
@@ -178,7 +182,7 @@ std::vector<PushRecord> PushFigures(const Trace& trace, const Trace* reference,
         const double ratio = predicted > 0.0 ? settled / predicted : 0.0;
         r.plastic = PushRecord::Plastic{Values(predicted_offset), predicted, ratio,
                                         settled > 0.0 ? peak / settled : 0.0};
-        worst_ratio = std::max(worst_ratio, ratio);
+        worst_ratio = std::fmax(worst_ratio, ratio);
       }
     }
     list.push_back(r);
@@ -187,20 +191,12 @@ std::vector<PushRecord> PushFigures(const Trace& trace, const Trace* reference,
   out->max_peak_displacement_rad = largest_peak;
   out->max_settled_displacement_rad = largest_settled;
   out->max_plastic_ratio = worst_ratio;
-  out->push_tau_ext_hat_min_nm = hat_min;
-  out->push_tau_ext_hat_max_nm = hat_max;
-  out->response_delay_mean_s = delays ? delay_sum / delays : 0.0;
-  out->displacement_with_torque_fraction = responses ? double(peak_with) / responses : 0.0;
-  out->settled_with_torque_fraction = responses ? double(settled_with) / responses : 0.0;
-  if (!pushes.empty() && (reference == nullptr || reference->size != N)) {
-    // the figures against the push-free run: none without it (not zero)
-    for (double* figure :
-         {&out->max_peak_displacement_rad, &out->max_settled_displacement_rad,
-          &out->max_plastic_ratio, &out->response_delay_mean_s,
-          &out->displacement_with_torque_fraction, &out->settled_with_torque_fraction}) {
-      *figure = std::nan("");
-    }
-  }
+  out->push_tau_ext_hat_min_nm = list.empty() ? NAN : hat_min;
+  out->push_tau_ext_hat_max_nm = list.empty() ? NAN : hat_max;
+  // (of the pushes that moved a joint 1 mrad off the push-free run; none: null, not 0)
+  out->response_delay_mean_s = delays ? delay_sum / delays : NAN;
+  out->displacement_with_torque_fraction = responses ? double(peak_with) / responses : NAN;
+  out->settled_with_torque_fraction = responses ? double(settled_with) / responses : NAN;
   return list;
 }
 

@@ -43,6 +43,9 @@ const std::vector<KeyInfo> kPushKeys = {
     {"peak_tau_ext_hat_nm", "N m", "per joint: the same of the observer's estimate"},
     {"observer_rms_error_nm", "N m", "RMS of |tau_ext_hat - tau_ext_true| during the push"},
     {"observer_rms_error_fraction", "1", "the same / the push's peak |tau_ext_true|"},
+    {"ended", "",
+     "it ended before the run did (false: still acting at the end; the figures below, which need "
+     "what follows it, are left out)"},
     {"peak_displacement_rad", "rad",
      "largest |q - q_ref| change from the push's start until the next push (q_ref: the push-free "
      "run)"},
@@ -190,9 +193,11 @@ std::string OutputKeysMarkdown() {
   for (size_t i = 0; i < kFigureCount; ++i)
     figures.push_back({kFigures[i].key, kFigures[i].unit, kFigures[i].meaning});
   Table(out, figures);
-  out << "\nA figure measured against the push-free run (the displacements, the plastic ratio, "
-         "the responses) is `null` in a run without it (`--no-push-free`), and each push's "
-         "such keys are left out.\n";
+  out << "\nA figure of the pushes is `null` where no push gave it: in a run without pushes, or "
+         "whose pushes all came after its end; the figures measured against the push-free run "
+         "(the displacements, the plastic ratio, the responses) also in a run without that run "
+         "(`--no-push-free`) and where every push was still acting at the end, each such push's "
+         "keys left out. A push that started before the end is one of the run's pushes.\n";
   out << "\n`summary.json`, the rest:\n\n";
   Table(out, kSummaryKeys);
   out << "\nEach of `pushes` (the displacements against the push-free run, the last five with a "

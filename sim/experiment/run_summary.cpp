@@ -53,8 +53,8 @@ const FigureInfo kFigures[] = {
     {"push_tau_ext_hat_max_nm", &RunFigures::push_tau_ext_hat_max_nm, false, "N m",
      "largest of the same (the paper gives this range per case)"},
     {"response_delay_mean_s", &RunFigures::response_delay_mean_s, false, "s",
-     "mean over the pushes of the time from a push's start until a joint is 1 mrad from the "
-     "push-free run"},
+     "mean over the pushes that moved a joint 1 mrad from the push-free run of the time from "
+     "their start until they did (null: none did)"},
     {"displacement_with_torque_fraction", &RunFigures::displacement_with_torque_fraction, false,
      "1",
      "pushes whose most loaded joint moves, at its extreme, in the direction of its true external "
@@ -90,6 +90,7 @@ json PushJson(const PushRecord& p) {
   j["peak_tau_ext_hat_nm"] = p.peak_tau_ext_hat_nm;
   j["observer_rms_error_nm"] = p.observer_rms_error_nm;
   j["observer_rms_error_fraction"] = p.observer_rms_error_fraction;
+  j["ended"] = p.ended;
   if (p.displacement) {
     j["peak_displacement_rad"] = p.displacement->peak_rad;
     j["settled_displacement_rad"] = p.displacement->settled_rad;
@@ -181,6 +182,7 @@ PushRecord ReadPush(const json& j) {
   p.peak_tau_ext_hat_nm = j.value("peak_tau_ext_hat_nm", std::vector<double>{});
   p.observer_rms_error_nm = j.at("observer_rms_error_nm").get<double>();
   p.observer_rms_error_fraction = j.at("observer_rms_error_fraction").get<double>();
+  p.ended = j.value("ended", true);  // (an older testbed's record: every push ended)
   auto has = [&j](std::initializer_list<const char*> keys) {
     for (const char* k : keys) {
       if (!j.contains(k)) return false;

@@ -19,6 +19,9 @@ struct PushRecord {
   double peak_force_n = 0.0;
   std::vector<double> peak_tau_ext_true_nm, peak_tau_ext_hat_nm;  // signed, per joint
   double observer_rms_error_nm = 0.0, observer_rms_error_fraction = 0.0;
+  // whether it ended before the run did (a push still acting at the end has no settled figures:
+  // nothing against the push-free run)
+  bool ended = true;
   // against the same run without pushes (when it ran)
   struct Displacement {
     double peak_rad = 0.0, settled_rad = 0.0, settle_time_s = 0.0;

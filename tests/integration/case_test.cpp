@@ -1,6 +1,7 @@
 // Runs the paper's cases through the whole testbed and checks their figures.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -457,6 +458,82 @@ TEST(CommandLine, AShortRunRecordsOnlyThePushesThatStartedBeforeItEnded) {
     EXPECT_LT(push["start_s"].get<double>(), 3.0);
     EXPECT_GT(push["observer_rms_error_fraction"].get<double>(), 0.0);
   }
+  std::filesystem::remove_all(out);
+}
+
+// the pushes' figures are null where no push gave them, not 0: a run whose pushes all come after
+// its end, one whose only push is still acting at its end (it has no settled figures: what
+// follows it was not seen), one whose push moved no joint 1 mrad (no response delay); and the
+// tables leave their cells empty
+TEST(CommandLine, APushesFigureIsNullWhereNoPushGaveIt) {
+  const std::string out = (testing_support::TempPath("null_pushes")).string();
+  std::filesystem::remove_all(out);
+  auto run = [&](const std::string& name, const std::string& settings) {
+    const std::string dir = out + "/" + name;
+    EXPECT_EQ(testing_support::Shell(std::string(testing_support::kTestbedBinary) + " run " +
+                                     Scenario("case_4.yaml") + " --out " + dir +
+                                     " --no-jitter --quiet --no-timeseries " + settings)
+                  .code,
+              0);
+    return testing_support::ReadJson(dir + "/case_IV/rep_00/summary.json");
+  };
+  const std::vector<std::string> push_figures = {"max_peak_displacement_rad",
+                                                 "max_settled_displacement_rad",
+                                                 "max_plastic_ratio",
+                                                 "response_delay_mean_s",
+                                                 "displacement_with_torque_fraction",
+                                                 "settled_with_torque_fraction"};
+  // no push started (the first at 2.01 s)
+  const nlohmann::json none = run("none", "--set simulation.duration_s=1.5");
+  EXPECT_TRUE(none["pushes"].empty());
+  for (const std::string& key : push_figures) EXPECT_TRUE(none[key].is_null()) << key;
+  for (const char* key : {"max_observer_rms_error_fraction", "push_tau_ext_hat_min_nm"})
+    EXPECT_TRUE(none[key].is_null()) << key;
+  // the first push (2.01 s, 0.41 s long) still acting at the end
+  const nlohmann::json cut = run("cut", "--set simulation.duration_s=2.2");
+  ASSERT_EQ(cut["pushes"].size(), 1u);
+  const nlohmann::json& push = cut["pushes"][0];
+  EXPECT_FALSE(push["ended"].get<bool>());
+  for (const char* key : {"settled_displacement_rad", "settle_time_s", "plastic_ratio",
+                          "ringing_ratio", "commanded_ratio", "response_delay_s"})
+    EXPECT_FALSE(push.contains(key)) << key;
+  for (const std::string& key : push_figures) EXPECT_TRUE(cut[key].is_null()) << key;
+  EXPECT_GT(cut["max_observer_rms_error_fraction"].get<double>(), 0.0) << "(it acted)";
+  EXPECT_LT(cut["push_tau_ext_hat_min_nm"].get<double>(), 0.0);
+  // a push too weak to move a joint 1 mrad: its delay -1 (never), the run's mean none
+  const nlohmann::json weak = run("weak",
+                                  "--set simulation.duration_s=3 --set 'pushes=[{start_s: 1, "
+                                  "duration_s: 0.2, body: iiwa_link_4, point_m: [0, 0, 0], "
+                                  "force_n: [0, -0.2, 0], profile: half_sine}]'");
+  ASSERT_EQ(weak["pushes"].size(), 1u);
+  EXPECT_TRUE(weak["pushes"][0]["ended"].get<bool>());
+  EXPECT_EQ(weak["pushes"][0]["response_delay_s"].get<double>(), -1.0);
+  EXPECT_TRUE(weak["response_delay_mean_s"].is_null());
+  EXPECT_GE(weak["max_settled_displacement_rad"].get<double>(), 0.0) << "(it settled)";
+  // the table, beside a case with the figures: empty cells
+  ASSERT_EQ(testing_support::Shell(std::string(testing_support::kTestbedBinary) + " run " +
+                                   Scenario("case_3.yaml") + " --out " + out +
+                                   "/none --quiet --no-timeseries && " +
+                                   testing_support::kTestbedBinary + " summary " + out + "/none")
+                .code,
+            0);
+  std::istringstream table(Slurp(out + "/none/summary.csv"));
+  std::string header, row;
+  std::getline(table, header);
+  std::getline(table, row);
+  ASSERT_EQ(row.rfind("III,", 0), 0u) << row;
+  std::getline(table, row);
+  ASSERT_EQ(row.rfind("IV,", 0), 0u) << row;
+  auto cells = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) out.push_back(cell);
+    return out;
+  };
+  const std::vector<std::string> names = cells(header), values = cells(row);
+  const auto at = std::find(names.begin(), names.end(), "max_plastic_ratio_mean");
+  ASSERT_NE(at, names.end());
+  EXPECT_EQ(values.at(at - names.begin()), "") << row;
   std::filesystem::remove_all(out);
 }
 

@@ -59,18 +59,21 @@ struct Golden {
 // keep every link a body. The drives' torques applied as the joints' forces, not through MuJoCo's
 // motors (their sum with the friction in another order), changed values at rounding only: with
 // the folding, case I's time series is still the same bytes, the others' differ in at most 0.17 %
-// of their values (the hands' and the board's 0.001 %), every figure within 6e-11.
+// of their values (the hands' and the board's 0.001 %), every figure within 6e-11. The pushes'
+// figures of a run where no push gave them became null instead of 0 (cases I and II, the hands),
+// and each push records whether it ended before the run did ("ended"): the time series and
+// every other figure the same.
 constexpr Golden kGolden[] = {
-    {"case_1.yaml", "I", 0x5771cca160a15b28ULL, 0x1de40085153d3f19ULL},
-    {"case_2.yaml", "II", 0x8c0058c62a535d01ULL, 0x7e06c0a2fbea4d86ULL},
-    {"case_3.yaml", "III", 0xfd95d99b7b7941b1ULL, 0xe234931e6f3eda8fULL},
-    {"case_4.yaml", "IV", 0xd884683bb8769d6dULL, 0xc1510df731fd2c0dULL},
-    {"case_5.yaml", "V", 0x5637ea2f9a44bb53ULL, 0x8c6f156971ae7380ULL},
-    {"case_6.yaml", "VI", 0x6c13d60111990546ULL, 0xfa9c99f6d1e1d176ULL},
+    {"case_1.yaml", "I", 0x5771cca160a15b28ULL, 0x16815b28c26e3ed8ULL},
+    {"case_2.yaml", "II", 0x8c0058c62a535d01ULL, 0xa07d38696e1ecc3fULL},
+    {"case_3.yaml", "III", 0xfd95d99b7b7941b1ULL, 0x2dab24e33c51862dULL},
+    {"case_4.yaml", "IV", 0xd884683bb8769d6dULL, 0xa6d23bb689026f25ULL},
+    {"case_5.yaml", "V", 0x5637ea2f9a44bb53ULL, 0x73fa90b2b1f345eaULL},
+    {"case_6.yaml", "VI", 0x6c13d60111990546ULL, 0x80878c3378936288ULL},
     // the hands (mocap bodies in MuJoCo's contacts): added with the period's closing mj_step1
     // (which the next physics step then skips unless a hand moves), which left them identical
-    {"human/press_maxwell.yaml", "press_maxwell", 0x0b7e3329df9dcacfULL, 0xe0db9e252c226f35ULL},
-    {"human/impact_voigt.yaml", "impact_voigt", 0x5dcd8bfe21f39916ULL, 0x146e209428e0edcaULL},
+    {"human/press_maxwell.yaml", "press_maxwell", 0x0b7e3329df9dcacfULL, 0x4c25121dd9fa048aULL},
+    {"human/impact_voigt.yaml", "impact_voigt", 0x5dcd8bfe21f39916ULL, 0xe47cf6be3868c21bULL},
 };
 
 TEST(Golden, TheSixCasesAndTheHandsWriteTheSameTimeSeriesAndFigures) {

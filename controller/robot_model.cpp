@@ -123,7 +123,14 @@ RobotModel ParseUrdf(const std::string& xml, const std::string& tool_link,
   model.root_link = urdf->getRoot()->name;
   model.tool_link = tool_link;
   urdf::LinkConstSharedPtr tool = urdf->getLink(tool_link);
-  if (!tool) Fail(source, "tool link '" + tool_link + "' is not a link of the URDF");
+  if (!tool) {
+    std::vector<urdf::LinkSharedPtr> links;
+    urdf->getLinks(links);
+    std::string names;
+    for (const auto& link : links) names += (names.empty() ? "" : ", ") + link->name;
+    throw UnknownToolLink(source + ": tool link '" + tool_link +
+                          "' is not a link of the URDF; links: " + names);
+  }
 
   // the chain's moving joints, root to tool
   std::vector<urdf::JointConstSharedPtr> chain;

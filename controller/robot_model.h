@@ -15,6 +15,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -69,9 +70,15 @@ struct RobotModel {
   std::vector<std::pair<std::string, FrameRef>> frames;  // every attached link
 };
 
+// a tool link the URDF does not have (the message names the file and lists its links)
+class UnknownToolLink : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // Reads the chain from root to tool_link. Throws std::runtime_error naming the file and what is
-// wrong (unparsable URDF, unknown tool link, non-revolute moving joint, missing or non-physical
-// inertia, missing limits).
+// wrong (unparsable URDF, unknown tool link (UnknownToolLink), non-revolute moving joint, missing
+// or non-physical inertia, missing limits).
 RobotModel LoadUrdf(const std::string& path, const std::string& tool_link);
 RobotModel ParseUrdf(const std::string& xml, const std::string& tool_link,
                      const std::string& source_name);

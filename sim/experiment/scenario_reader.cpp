@@ -41,6 +41,9 @@ std::string ResolveFile(MapReader& r, const std::string& key, const std::string&
             ? ""
             : "; '" + file + "' is relative to the scenario file's folder (testbed scenario " +
                   "FILE > copy.yaml writes a copy with the path made absolute)";
+    if (std::filesystem::is_directory(resolved, ec)) {
+      r.Fail(r.At(key), key, "model file '" + resolved + "' is a folder, not a file");
+    }
     r.Fail(r.At(key), key,
            "model file '" + resolved + "' does not exist" + (ec ? " (" + ec.message() + ")" : "") +
                relative);
@@ -56,6 +59,8 @@ RobotSection ReadRobot(MapReader& robot, const std::string& path, controller::Ro
   r.tool_link = robot.Get<std::string>("tool_link", r.tool_link);
   try {
     *model = controller::LoadUrdf(r.urdf, r.tool_link);  // the joint count and the ranges
+  } catch (const controller::UnknownToolLink& e) {
+    robot.Fail(robot.At("tool_link"), "tool_link", e.what());
   } catch (const std::runtime_error& e) {
     robot.Fail(robot.At("urdf"), "urdf", e.what());
   }
@@ -145,6 +150,7 @@ ModelMismatch ReadPlant(MapReader& r, int n, const std::string& scenario_path,
 
 // `circle:` (the default) or `lemniscate:`, one of them
 controller::ReferenceParams ReadReference(MapReader& top, double duration_s) {
+  top.AlsoKnown(top.Has("lemniscate") ? "circle" : "lemniscate");
   if (top.Has("lemniscate")) {
     if (top.Has("circle")) {
       // (named where it was given: the file's line, or the --set that added the other)
@@ -363,7 +369,8 @@ Scenario ParseScenarioTree(const std::string& text, const std::string& path,
     s.controller = ReadController(ctrl, n, s.simulation.control_period_s);
 
     // tasks, highest priority first
-    if (!top.Has("tasks")) top.Fail(root, "tasks", "required key is missing");
+    if (!top.Has("tasks"))
+      top.Fail(root, "tasks", "required key is missing" + top.LookAlike("tasks"));
     const YAML::Node tasks = top.Raw("tasks");
     if (!tasks.IsSequence() || tasks.size() == 0) {
       top.Fail(tasks, "tasks", "expected a list of task levels, highest priority first");

@@ -86,6 +86,9 @@ std::string Locate(const std::string& file, const std::string& key, int mark_lin
     if (key == set) return file + ": " + origin + " '" + set + "': ";
     if (key.rfind(set + ".", 0) == 0)
       return file + ": " + origin + " '" + set + "': '" + key + "': ";
+    // (a key the file does not have, made by the option that sets a key below it)
+    if (mark_line < 0 && set.rfind(key + ".", 0) == 0)
+      return file + ": " + origin + " '" + set + "': '" + key + "': ";
   }
   return (mark_line >= 0 ? file + ":" + std::to_string(mark_line + 1) : file) + ": " +
          (key.empty() ? "" : "'" + key + "': ");
@@ -144,6 +147,17 @@ YAML::Node MapReader::AtPath(const std::string& dotted) const {
     n.reset(next);
   }
   return n;
+}
+
+std::string MapReader::LookAlike(const std::string& key) const {
+  if (!node_ || !node_.IsMap()) return "";
+  for (const auto& kv : node_) {
+    const std::string other = kv.first.as<std::string>("");
+    if (other.empty() || used_.count(other) || EditDistance(key, other) >= 3) continue;
+    return "; the file has '" + Path(other) + "' (line " +
+           std::to_string(kv.first.Mark().line + 1) + "): a misspelling?";
+  }
+  return "";
 }
 
 void MapReader::Note(const std::string& key) {

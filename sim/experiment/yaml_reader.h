@@ -44,9 +44,15 @@ class MapReader {
   T Get(const std::string& key, const T& fallback);
   template <typename T>
   T Require(const std::string& key) {
-    if (!Has(key)) Fail(node_, key, "required key is missing");
+    if (!Has(key)) Fail(node_, key, "required key is missing" + LookAlike(key));
     return Get<T>(key, T{});
   }
+  // where `key` is missing, the map's unread key written like it ("; the file has 'task' (line
+  // 2): a misspelling?"), or ""
+  std::string LookAlike(const std::string& key) const;
+  // a key this map may hold that this reading of it does not read (the path the scenario does not
+  // take): offered among the known keys, not refused as unknown
+  void AlsoKnown(const std::string& key) { used_.insert(key); }
   double Number(const std::string& key, double fallback);  // any finite number
   // a vector of 3 numbers
   Eigen::Vector3d Vector3(const std::string& key, const Eigen::Vector3d& fallback);

@@ -1,4 +1,4 @@
-# expect: tool link 'pen_tip' is not a link of the URDF
+# expect: urdf_no_tool.yaml:4: 'robot.tool_link': 
 case: T
 robot:
   urdf: ../urdf/no_tool.urdf

@@ -272,6 +272,7 @@ int RunBatch(const BatchOptions& o) {
 
   // every job, each scenario and point checked before anything runs
   std::vector<Job> jobs;
+  std::string errors;  // the scenarios', each once
   YAML::Node sweep_record(YAML::NodeType::Sequence);
   for (size_t p = 0; p < points.size(); ++p) {
     // a profile's setting of a swept key gives way to the sweep, as to a --set
@@ -292,8 +293,15 @@ int RunBatch(const BatchOptions& o) {
     sweep_record.push_back(record);
     const fs::path dir = is_sweep ? out / PointDirectoryName(p) : out;
     for (const std::string& path : o.scenarios) {
-      const Scenario s = LoadScenario(path, overrides);
-      CheckScenario(s);  // (a run's configuration error is the batch's, before anything runs)
+      Scenario s;
+      try {
+        s = LoadScenario(path, overrides);
+        CheckScenario(s);  // (a run's configuration error is the batch's, before anything runs)
+      } catch (const std::exception& e) {
+        // (every file's errors at once: one fixed a try is slow work for a batch of copies)
+        if (errors.find(e.what()) == std::string::npos) errors += std::string(e.what()) + "\n";
+        continue;
+      }
       for (int r = 0; r < o.reps; ++r) {
         Job job;
         job.args = {o.executable,      "run",        fs::absolute(path).lexically_normal().string(),
@@ -328,6 +336,10 @@ int RunBatch(const BatchOptions& o) {
         jobs.push_back(job);
       }
     }
+  }
+  if (!errors.empty()) {
+    errors.pop_back();
+    throw ScenarioError(errors);
   }
   // one run a directory: two scenarios of one case name would write over each other's runs
   std::map<fs::path, const Job*> by_dir;

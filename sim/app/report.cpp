@@ -384,6 +384,25 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
                                 : "";
     md << words.Fill("fig12", {{"wag", wag}});
   }
+  {
+    // the cases of the results that are not the paper's: in the table, not in the figures
+    std::string others;
+    std::error_code ec;
+    for (fs::directory_iterator e(dir, ec), end; !ec && e != end; e.increment(ec)) {
+      const std::string name = e->path().filename().string();
+      if (!e->is_directory() || name.rfind("case_", 0) != 0) continue;
+      const std::string c = name.substr(5);
+      if (std::find(std::begin(kCases), std::end(kCases), c) != std::end(kCases)) continue;
+      others += (others.empty() ? "" : ", ") + c;
+    }
+    if (!others.empty()) {
+      md << words.Fill("other_cases", {{"cases", others}, {"dir", dir.string()}});
+      std::fprintf(stderr,
+                   "report: case(s) %s are not the paper's: in the table only (tools/figures.py "
+                   "--run draws a run's figures)\n",
+                   others.c_str());
+    }
+  }
   if (drawn("whiteboard_cases.png")) md << words.Fill("whiteboards");
   if (drawn("fig11_radial_error.png")) md << words.Fill("fig11_radial");
   if (!paper_rows.empty()) md << words.Fill("paper_figures", {{"paper_table", paper_rows}});

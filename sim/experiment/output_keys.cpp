@@ -115,8 +115,12 @@ const std::vector<KeyInfo> kTimeseriesColumns = {
     {"push_force_y", "N", ""},
     {"push_force_z", "N", ""},
     {"error", "m", "circle error |p_tip - p_desired|"},
-    {"scale<l>", "1", "task level l's scale factor (1: not scaled)"},
-    {"sigma_min<l>", "1", "smallest singular value of level l's projected Jacobian"},
+    {"scale<l>", "1",
+     "task level l's scale factor (1: not scaled; l from 1, the first task, where --set counts "
+     "tasks.0)"},
+    {"sigma_min<l>", "1",
+     "smallest singular value of level l's projected Jacobian (0 for a joint-space level: "
+     "projected into the null space above, its Jacobian loses rank)"},
     {"law_dq<j>", "rad", "the compliance law's displacement state dq (0 without a law)"},
     {"law_int<j>", "N m s", "Maxwell's int tau_ext_hat dt (0 otherwise)"},
     {"q_ref<j>", "rad", "the push-free run's true joint position (runs with pushes or hands)"},

@@ -76,6 +76,28 @@ TEST(BadInput, EveryCommandLineOfTheCorpusGetsItsMessageAndExitCodeTwo) {
   EXPECT_GE(cases, 7);
 }
 
+// a batch of several scenarios names every bad one at once (copies of a scenario often share a
+// mistake), nothing written
+TEST(BadInput, ABatchNamesEveryBadScenarioAtOnce) {
+  const fs::path out = testing_support::TempPath("bad_batch_files");
+  fs::remove_all(out);
+  const fs::path good = fs::path(testing_support::kSourceDir) / "scenarios" / "case_1.yaml";
+  const std::vector<std::string> bad = {"tasks_misspelt.yaml", "path_misspelt.yaml",
+                                        "tool_link_misspelt.yaml"};
+  std::string files = good.string();
+  for (const std::string& b : bad) files += " " + (kCorpus / "scenarios" / b).string();
+  const Outcome o = Shell(std::string(testing_support::kTestbedBinary) + " batch " + files +
+                          " --reps 1 --out " + out.string());
+  EXPECT_EQ(o.code, 2) << o.output;
+  for (const std::string& b : bad) {
+    EXPECT_NE(o.output.find("error: " + (kCorpus / "scenarios" / b).string() + ":"),
+              std::string::npos)
+        << b << "\n"
+        << o.output;
+  }
+  EXPECT_FALSE(fs::exists(out)) << "nothing is written";
+}
+
 // a batch checks its frames' options before any run starts, as a run does: a camera the scene
 // lacks and a render folder it cannot make stop it with exit 2, nothing written (they were each
 // run's failure, recorded in its summary, and the batch's exit 3)

@@ -977,9 +977,16 @@ TEST(Report, LinksOnlyWhatItDrewAndRefusesASweep) {
 
   const fs::path shape = Fresh("report_shape");
   ASSERT_EQ(Shell(Batch(kSource + "/scenarios/shapes/lemniscate.yaml", 1, shape)).code, 0);
-  ASSERT_EQ(Shell(kTestbed + " report " + shape.string()).code, 0);
+  const Outcome shape_report = Shell(kTestbed + " report " + shape.string());
+  ASSERT_EQ(shape_report.code, 0);
   EXPECT_EQ(MissingFigures(shape), std::vector<std::string>{});
   EXPECT_NE(Slurp(shape / "report.md").find("figures/fig12_circle_error.png"), std::string::npos);
+  // a case not of the paper's six: in the table, and the report says where its figures are
+  EXPECT_NE(Slurp(shape / "report.md").find("Cases other than the paper's six (lemniscate)"),
+            std::string::npos);
+  EXPECT_NE(shape_report.output.find("report: case(s) lemniscate are not the paper's"),
+            std::string::npos)
+      << shape_report.output;
 
   const fs::path sweep = Fresh("report_sweep");
   ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_1.yaml", 1, sweep,

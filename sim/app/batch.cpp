@@ -65,7 +65,10 @@ bool Finished(const Job& job) {
   if (!job.push_free) return true;
   try {
     const RunSummary s = ReadRunSummary((job.dir / "summary.json").string());
-    return s.pushes.empty() || !std::isnan(s.figures.max_peak_displacement_rad);
+    // (a push that ended has its figures against the twin where the twin ran; one the run's end
+    // cut off has none either way)
+    return std::none_of(s.pushes.begin(), s.pushes.end(),
+                        [](const PushRecord& p) { return p.ended && !p.displacement; });
   } catch (const std::exception&) {
     return false;  // run it again
   }
@@ -156,7 +159,7 @@ void RecordCrash(const Job& job, int status, const std::string& said) {
   }
   RunSummary record;
   record.complete = false;
-  record.tracking = "not judged: the run stopped";
+  record.tracking = kTrackingNotJudged;
   const std::string reason = said.rfind("error: ", 0) == 0 ? said.substr(7) : said;
   record.status =
       WIFSIGNALED(status)
@@ -273,6 +276,7 @@ int RunBatch(const BatchOptions& o) {
   // every job, each scenario and point checked before anything runs
   std::vector<Job> jobs;
   std::string errors;  // the scenarios', each once
+  std::set<std::string> seen_errors;
   YAML::Node sweep_record(YAML::NodeType::Sequence);
   for (size_t p = 0; p < points.size(); ++p) {
     // a profile's setting of a swept key gives way to the sweep, as to a --set
@@ -299,7 +303,7 @@ int RunBatch(const BatchOptions& o) {
         CheckScenario(s);  // (a run's configuration error is the batch's, before anything runs)
       } catch (const std::exception& e) {
         // (every file's errors at once: one fixed a try is slow work for a batch of copies)
-        if (errors.find(e.what()) == std::string::npos) errors += std::string(e.what()) + "\n";
+        if (seen_errors.insert(e.what()).second) errors += std::string(e.what()) + "\n";
         continue;
       }
       for (int r = 0; r < o.reps; ++r) {

@@ -328,7 +328,7 @@ int Update(const GateOptions& o, const CaseRuns& cases, const CaseSetUps& setups
       const Spread s = SpreadOf(Pointers(runs), d.figure);
       if (s.count == 0) continue;
       if (std::string(d.figure) == "max_observer_rms_error_fraction" && s.max == 0.0)
-        continue;  // no push
+        continue;  // pushes of no force (a run without pushes has none: count 0)
       const double spread = StandardDeviation(runs, d.figure);
       if (std::string(d.statistic) == "mean" && spread > kWellConditioned * std::abs(s.mean)) {
         skipped += " " + name + "." + d.figure;

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -386,15 +387,13 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
   }
   {
     // the cases of the results that are not the paper's: in the table, not in the figures
-    std::string others;
-    std::error_code ec;
-    for (fs::directory_iterator e(dir, ec), end; !ec && e != end; e.increment(ec)) {
-      const std::string name = e->path().filename().string();
-      if (!e->is_directory() || name.rfind("case_", 0) != 0) continue;
-      const std::string c = name.substr(5);
-      if (std::find(std::begin(kCases), std::end(kCases), c) != std::end(kCases)) continue;
-      others += (others.empty() ? "" : ", ") + c;
+    std::set<std::string> names;
+    for (const RunLocation& run : FindRuns(dir)) {
+      if (std::find(std::begin(kCases), std::end(kCases), run.case_name) == std::end(kCases))
+        names.insert(run.case_name);
     }
+    std::string others;
+    for (const std::string& c : names) others += (others.empty() ? "" : ", ") + c;
     if (!others.empty()) {
       md << words.Fill("other_cases", {{"cases", others}, {"dir", dir.string()}});
       std::fprintf(stderr,

@@ -119,8 +119,9 @@ const std::vector<KeyInfo> kTimeseriesColumns = {
      "task level l's scale factor (1: not scaled; l from 1, the first task, where --set counts "
      "tasks.0)"},
     {"sigma_min<l>", "1",
-     "smallest singular value of level l's projected Jacobian (0 for a joint-space level: "
-     "projected into the null space above, its Jacobian loses rank)"},
+     "smallest singular value of level l's projected Jacobian (0 for the compliance law's "
+     "level: its Jacobian is the identity over every joint, of which the null space above "
+     "leaves fewer directions)"},
     {"law_dq<j>", "rad", "the compliance law's displacement state dq (0 without a law)"},
     {"law_int<j>", "N m s", "Maxwell's int tau_ext_hat dt (0 otherwise)"},
     {"q_ref<j>", "rad", "the push-free run's true joint position (runs with pushes or hands)"},

@@ -242,7 +242,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   ObserverFigures(run.trace, &f);
   // the tracking verdict: did the pen draw the path?
   if (status != "ok") {
-    summary.tracking = "not judged: the run stopped";
+    summary.tracking = kTrackingNotJudged;
   } else if (f.main_task_min_scale < 1.0 - 1e-9) {
     std::ostringstream why;
     why << "tracking_failed: the main task was scaled (down to " << f.main_task_min_scale << ")";

@@ -51,6 +51,9 @@ struct PushRecord {
   std::optional<Response> response;
 };
 
+// the tracking verdict of a run that stopped (or crashed)
+inline constexpr const char* kTrackingNotJudged = "not judged: the run stopped";
+
 // The scalar figures of a run.
 struct RunFigures {
   double circle_error_rms_m = 0.0, circle_error_mean_m = 0.0, circle_error_max_m = 0.0;

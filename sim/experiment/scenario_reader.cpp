@@ -60,7 +60,10 @@ RobotSection ReadRobot(MapReader& robot, const std::string& path, controller::Ro
   try {
     *model = controller::LoadUrdf(r.urdf, r.tool_link);  // the joint count and the ranges
   } catch (const controller::UnknownToolLink& e) {
-    robot.Fail(robot.At("tool_link"), "tool_link", e.what());
+    robot.Fail(robot.At("tool_link"), "tool_link",
+               e.what() + std::string(robot.Has("tool_link")
+                                          ? ""
+                                          : " (the default tool_link: give the URDF's own)"));
   } catch (const std::runtime_error& e) {
     robot.Fail(robot.At("urdf"), "urdf", e.what());
   }

@@ -154,8 +154,9 @@ std::string MapReader::LookAlike(const std::string& key) const {
   for (const auto& kv : node_) {
     const std::string other = kv.first.as<std::string>("");
     if (other.empty() || used_.count(other) || EditDistance(key, other) >= 3) continue;
-    return "; the file has '" + Path(other) + "' (line " +
-           std::to_string(kv.first.Mark().line + 1) + "): a misspelling?";
+    const int line = kv.first.Mark().line;  // (-1: a key a --set made)
+    return "; the scenario has '" + Path(other) + "'" +
+           (line >= 0 ? " (line " + std::to_string(line + 1) + ")" : "") + ": a misspelling?";
   }
   return "";
 }

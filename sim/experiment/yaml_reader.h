@@ -47,8 +47,8 @@ class MapReader {
     if (!Has(key)) Fail(node_, key, "required key is missing" + LookAlike(key));
     return Get<T>(key, T{});
   }
-  // where `key` is missing, the map's unread key written like it ("; the file has 'task' (line
-  // 2): a misspelling?"), or ""
+  // where `key` is missing, the map's unread key written like it ("; the scenario has 'task'
+  // (line 2): a misspelling?"), or ""
   std::string LookAlike(const std::string& key) const;
   // a key this map may hold that this reading of it does not read (the path the scenario does not
   // take): offered among the known keys, not refused as unknown

@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -89,7 +90,13 @@ void SizeArgs(benchmark::internal::Benchmark* b) {
 void BM_BareMujocoFrame(benchmark::State& state) {
   const Scene& s = TheScene();
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
-  const sim::OffscreenContext context(w, h);
+  std::unique_ptr<sim::OffscreenContext> context;
+  try {
+    context = std::make_unique<sim::OffscreenContext>(w, h);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
   std::vector<uint8_t> rgb(static_cast<size_t>(w) * h * 3);
   mjvScene scene;
   mjvOption option;

@@ -96,6 +96,17 @@ TEST(BadInput, ABatchNamesEveryBadScenarioAtOnce) {
         << o.output;
   }
   EXPECT_FALSE(fs::exists(out)) << "nothing is written";
+  // two copies with one mistake, the one's name the end of the other's: each named
+  const fs::path copies = testing_support::TempPath("bad_batch_copies");
+  fs::create_directories(copies);
+  for (const char* name : {"copy.yaml", "mycopy.yaml"})
+    fs::copy_file(kCorpus / "scenarios" / "tasks_misspelt.yaml", copies / name);
+  const Outcome both = Shell("cd " + copies.string() + " && " + testing_support::kTestbedBinary +
+                             " batch mycopy.yaml copy.yaml --reps 1 --out " + out.string());
+  EXPECT_EQ(both.code, 2) << both.output;
+  EXPECT_NE(both.output.find("error: mycopy.yaml:"), std::string::npos) << both.output;
+  EXPECT_NE(both.output.find("error: copy.yaml:"), std::string::npos) << both.output;
+  fs::remove_all(copies);
 }
 
 // a batch checks its frames' options before any run starts, as a run does: a camera the scene

@@ -228,14 +228,19 @@ TEST(Render, TheOverlaysTextKeepsItsShareOfTheFrame) {
   // case, the time and the error alone
   options.width = 320;
   options.height = 180;
-  FrameRenderer thumbnail(f.model.get(), options, "V", testing_support::TempPath("small").string());
-  thumbnail.SetCaption(
-      {{"law", "Voigt: Md 2, Cd 60, Kd 100"}, {"levels", "tip position > joint 1 wag > Voigt"}});
-  FrameRenderer uncaptioned(f.model.get(), options, "V",
+  // (one renderer at a time: each draws in the GL context it made)
+  const Image small = [&] {
+    FrameRenderer thumbnail(f.model.get(), options, "V",
                             testing_support::TempPath("small").string());
-  const Image small = thumbnail.Capture(f.data.get(), "overview", {}, InkTrail(0.0));
-  EXPECT_TRUE(small.pixels ==
-              uncaptioned.Capture(f.data.get(), "overview", {}, InkTrail(0.0)).pixels);
+    thumbnail.SetCaption(
+        {{"law", "Voigt: Md 2, Cd 60, Kd 100"}, {"levels", "tip position > joint 1 wag > Voigt"}});
+    return thumbnail.Capture(f.data.get(), "overview", {}, InkTrail(0.0));
+  }();
+  const Image uncaptioned = [&] {
+    FrameRenderer plain(f.model.get(), options, "V", testing_support::TempPath("small").string());
+    return plain.Capture(f.data.get(), "overview", {}, InkTrail(0.0));
+  }();
+  EXPECT_TRUE(small.pixels == uncaptioned.pixels);
 }
 
 // The desired circle is drawn on the board where the camera projects it, and the overlay carries

@@ -879,6 +879,22 @@ TEST(Batch, RefusesTwoScenariosOfOneCaseName) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// a run that ended while its push still acted has no figures against its push-free twin, and is
+// finished all the same: --resume keeps it
+TEST(Batch, AResumeKeepsARunWhoseEndCutOffItsPush) {
+  const fs::path out = Fresh("resume_cut");
+  const std::string cut = "--set simulation.duration_s=2.2 --set circle.duration_s=17.3";
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_4.yaml", 1, out, cut)).code, 0);
+  const nlohmann::json run =
+      testing_support::ReadJson((out / "case_IV" / "rep_00" / "summary.json").string());
+  ASSERT_EQ(run["pushes"].size(), 1u);
+  ASSERT_FALSE(run["pushes"][0]["ended"].get<bool>());
+  const Outcome o = Shell(Batch(kSource + "/scenarios/case_4.yaml", 1, out, cut + " --resume"));
+  EXPECT_EQ(o.code, 0) << o.output;
+  EXPECT_NE(o.output.find("resuming: 1 of 1 runs finished, 0 to run"), std::string::npos)
+      << o.output;
+}
+
 TEST(Batch, AResumedOrForcedRunReplacesTheLastOneWhole) {
   const std::string one = kSource + "/scenarios/case_1.yaml";
   const fs::path out = Fresh("replace_run");

@@ -1,7 +1,8 @@
 // The sanitizers' options and LeakSanitizer's suppressions, built into every program of a
 // sanitized build (-DTESTBED_SANITIZE=ON, -DTESTBED_FUZZ=ON: the testbed, the test suites, the
 // fuzzers), so that a test, the testbed it starts and a sanitized program run by hand see the
-// same; the environment's ASAN_OPTIONS, LSAN_OPTIONS and UBSAN_OPTIONS still override them.
+// same; the environment's ASAN_OPTIONS, LSAN_OPTIONS and UBSAN_OPTIONS override the options they
+// name.
 
 // GCC 12's runtime takes a dynamic TLS block (OSMesa's, LLVM's) for glibc 2.19's wherever its
 // address happens to lie at that header's size past a page boundary, and LeakSanitizer's tracer

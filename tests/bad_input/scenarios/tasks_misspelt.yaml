@@ -1,4 +1,4 @@
-# expect: tasks_misspelt.yaml:2: 'tasks': required key is missing; the file has 'task' (line 6): a misspelling?
+# expect: tasks_misspelt.yaml:2: 'tasks': required key is missing; the scenario has 'task' (line 6): a misspelling?
 case: T
 robot:
   urdf: ../../../models/iiwa14_pen.urdf

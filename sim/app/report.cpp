@@ -10,7 +10,6 @@
 #include <fstream>
 #include <iterator>
 #include <map>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -387,13 +386,11 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
   }
   {
     // the cases of the results that are not the paper's: in the table, not in the figures
-    std::set<std::string> names;
-    for (const RunLocation& run : FindRuns(dir)) {
-      if (std::find(std::begin(kCases), std::end(kCases), run.case_name) == std::end(kCases))
-        names.insert(run.case_name);
-    }
     std::string others;
-    for (const std::string& c : names) others += (others.empty() ? "" : ", ") + c;
+    for (const auto& entry : rows) {  // (sorted by name)
+      if (std::find(std::begin(kCases), std::end(kCases), entry.first) == std::end(kCases))
+        others += (others.empty() ? "" : ", ") + entry.first;
+    }
     if (!others.empty()) {
       md << words.Fill("other_cases", {{"cases", others}, {"dir", dir.string()}});
       std::fprintf(stderr,

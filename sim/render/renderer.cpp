@@ -85,7 +85,12 @@ struct FrameRenderer::Gl {
 
 FrameRenderer::FrameRenderer(const mjModel* m, const RenderOptions& options,
                              const std::string& case_name, const std::string& out_dir)
-    : model_(m), options_(options), case_name_(case_name), out_dir_(out_dir) {
+    : model_(m),
+      options_(options),
+      case_name_(case_name),
+      out_dir_(out_dir),
+      caption_labels_("case"),
+      caption_values_(case_name) {
   if (options.width > m->vis.global.offwidth || options.height > m->vis.global.offheight) {
     throw std::runtime_error("render size exceeds the scene's off-screen buffer");
   }
@@ -152,6 +157,20 @@ FrameRenderer::~FrameRenderer() {
   if (copy_ != nullptr) mj_deleteData(copy_);
 }
 
+void FrameRenderer::SetCaption(const std::vector<std::pair<std::string, std::string>>& caption) {
+  // the caption's lines where they fit in 60 % of the frame's width and half its height with the
+  // lines below them (MuJoCo's font is no smaller than 50 %)
+  std::string labels = "case", values = case_name_;
+  for (const auto& [label, value] : caption) labels += "\n" + label, values += "\n" + value;
+  const PixelRect bound =
+      OverlayBound(labels + "\ntime\ncircle error", values + "\n0.000 s\n0.0 um", gl_->render,
+                   options_.width, options_.height);
+  const bool fits =
+      bound.x1 <= 0.6 * options_.width && bound.y1 - bound.y0 <= 0.5 * options_.height;
+  caption_labels_ = fits ? labels : "case";
+  caption_values_ = fits ? values : case_name_;
+}
+
 fs::path FrameRenderer::Staging(const std::string& camera) const {
   return StagingPath(fs::path(out_dir_) / camera);
 }
@@ -196,22 +215,8 @@ void FrameRenderer::Draw(const mjData* d, int camera, const std::vector<PushArro
     g->category = mjCAT_DECOR;
   }
 
-  // the text: the case, the caption's lines where they fit in 60 % of the frame's width and half
-  // its height with the lines below them (a small frame shows the case, the time and the error
-  // alone: MuJoCo's font is no smaller than 50 %), the time and the circle error
-  std::string labels = "case", values = case_name_;
-  {
-    std::string with_labels = labels, with_values = values;
-    for (const auto& [label, value] : caption_) {
-      with_labels += "\n" + label, with_values += "\n" + value;
-    }
-    const PixelRect bound =
-        OverlayBound(with_labels + "\ntime\ncircle error", with_values + "\n0.000 s\n0.0 um",
-                     gl_->render, options_.width, options_.height);
-    if (bound.x1 <= 0.6 * options_.width && bound.y1 - bound.y0 <= 0.5 * options_.height) {
-      labels = with_labels, values = with_values;
-    }
-  }
+  // the text: the case and the caption (SetCaption), the time and the circle error
+  std::string labels = caption_labels_, values = caption_values_;
   char now[64];
   std::snprintf(now, sizeof(now), "\n%.3f s\n%.1f um", d->time, circle_error * 1e6);
   labels += "\ntime\ncircle error";

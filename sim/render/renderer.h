@@ -84,10 +84,9 @@ class FrameRenderer {
     return drawn_pixels_ > 0 ? static_cast<double>(redrawn_pixels_) / drawn_pixels_ : 1.0;
   }
 
-  // the overlay's lines after the case: (label, value), e.g. ("law", "Maxwell: Md 2, ...")
-  void SetCaption(std::vector<std::pair<std::string, std::string>> caption) {
-    caption_ = std::move(caption);
-  }
+  // the overlay's lines after the case: (label, value), e.g. ("law", "Maxwell: Md 2, ..."),
+  // where they fit (a small frame shows the case, the time and the error alone)
+  void SetCaption(const std::vector<std::pair<std::string, std::string>>& caption);
   // the desired path, drawn on the board under the ink (W)
   void SetDesiredPath(std::vector<Eigen::Vector3d> path) { desired_ = std::move(path); }
   // the run the frames are of: written beside them as <camera>/run.json ({"run": its results
@@ -117,7 +116,7 @@ class FrameRenderer {
   const mjModel* model_;
   RenderOptions options_;
   std::string case_name_, out_dir_;
-  std::vector<std::pair<std::string, std::string>> caption_;
+  std::string caption_labels_, caption_values_;  // the overlay's lines above the time
   std::vector<Eigen::Vector3d> desired_;
   struct Gl;
   std::unique_ptr<Gl> gl_;

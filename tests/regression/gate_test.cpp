@@ -43,6 +43,9 @@ std::string Batch(const std::string& scenarios, int reps, const fs::path& out,
 }
 
 const std::string kAllCases = kSource + "/scenarios/case_*.yaml";
+// a batch for the gate alone, as CI runs it: its figures need neither the push-free runs nor the
+// time series (PassesOnTheCurrentCodeAndWritesJUnit gates a batch with both)
+const std::string kGateOnly = "--no-push-free --no-timeseries";
 const std::string kBaseline = kSource + "/tests/regression/baseline.yaml";
 
 // a baseline with only the named case of the committed one
@@ -155,7 +158,7 @@ TEST(Gate, RefusesAMissingCaseOrAMalformedResultsDirectory) {
 // off).
 TEST(Gate, PassesOnUnchangedCodeAtTwoFiveAndTenRepetitionsAndAnotherSeed) {
   const fs::path ten = Fresh("gate_ten");
-  ASSERT_EQ(Shell(Batch(kAllCases, 10, ten)).code, 0);
+  ASSERT_EQ(Shell(Batch(kAllCases, 10, ten, kGateOnly)).code, 0);
   for (int reps : {2, 5, 10}) {
     // the first `reps` repetitions of the ten are exactly a batch of `reps`
     const fs::path some = Fresh("gate_reps_" + std::to_string(reps));
@@ -172,7 +175,7 @@ TEST(Gate, PassesOnUnchangedCodeAtTwoFiveAndTenRepetitionsAndAnotherSeed) {
     EXPECT_EQ(check.code, 0) << reps << " repetitions\n" << check.output;
   }
   const fs::path seed = Fresh("gate_seed");
-  ASSERT_EQ(Shell(Batch(kAllCases, 3, seed, "--set simulation.seed=7")).code, 0);
+  ASSERT_EQ(Shell(Batch(kAllCases, 3, seed, kGateOnly + " --set simulation.seed=7")).code, 0);
   const Outcome check = Shell(kTestbed + " check " + seed.string() + " --baseline " + kBaseline);
   EXPECT_EQ(check.code, 0) << "seed 7\n" << check.output;
   // every watched figure is a mean or a bound, never the largest over the runs

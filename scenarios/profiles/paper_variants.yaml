@@ -7,9 +7,11 @@ no_clik:
   tasks.0.gain_per_s: 0
 
 # (27) as written: a constant damping factor everywhere (the paper gives no value; ours is the
-# schedule's lambda_max), instead of damping only near a singularity.
+# schedule's lambda_max), instead of damping only near a singularity: the schedule off
+# (lambda_max 0), since `lambda` is added to it
 constant_dls:
   controller.dls.lambda: 0.04
+  controller.dls.lambda_max: 0
 
 # The interface's slower rate: the paper streams commands every 2 to 4 ms.
 period_4ms:

@@ -401,6 +401,8 @@ int RunBatch(const BatchOptions& o) {
   }
 
   // one batch at a time in a results directory: the second refuses, never interleaves its tables
+  // (what it would mix with is refused before anything is made, and again once it holds the lock)
+  refuse_mixing();
   if (!o.render_dir.empty()) CreateOutputDirectory(o.render_dir);
   CreateOutputDirectory(out);
   const BatchLock lock(out);

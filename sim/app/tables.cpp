@@ -35,9 +35,11 @@ std::vector<RunRecord> CollectRuns(const fs::path& dir, const std::string& point
   return runs;
 }
 
-// numeric top-level figures, in a stable order
+// numeric top-level figures, in a stable order: every figure of kFigures, given by a run or not
+// (a table's columns do not depend on which runs it holds), and the other numbers the runs give
 std::set<std::string> Figures(const std::vector<RunRecord>& runs) {
   std::set<std::string> figures;
+  for (size_t i = 0; i < kFigureCount; ++i) figures.insert(kFigures[i].key);
   for (const RunRecord& r : runs) {
     for (const auto& [key, value] : r.summary.Numbers()) figures.insert(key);
   }

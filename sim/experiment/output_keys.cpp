@@ -193,7 +193,8 @@ void Table(std::ostringstream& out, const std::vector<KeyInfo>& keys) {
 
 std::string OutputKeysMarkdown() {
   std::ostringstream out;
-  out << "`summary.json`, the run's figures (each also a column of the tables):\n\n";
+  out << "`summary.json`, the run's figures (each also a column of every table, empty where no run "
+         "gave it):\n\n";
   std::vector<KeyInfo> figures;
   for (size_t i = 0; i < kFigureCount; ++i)
     figures.push_back({kFigures[i].key, kFigures[i].unit, kFigures[i].meaning});

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "controller/rigid_body.h"
@@ -133,10 +134,26 @@ TEST(CommandLine, NoPushFreeLeavesOutTheFiguresAgainstItAndKeepsTheOthers) {
     j->erase("pushes");
   }
   EXPECT_EQ(a.dump(), b.dump());
-  // the batch's table has the run's other figures and none of those against the push-free run
-  const std::string table = Slurp((out / "without/summary.csv").string());
-  EXPECT_NE(table.find("circle_error_rms_m_mean"), std::string::npos);
-  EXPECT_EQ(table.find("max_peak_displacement_rad"), std::string::npos);
+  // the batch's table has the run's other figures, and the cells of those against the push-free
+  // run empty
+  std::istringstream table(Slurp((out / "without/summary.csv").string()));
+  std::map<std::string, std::string> cell;
+  {
+    std::string header, row;
+    std::getline(table, header);
+    std::getline(table, row);
+    std::stringstream names(header), values(row);
+    for (std::string name, value; std::getline(names, name, ',');) {
+      std::getline(values, value, ',');
+      cell[name] = value;
+    }
+  }
+  ASSERT_TRUE(cell.count("circle_error_rms_m_mean"));
+  EXPECT_NE(cell["circle_error_rms_m_mean"], "");
+  for (const std::string& key : against) {
+    ASSERT_TRUE(cell.count(key + "_mean")) << key;
+    EXPECT_EQ(cell[key + "_mean"], "") << key;
+  }
   // and a batch resumed without the flag runs it again, with its twin
   ASSERT_EQ(std::system((testbed + " batch " + Scenario("case_4.yaml") + " --reps 1 --out " +
                          (out / "without").string() + " --no-timeseries --resume > /dev/null")
@@ -534,6 +551,20 @@ TEST(CommandLine, APushesFigureIsNullWhereNoPushGaveIt) {
   const auto at = std::find(names.begin(), names.end(), "max_plastic_ratio_mean");
   ASSERT_NE(at, names.end());
   EXPECT_EQ(values.at(at - names.begin()), "") << row;
+  // and a table of runs none of which gave the figure has its columns all the same, empty: the
+  // columns do not depend on which runs a table holds
+  ASSERT_EQ(testing_support::Shell(std::string(testing_support::kTestbedBinary) + " summary " +
+                                   out + "/cut")
+                .code,
+            0);
+  std::istringstream cut_table(Slurp(out + "/cut/summary.csv"));
+  std::string cut_header, cut_row;
+  std::getline(cut_table, cut_header);
+  std::getline(cut_table, cut_row);
+  EXPECT_EQ(cut_header, header);
+  const std::vector<std::string> cut_values = cells(cut_row);
+  ASSERT_EQ(cut_row.rfind("IV,", 0), 0u) << cut_row;
+  EXPECT_EQ(cut_values.at(at - names.begin()), "") << cut_row;
   std::filesystem::remove_all(out);
 }
 

@@ -105,7 +105,9 @@ TEST(OutputKeys, EveryKeyAndColumnTheFilesHoldIsDocumentedAndEveryDocumentedOneI
 
   // summary.csv, and a sweep's two tables
   ASSERT_EQ(Shell(kTestbed + " summary " + out.string()).code, 0);
-  std::set<std::string> numbers;  // the tables' figures, in the order of their names
+  // the tables' figures, in the order of their names: every figure, and the run's other numbers
+  std::set<std::string> numbers;
+  for (size_t i = 0; i < kFigureCount; ++i) numbers.insert(kFigures[i].key);
   for (const auto& [key, value] :
        ReadRunSummary((out / "case_IV/rep_00/summary.json").string()).Numbers()) {
     numbers.insert(key);
@@ -117,6 +119,7 @@ TEST(OutputKeys, EveryKeyAndColumnTheFilesHoldIsDocumentedAndEveryDocumentedOneI
             sweep.string() + " --set simulation.duration_s=0.5 --sweep tasks.0.gain_per_s=40,50");
   ASSERT_EQ(o.code, 0) << o.output;
   numbers.clear();
+  for (size_t i = 0; i < kFigureCount; ++i) numbers.insert(kFigures[i].key);
   for (const auto& [key, value] :
        ReadRunSummary((sweep / "point_000/case_I/rep_00/summary.json").string()).Numbers()) {
     numbers.insert(key);

@@ -242,20 +242,35 @@ TEST(ModelMismatch, ScalesTheLinksTheToolAndTheFriction) {
       1.1, 1e-12);
 }
 
-TEST(ConstantDamping, IsTheDampedInverseOf27Everywhere) {
-  Eigen::MatrixXd J(3, 7);
-  J << 0.1, 0.5, -0.2, 0.3, 0.0, 0.2, 0.1, 0.4, -0.1, 0.3, 0.1, 0.2, 0.0, 0.05, 0.0, 0.2, 0.1, -0.3,
-      0.1, 0.1, 0.0;
-  controller::DlsParams p;
-  p.lambda = 0.04;
-  p.epsilon = 0.0;  // no schedule: the constant alone
-  controller::DampedPseudoInverse dls(3);
-  Eigen::MatrixXd J_star(7, 3);
-  const controller::DlsInfo info = dls.Compute(J, p, J_star);
-  const Eigen::MatrixXd expected =
-      J.transpose() * (J * J.transpose() + 0.04 * 0.04 * Eigen::MatrixXd::Identity(3, 3)).inverse();
-  EXPECT_LT((J_star - expected).norm(), 1e-10);
-  EXPECT_DOUBLE_EQ(info.lambda, 0.04);
+// the paper's variant (scenarios/profiles/paper_variants.yaml:constant_dls) damps by its constant
+// alone, far from a singularity and near one (where the schedule, were it left on, would add to it)
+TEST(ConstantDamping, ThePapersVariantIsTheDampedInverseOf27Everywhere) {
+  const Scenario s = LoadScenario(
+      kSource + "/scenarios/case_3.yaml",
+      WithProfile(ReadProfile(kSource + "/scenarios/profiles/paper_variants.yaml:constant_dls"),
+                  {}));
+  const controller::DlsParams& p = s.controller.dls;
+  ASSERT_DOUBLE_EQ(p.lambda, 0.04);
+  ASSERT_GT(p.epsilon, 0.01);  // (the cases' threshold: the near case below is under it)
+  // J = diag(1, 0.5, sigma) times three orthonormal rows
+  Eigen::MatrixXd A(7, 7);
+  for (int i = 0; i < 7; ++i) {
+    for (int j = 0; j < 7; ++j) A(i, j) = std::sin(1.0 + 3.0 * i + 7.0 * j);
+  }
+  const Eigen::MatrixXd V = Eigen::HouseholderQR<Eigen::MatrixXd>(A).householderQ();
+  for (const double sigma : {0.3, 0.01}) {
+    const Eigen::MatrixXd J =
+        Eigen::Vector3d(1.0, 0.5, sigma).asDiagonal() * V.leftCols(3).transpose();
+    controller::DampedPseudoInverse dls(3);
+    Eigen::MatrixXd J_star(7, 3);
+    const controller::DlsInfo info = dls.Compute(J, p, J_star);
+    const Eigen::MatrixXd expected =
+        J.transpose() *
+        (J * J.transpose() + 0.04 * 0.04 * Eigen::MatrixXd::Identity(3, 3)).inverse();
+    EXPECT_LT((J_star - expected).norm(), 1e-10) << "sigma_min " << sigma;
+    EXPECT_NEAR(info.sigma_min, sigma, 1e-12);
+    EXPECT_DOUBLE_EQ(info.lambda, 0.04) << "sigma_min " << sigma;
+  }
 }
 
 std::string WriteFile(const std::string& name, const std::string& text) {

@@ -4,6 +4,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -509,7 +510,7 @@ TEST(Batch, AFailedRunsRecordCarriesItsReasonInTheSummaryAndTheTable) {
 }
 
 // Results an older testbed wrote, without a figure added since, stay readable: the tables leave
-// the figure out, the gate passes on what it watches
+// the figure's cells empty, the gate passes on what it watches
 TEST(Batch, ResultsWithoutAFigureAddedSinceAreStillRead) {
   const fs::path out = Fresh("batch_older");
   ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_1.yaml", 2, out)).code, 0);
@@ -522,8 +523,20 @@ TEST(Batch, ResultsWithoutAFigureAddedSinceAreStillRead) {
   const Outcome summary = Shell(kTestbed + " summary " + out.string());
   ASSERT_EQ(summary.code, 0) << summary.output;
   const std::string table = Slurp(out / "summary.csv");
-  EXPECT_EQ(table.find("board_lift_offs"), std::string::npos);
   EXPECT_NE(table.find("circle_error_rms_m_mean"), std::string::npos);
+  // (the columns are every figure's: the old runs' has no value)
+  const std::string header = table.substr(0, table.find('\n'));
+  const size_t first = header.size() + 1;
+  const std::string row = table.substr(first, table.find('\n', first) - first);
+  const size_t column =
+      std::count(header.begin(), header.begin() + header.find("board_lift_offs_mean"), ',');
+  std::vector<std::string> values;
+  std::stringstream cells(row);
+  for (std::string value; std::getline(cells, value, ',');) values.push_back(value);
+  ASSERT_GT(values.size(), column + 2) << row;
+  EXPECT_EQ(values[column], "") << row;
+  EXPECT_EQ(values[column + 1], "") << row;  // (its min and max)
+  EXPECT_EQ(values[column + 2], "") << row;
   const Outcome check = Shell(kTestbed + " check " + out.string() + " --baseline " +
                               BaselineOf("I", Fresh("batch_older_baseline")).string());
   EXPECT_EQ(check.code, 0) << check.output;
@@ -830,11 +843,14 @@ TEST(Batch, NeverMixesItsRunsWithOthers) {
   ASSERT_EQ(Shell(Batch(one + " " + two, 3, plain, short_run)).code, 0);
   o = Shell(Batch(one, 1, plain, short_run + "--sweep simulation.seed=1,2"));
   EXPECT_EQ(o.code, 2) << o.output;
-  o = Shell(Batch(one, 3, plain, short_run));
+  // (refused before anything is made: not even the folder for its frames)
+  const fs::path frames = Fresh("mix_plain_frames");
+  o = Shell(Batch(one, 3, plain, short_run + "--render --render-dir " + frames.string()));
   EXPECT_EQ(o.code, 2) << o.output;
   EXPECT_NE(o.output.find("case_II holds runs of a case this batch does not run"),
             std::string::npos)
       << o.output;
+  EXPECT_FALSE(fs::exists(frames));
   o = Shell(Batch(one + " " + two, 2, plain, short_run + "--resume"));
   EXPECT_EQ(o.code, 2) << o.output;
   EXPECT_NE(o.output.find("rep_02 is not one of this batch's repetitions"), std::string::npos)

@@ -400,13 +400,22 @@ int RunBatch(const BatchOptions& o) {
     return 0;
   }
 
-  // one batch at a time in a results directory: the second refuses, never interleaves its tables
-  // (what it would mix with is refused before anything is made, and again once it holds the lock)
-  refuse_mixing();
-  if (!o.render_dir.empty()) CreateOutputDirectory(o.render_dir);
+  // one batch at a time in a results directory: the second refuses, never interleaves its tables;
+  // the frames' folder is made once nothing else refuses, and where it cannot be, the results
+  // folder this batch made goes again
+  const bool out_existed = fs::exists(out);
   CreateOutputDirectory(out);
   const BatchLock lock(out);
   refuse_mixing();
+  if (!o.render_dir.empty()) {
+    try {
+      CreateOutputDirectory(o.render_dir);
+    } catch (const std::exception&) {
+      std::error_code ec;
+      if (!out_existed) fs::remove_all(out, ec);
+      throw;
+    }
+  }
   write_sweep();
 
   // with --resume, what already finished stays

@@ -76,7 +76,10 @@ std::map<std::string, std::map<std::string, std::string>> ReadSummaryCsv(const f
     std::stringstream ls(line);
     std::map<std::string, std::string> row;
     std::string cell;
-    for (size_t i = 0; i < header.size() && std::getline(ls, cell, ','); ++i) row[header[i]] = cell;
+    // (a cell left empty, a figure no run gave, is not in the row: the tables show a dash)
+    for (size_t i = 0; i < header.size() && std::getline(ls, cell, ','); ++i) {
+      if (!cell.empty()) row[header[i]] = cell;
+    }
     rows[row["case"]] = row;
   }
   return rows;

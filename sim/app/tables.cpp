@@ -36,7 +36,8 @@ std::vector<RunRecord> CollectRuns(const fs::path& dir, const std::string& point
 }
 
 // numeric top-level figures, in a stable order: every figure of kFigures, given by a run or not
-// (a table's columns do not depend on which runs it holds), and the other numbers the runs give
+// (the figures' columns do not depend on which runs a table holds), and the other numbers the
+// runs give (the circle's radius, the timings: those of the runs that finished)
 std::set<std::string> Figures(const std::vector<RunRecord>& runs) {
   std::set<std::string> figures;
   for (size_t i = 0; i < kFigureCount; ++i) figures.insert(kFigures[i].key);

@@ -36,6 +36,11 @@ void ObserverFigures(const Trace& tr, RunFigures* out) {
 }
 
 void ContactFigures(const std::vector<ContactRecord>& contacts, RunFigures* out) {
+  if (contacts.empty()) {  // (no hand: none, not 0 N)
+    out->contact_peak_force_max_n = out->contact_hold_end_force_max_n =
+        out->contact_limit_ratio_max = std::nan("");
+    return;
+  }
   for (const ContactRecord& c : contacts) {
     out->contact_peak_force_max_n = std::max(out->contact_peak_force_max_n, c.peak_force_n);
     out->contact_hold_end_force_max_n =
@@ -62,7 +67,12 @@ void BoardFigures(const Trace& tr, double top_z, double k, RunFigures* out) {
   }
   out->board_contact_fraction = tr.size ? static_cast<double>(touching) / tr.size : 0.0;
   out->board_lift_offs = touched ? lift_offs : 0;
-  out->board_normal_force_mean_n = touching ? force / touching : 0.0;
+  out->board_normal_force_mean_n = touching ? force / touching : std::nan("");  // (never touched)
+}
+
+void NoBoardFigures(RunFigures* out) {
+  out->board_contact_fraction = out->board_lift_offs = out->board_normal_force_mean_n =
+      std::nan("");
 }
 
 namespace {

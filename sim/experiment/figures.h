@@ -24,8 +24,11 @@ void ObserverFigures(const Trace& trace, RunFigures* out);
 // The pen on the board (board.contact): contact share, lift-offs, mean normal force, from the
 // true tip against the surface at top_z (k: the tip's stiffness).
 void BoardFigures(const Trace& tr, double top_z, double k, RunFigures* out);
+// a run without the board's contact: its figures none (NaN, null in summary.json), not 0
+void NoBoardFigures(RunFigures* out);
 
-// The hands' contacts as run figures: the largest peak, end-of-hold force and peak over its limit.
+// The hands' contacts as run figures: the largest peak, end-of-hold force and peak over its limit
+// (none, NaN, without hands).
 void ContactFigures(const std::vector<ContactRecord>& contacts, RunFigures* out);
 
 // Per push. `reference` is the same run without pushes (may be null: the figures against it, its

@@ -253,7 +253,11 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
         << s.simulation.max_circle_error_m << " m (simulation.max_circle_error_m)";
     summary.tracking = why.str();
   }
-  if (s.board.contact) BoardFigures(run.trace, plant.board_top_z, s.board.tip_stiffness_n_m, &f);
+  if (s.board.contact) {
+    BoardFigures(run.trace, plant.board_top_z, s.board.tip_stiffness_n_m, &f);
+  } else {
+    NoBoardFigures(&f);
+  }
   summary.contacts = run.contacts;
   ContactFigures(run.contacts, &f);
   summary.board_z_m = p0.z();

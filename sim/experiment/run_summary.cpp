@@ -62,7 +62,8 @@ const FigureInfo kFigures[] = {
     {"settled_with_torque_fraction", &RunFigures::settled_with_torque_fraction, false, "1",
      "pushes whose most loaded joint stays, before the next push, displaced in that direction"},
     {"contact_peak_force_max_n", &RunFigures::contact_peak_force_max_n, false, "N",
-     "largest peak force of the hands' contacts (summary.json `contacts` has each)"},
+     "largest peak force of the hands' contacts (summary.json `contacts` has each; null without "
+     "hands)"},
     {"contact_hold_end_force_max_n", &RunFigures::contact_hold_end_force_max_n, false, "N",
      "largest force a holding hand still feels at the end of its hold"},
     {"contact_limit_ratio_max", &RunFigures::contact_limit_ratio_max, false, "1",
@@ -70,11 +71,11 @@ const FigureInfo kFigures[] = {
      "impact; above 1: the limit is passed)"},
     {"board_contact_fraction", &RunFigures::board_contact_fraction, false, "1",
      "with the pen touching the board (board.contact): the share of periods its tip is in "
-     "contact"},
+     "contact (null without board.contact)"},
     {"board_lift_offs", &RunFigures::board_lift_offs, true, "1",
      "times the tip left the board after first touching it (a gap in the line)"},
     {"board_normal_force_mean_n", &RunFigures::board_normal_force_mean_n, false, "N",
-     "mean force of the tip's spring on the board while in contact"},
+     "mean force of the tip's spring on the board while in contact (null if it never was)"},
 };
 const size_t kFigureCount = sizeof(kFigures) / sizeof(kFigures[0]);
 
@@ -264,10 +265,13 @@ std::string SummaryJson(const RunSummary& s) {
     j["testbed_version"] = s.testbed_version;
     j["duration_s"] = s.duration_s;
     for (const FigureInfo& f : kFigures) {
-      if (f.integer) {
-        j[f.key] = static_cast<int>(s.figures.*f.value);
+      const double v = s.figures.*f.value;
+      if (std::isnan(v)) {
+        j[f.key] = nullptr;  // (no run gave it: none)
+      } else if (f.integer) {
+        j[f.key] = static_cast<int>(v);
       } else {
-        j[f.key] = s.figures.*f.value;
+        j[f.key] = v;
       }
     }
     json pushes = json::array();

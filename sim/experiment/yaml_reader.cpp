@@ -349,9 +349,10 @@ void ApplyOverride(YAML::Node root, const std::string& file, const std::string& 
         if (IsIndex(parts[i + 1])) {
           std::string list = parts[0];
           for (size_t k = 1; k <= i; ++k) list += "." + parts[k];
-          const std::string start =
-              file + ": " + origin + " '" + path + "': the scenario has no list '" + list + "'";
-          // a list it has here by a name close to this one: a misspelling
+          std::string message = file + ": " + origin + " '" + path +
+                                "': the scenario has no list '" + list +
+                                "' to index: give it whole ('" + list + "=[...]')";
+          // a list it has here by a name close to this one: maybe a misspelling
           std::string near;
           for (int best = 3; const auto& kv : parent) {
             const std::string other = kv.first.as<std::string>();
@@ -359,11 +360,11 @@ void ApplyOverride(YAML::Node root, const std::string& file, const std::string& 
             if (kv.second.IsSequence() && d < best) best = d, near = other;
           }
           if (!near.empty()) {
-            const std::string meant =
-                list.substr(0, list.size() - parts[i].size()) + near + path.substr(list.size());
-            throw ScenarioError(start + " (did you mean '" + meant + "'?)");
+            message += "; it has the list '" + near + "': a misspelling ('" +
+                       list.substr(0, list.size() - parts[i].size()) + near +
+                       path.substr(list.size()) + "')?";
           }
-          throw ScenarioError(start + " to index: give it whole ('" + list + "=[...]')");
+          throw ScenarioError(message);
         }
         parent[parts[i]] = YAML::Node(YAML::NodeType::Map);
       }

@@ -165,6 +165,34 @@ TEST(CommandLine, NoPushFreeLeavesOutTheFiguresAgainstItAndKeepsTheOthers) {
   fs::remove_all(out);
 }
 
+// the same on the realistic robot (its latency, servo, elastic joints and offsets: what CI's
+// second gate runs without the push-free twins): every figure not against the twin the same
+TEST(CommandLine, NoPushFreeKeepsTheOtherFiguresOnTheRealisticRobot) {
+  namespace fs = std::filesystem;
+  const fs::path out = testing_support::TempPath("no_push_free_realistic");
+  fs::remove_all(out);
+  const std::string run = std::string(testing_support::kTestbedBinary) + " run " +
+                          Scenario("case_5.yaml") + " --quiet --no-timeseries --profile " +
+                          testing_support::kSourceDir + "/scenarios/profiles/realistic.yaml --out ";
+  ASSERT_EQ(std::system((run + (out / "with").string()).c_str()), 0);
+  ASSERT_EQ(std::system((run + (out / "without").string() + " --no-push-free").c_str()), 0);
+  nlohmann::json a = testing_support::ReadJson((out / "with/case_V/rep_00/summary.json").string());
+  nlohmann::json b =
+      testing_support::ReadJson((out / "without/case_V/rep_00/summary.json").string());
+  ASSERT_TRUE(a.at("max_peak_displacement_rad").is_number());
+  ASSERT_TRUE(b.at("max_peak_displacement_rad").is_null());
+  size_t compared = 0;
+  for (const auto& [key, value] : a.items()) {
+    if (b.at(key).is_null() || key == "pushes" ||
+        std::find(kTimingKeys.begin(), kTimingKeys.end(), key) != kTimingKeys.end())
+      continue;
+    EXPECT_EQ(value, b.at(key)) << key;
+    ++compared;
+  }
+  EXPECT_GT(compared, 20u);
+  fs::remove_all(out);
+}
+
 TEST(CommandLine, BadScenarioExitsWithTwoAndWritesNothing) {
   const std::string out = testing_support::TempPath("bad");
   std::filesystem::remove_all(out);
@@ -505,6 +533,12 @@ TEST(CommandLine, APushesFigureIsNullWhereNoPushGaveIt) {
   EXPECT_TRUE(none["pushes"].empty());
   for (const std::string& key : push_figures) EXPECT_TRUE(none[key].is_null()) << key;
   for (const char* key : {"max_observer_rms_error_fraction", "push_tau_ext_hat_min_nm"})
+    EXPECT_TRUE(none[key].is_null()) << key;
+  // and, alike, the figures of a hand's contact without hands and the board's without its
+  // contact (board.contact false): none, not 0 N or a contact share of 0
+  for (const char* key :
+       {"contact_peak_force_max_n", "contact_hold_end_force_max_n", "contact_limit_ratio_max",
+        "board_contact_fraction", "board_lift_offs", "board_normal_force_mean_n"})
     EXPECT_TRUE(none[key].is_null()) << key;
   // the first push (2.01 s, 0.41 s long) still acting at the end
   const nlohmann::json cut = run("cut", "--set simulation.duration_s=2.2");

@@ -62,18 +62,20 @@ struct Golden {
 // of their values (the hands' and the board's 0.001 %), every figure within 6e-11. The pushes'
 // figures of a run where no push gave them became null instead of 0 (cases I and II, the hands),
 // and each push records whether it ended before the run did ("ended"): the time series and
-// every other figure the same.
+// every other figure the same. Likewise the hands' figures of a run without hands and the board's
+// of one without its contact became null (all eight runs but the hands' contact figures): the
+// time series and every other figure the same.
 constexpr Golden kGolden[] = {
-    {"case_1.yaml", "I", 0x5771cca160a15b28ULL, 0x16815b28c26e3ed8ULL},
-    {"case_2.yaml", "II", 0x8c0058c62a535d01ULL, 0xa07d38696e1ecc3fULL},
-    {"case_3.yaml", "III", 0xfd95d99b7b7941b1ULL, 0x2dab24e33c51862dULL},
-    {"case_4.yaml", "IV", 0xd884683bb8769d6dULL, 0xa6d23bb689026f25ULL},
-    {"case_5.yaml", "V", 0x5637ea2f9a44bb53ULL, 0x73fa90b2b1f345eaULL},
-    {"case_6.yaml", "VI", 0x6c13d60111990546ULL, 0x80878c3378936288ULL},
+    {"case_1.yaml", "I", 0x5771cca160a15b28ULL, 0x4e8f6ddff2dd4f58ULL},
+    {"case_2.yaml", "II", 0x8c0058c62a535d01ULL, 0x1838fb0d006e1b1fULL},
+    {"case_3.yaml", "III", 0xfd95d99b7b7941b1ULL, 0xc5a4c1e84099d0abULL},
+    {"case_4.yaml", "IV", 0xd884683bb8769d6dULL, 0xd74f45b25da00eb1ULL},
+    {"case_5.yaml", "V", 0x5637ea2f9a44bb53ULL, 0x4f123fe3f3eb5adcULL},
+    {"case_6.yaml", "VI", 0x6c13d60111990546ULL, 0x0bd91762cde84a66ULL},
     // the hands (mocap bodies in MuJoCo's contacts): added with the period's closing mj_step1
     // (which the next physics step then skips unless a hand moves), which left them identical
-    {"human/press_maxwell.yaml", "press_maxwell", 0x0b7e3329df9dcacfULL, 0x4c25121dd9fa048aULL},
-    {"human/impact_voigt.yaml", "impact_voigt", 0x5dcd8bfe21f39916ULL, 0xe47cf6be3868c21bULL},
+    {"human/press_maxwell.yaml", "press_maxwell", 0x0b7e3329df9dcacfULL, 0x4ae46bd2d954bb6dULL},
+    {"human/impact_voigt.yaml", "impact_voigt", 0x5dcd8bfe21f39916ULL, 0x8b5924e127559262ULL},
 };
 
 TEST(Golden, TheSixCasesAndTheHandsWriteTheSameTimeSeriesAndFigures) {

@@ -244,21 +244,32 @@ def fig12(results, out):
         return
     fig, ax = plt.subplots(figsize=(6.4, 3.4))
     shown = []  # every value drawn, um: the axis hugs them
+    labelled = False
     for i, k in enumerate(cases):
-        mean, lo, hi = (float(rows[k][f"circle_error_rms_m_{s}"]) * 1e6 for s in ("mean", "min", "max"))
-        shown += [lo, hi]
-        # the min-max bar drawn thick behind a small hollow marker, so that both show
-        ax.errorbar(i - 0.12, mean, yerr=[[mean - lo], [hi - mean]], fmt="o", ms=4, mfc="white",
-                    color=INK.get(k, "k"), elinewidth=2.0, capsize=6, capthick=1.5,
-                    label="simulation (this testbed)" if i == 0 else None)
+        # (empty where every repetition of the case stopped: no bar of ours, the paper's alone)
+        cells = [rows[k].get(f"circle_error_rms_m_{s}", "") for s in ("mean", "min", "max")]
+        if all(cells):
+            mean, lo, hi = (float(c) * 1e6 for c in cells)
+            shown += [lo, hi]
+            # the min-max bar drawn thick behind a small hollow marker, so that both show
+            ax.errorbar(i - 0.12, mean, yerr=[[mean - lo], [hi - mean]], fmt="o", ms=4, mfc="white",
+                        color=INK.get(k, "k"), elinewidth=2.0, capsize=6, capthick=1.5,
+                        label=None if labelled else "simulation (this testbed)")
+            labelled = True
         if k in PAPER:
             m, pl, ph = (v * 1e6 for v in PAPER[k])
             shown += [pl, ph]
             ax.errorbar(i + 0.12, m, yerr=[[m - pl], [ph - m]], fmt="s", ms=4, mfc="white", color="0.3",
                         elinewidth=2.0, capsize=6, capthick=1.5,
                         label="paper, real robot (Fig. 12)" if k == "III" else None)
+    if not shown:
+        plt.close(fig)
+        return
     ax.set_xticks(range(len(cases)))
-    ax.set_xticklabels([f"case {k}" for k in cases])
+    ax.set_xticklabels([f"case {k}" if rows[k].get("circle_error_rms_m_mean") else f"case {k}\n(stopped)"
+                        for k in cases])
+    if not all(rows[k].get("circle_error_rms_m_mean") for k in cases):
+        ax.set_xlim(-0.5, len(cases) - 0.5)  # (the stopped cases' places kept)
     ax.set_ylabel("RMS circle error (µm)")
     ax.set_yscale("log")
     low, high = min(shown) / 1.5, max(shown) * 1.5
@@ -306,8 +317,8 @@ def kd_under_the_wag(results, out):
     points = {}
     with open(path, newline="") as f:
         for row in csv.DictReader(f):
-            if row["status"] != "ok":
-                continue
+            if row["status"] != "ok" or not row["max_plastic_ratio"]:
+                continue  # (a run that stopped, or whose push its end cut off)
             law = "voigt" if "voigt" in row["case"] else "maxwell"
             points.setdefault(law, {}).setdefault(float(row["tasks.2.Kd"]), []).append(float(row["max_plastic_ratio"]))
     fig, ax = plt.subplots(figsize=(6.4, 3.0))

@@ -981,6 +981,18 @@ TEST(Report, ItsTaskColumnAndFig12SayWhatTheCasesRan) {
   EXPECT_NE(md.find(" m with the wag in the null space (case II), "), std::string::npos) << md;
   EXPECT_NE(md.find(" m without it (case I)."), std::string::npos) << md;
 
+  // a case whose every run stopped: no figures of it (dashes, not 0), and the report is made
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_1.yaml", 1, out,
+                        short_run + " --force --set robot.servo.kp=1e9 --set robot.servo.kd=1"))
+                .code,
+            3);
+  const Outcome stopped = Shell(kTestbed + " report " + out.string());
+  ASSERT_EQ(stopped.code, 0) << stopped.output;
+  md = Slurp(out / "report.md");
+  EXPECT_NE(md.find("| I | circle | — (— – —) |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("without it (case I)"), std::string::npos) << md;
+  EXPECT_TRUE(fs::exists(out / "figures" / "fig12_circle_error.png"));
+
   ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_2.yaml", 1, out,
                         short_run + " --force --set 'tasks=[{type: tip_position}]'"))
                 .code,

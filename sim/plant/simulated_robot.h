@@ -5,8 +5,9 @@
 // command acts `interface.command_delay_periods` whole periods after it is sent (FRI's latency).
 // Inside, at every physics step, a stiff joint servo tracks it, interpolated over the period,
 //   q_ref(t) = q_cmd - qd_cmd (t_end - t),
-//   tau_motor = sat(Kp (q_ref - x) + Kd (qd_cmd - xd) + ff),
-// saturated at the URDF efforts (Table 1). Its feedforward ff is the bias forces c + g of the
+//   tau_motor = Kp (q_ref - x) + Kd (qd_cmd - xd) + ff,
+// never clamped: a demand above the URDF efforts (Table 1) stops the run (limit_violation). Its
+// feedforward ff is the bias forces c + g of the
 // state: MuJoCo's own, exact (`feedforward: exact`), or those of the robot's own model at its
 // measured state (`own_model`: the controller's URDF, not the plant's; see ModelMismatch).
 //

@@ -142,6 +142,51 @@ TEST(ModelVsMuJoCo, KinematicsAndDynamicsAgreeAtSeededStates) {
   }
 }
 
+// The observer's own terms against MuJoCo: the momentum p = M q̇, C(q, q̇)ᵀ q̇ (the gradient of the
+// kinetic energy ½ q̇ᵀ M(q) q̇ in q, from MuJoCo's mass matrix by central differences) and g (the
+// bias forces at rest); the link-side M, without the rotors' armature, whose energy does not
+// depend on q
+TEST(ModelVsMuJoCo, TheObserversMomentumCoriolisAndGravityAgreeAtSeededStates) {
+  const controller::RobotModel& robot = Iiwa();
+  const ModelPtr m = Scene();
+  DataPtr d(mj_makeData(m.get()));
+  controller::RobotData data(robot);
+  std::mt19937_64 rng(2023);
+  Eigen::Matrix<double, 7, 7, Eigen::RowMajor> M_mj;
+  Eigen::VectorXd p(7), coriolis_T_qd(7), g(7);
+  auto mass_matrix = [&](const Eigen::VectorXd& q) {
+    for (int i = 0; i < 7; ++i) d->qpos[i] = q(i), d->qvel[i] = 0.0;
+    mj_forward(m.get(), d.get());
+    mj_fullM(m.get(), M_mj.data(), d->qM);
+    return Eigen::MatrixXd(M_mj);
+  };
+  for (int trial = 0; trial < 30; ++trial) {
+    const Eigen::VectorXd q = RandomConfiguration(robot, rng);
+    const Eigen::VectorXd qd = RandomVector(7, 2.0, rng);
+    controller::ForwardKinematics(robot, data, q);
+    controller::ForwardVelocities(robot, data, qd);
+    controller::MomentumAndCoriolis(robot, data, p, coriolis_T_qd);
+    controller::Gravity(robot, data, g);
+
+    const Eigen::MatrixXd M = mass_matrix(q);  // (q̇ = 0: the bias forces are g alone)
+    const Eigen::Map<const Eigen::VectorXd> g_mj(d->qfrc_bias, 7);
+    EXPECT_LT((g - g_mj).norm() / g_mj.norm(), 1e-8) << trial;
+    const Eigen::VectorXd p_mj = (M - Eigen::MatrixXd(robot.armature.asDiagonal())) * qd;
+    EXPECT_LT((p - p_mj).norm() / p_mj.norm(), 1e-8) << trial;
+
+    Eigen::VectorXd dT_dq(7);
+    const double h = 1e-5;
+    for (int k = 0; k < 7; ++k) {
+      Eigen::VectorXd up = q, down = q;
+      up(k) += h, down(k) -= h;
+      const double T_up = 0.5 * qd.dot(mass_matrix(up) * qd);
+      const double T_down = 0.5 * qd.dot(mass_matrix(down) * qd);
+      dT_dq(k) = (T_up - T_down) / (2.0 * h);
+    }
+    EXPECT_LT((coriolis_T_qd - dT_dq).norm(), 1e-6 * std::max(1.0, dT_dq.norm())) << trial;
+  }
+}
+
 // Where nothing touches the robot, the links fixed to another (the base, the flange, the pen
 // holder, the marker, the pen tip) are folded into its body, each a site of its name at its frame,
 // the body's inertia their sum: the same rigid bodies as the scene that keeps every link a body

@@ -279,7 +279,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*run) {
-      if (*seed_opt) overrides.push_back("simulation.seed=" + std::to_string(seed));
+      if (*seed_opt) overrides.push_back("--seed\tsimulation.seed=" + std::to_string(seed));
       const sim::Scenario s = sim::LoadScenario(scenario_path, overrides);
       if (!force) sim::RefuseOtherScenario(s, out_dir, rep);
       sim::RunOptions options;

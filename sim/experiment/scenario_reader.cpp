@@ -313,14 +313,15 @@ Scenario ParseScenarioTree(const std::string& text, const std::string& path,
                         ": malformed YAML: " + e.msg);
   }
   if (!root.IsMap()) throw ScenarioError(path + ": expected a mapping at the top level");
-  std::set<std::string> keys;
+  std::map<std::string, std::string> origin_of;  // each key set, by what (--set, --seed, ...)
   for (const std::string& o : overrides) {
     std::string key;
     ApplyOverride(root, path, o, &key);
     const std::string origin = SplitOrigin(o).first;
-    if (!keys.insert(key).second) {
-      throw ScenarioError(path + ": " + origin + " '" + key +
-                          "': given twice; a key may be set once");
+    if (const auto [at, first] = origin_of.emplace(key, origin); !first) {
+      throw ScenarioError(path + ": " + origin + " '" + key + "': given twice" +
+                          (at->second == origin ? "" : " (also by " + at->second + ")") +
+                          "; a key may be set once");
     }
     s.overridden.push_back(origin + "\t" + key);
   }

@@ -244,12 +244,12 @@ def fig12(results, out):
         return
     fig, ax = plt.subplots(figsize=(6.4, 3.4))
     shown = []  # every value drawn, um: the axis hugs them
+    # the cases every repetition of which stopped (their cells empty): no bar of ours, the paper's alone
+    stopped = {k for k in cases if not rows[k].get("circle_error_rms_m_mean")}
     labelled = False
     for i, k in enumerate(cases):
-        # (empty where every repetition of the case stopped: no bar of ours, the paper's alone)
-        cells = [rows[k].get(f"circle_error_rms_m_{s}", "") for s in ("mean", "min", "max")]
-        if all(cells):
-            mean, lo, hi = (float(c) * 1e6 for c in cells)
+        if k not in stopped:
+            mean, lo, hi = (float(rows[k][f"circle_error_rms_m_{s}"]) * 1e6 for s in ("mean", "min", "max"))
             shown += [lo, hi]
             # the min-max bar drawn thick behind a small hollow marker, so that both show
             ax.errorbar(i - 0.12, mean, yerr=[[mean - lo], [hi - mean]], fmt="o", ms=4, mfc="white",
@@ -266,9 +266,8 @@ def fig12(results, out):
         plt.close(fig)
         return
     ax.set_xticks(range(len(cases)))
-    ax.set_xticklabels([f"case {k}" if rows[k].get("circle_error_rms_m_mean") else f"case {k}\n(stopped)"
-                        for k in cases])
-    if not all(rows[k].get("circle_error_rms_m_mean") for k in cases):
+    ax.set_xticklabels([f"case {k}\n(stopped)" if k in stopped else f"case {k}" for k in cases])
+    if stopped:
         ax.set_xlim(-0.5, len(cases) - 0.5)  # (the stopped cases' places kept)
     ax.set_ylabel("RMS circle error (µm)")
     ax.set_yscale("log")

@@ -136,18 +136,8 @@ TEST(CommandLine, NoPushFreeLeavesOutTheFiguresAgainstItAndKeepsTheOthers) {
   EXPECT_EQ(a.dump(), b.dump());
   // the batch's table has the run's other figures, and the cells of those against the push-free
   // run empty
-  std::istringstream table(Slurp((out / "without/summary.csv").string()));
-  std::map<std::string, std::string> cell;
-  {
-    std::string header, row;
-    std::getline(table, header);
-    std::getline(table, row);
-    std::stringstream names(header), values(row);
-    for (std::string name, value; std::getline(names, name, ',');) {
-      std::getline(values, value, ',');
-      cell[name] = value;
-    }
-  }
+  std::map<std::string, std::string> cell =
+      testing_support::ReadCsvTable(out / "without/summary.csv").rows.at(0);
   ASSERT_TRUE(cell.count("circle_error_rms_m_mean"));
   EXPECT_NE(cell["circle_error_rms_m_mean"], "");
   for (const std::string& key : against) {
@@ -568,37 +558,24 @@ TEST(CommandLine, APushesFigureIsNullWhereNoPushGaveIt) {
                                    testing_support::kTestbedBinary + " summary " + out + "/none")
                 .code,
             0);
-  std::istringstream table(Slurp(out + "/none/summary.csv"));
-  std::string header, row;
-  std::getline(table, header);
-  std::getline(table, row);
-  ASSERT_EQ(row.rfind("III,", 0), 0u) << row;
-  std::getline(table, row);
-  ASSERT_EQ(row.rfind("IV,", 0), 0u) << row;
-  auto cells = [](const std::string& line) {
-    std::vector<std::string> out;
-    std::stringstream s(line);
-    for (std::string cell; std::getline(s, cell, ',');) out.push_back(cell);
-    return out;
-  };
-  const std::vector<std::string> names = cells(header), values = cells(row);
-  const auto at = std::find(names.begin(), names.end(), "max_plastic_ratio_mean");
-  ASSERT_NE(at, names.end());
-  EXPECT_EQ(values.at(at - names.begin()), "") << row;
+  const testing_support::CsvTable table = testing_support::ReadCsvTable(out + "/none/summary.csv");
+  ASSERT_EQ(table.rows.size(), 2u);
+  ASSERT_EQ(table.rows[0].at("case"), "III");
+  ASSERT_EQ(table.rows[1].at("case"), "IV");
+  ASSERT_TRUE(table.rows[1].count("max_plastic_ratio_mean"));
+  EXPECT_EQ(table.rows[1].at("max_plastic_ratio_mean"), "");
   // and a table of runs none of which gave the figure has its columns all the same, empty: the
   // columns do not depend on which runs a table holds
   ASSERT_EQ(testing_support::Shell(std::string(testing_support::kTestbedBinary) + " summary " +
                                    out + "/cut")
                 .code,
             0);
-  std::istringstream cut_table(Slurp(out + "/cut/summary.csv"));
-  std::string cut_header, cut_row;
-  std::getline(cut_table, cut_header);
-  std::getline(cut_table, cut_row);
-  EXPECT_EQ(cut_header, header);
-  const std::vector<std::string> cut_values = cells(cut_row);
-  ASSERT_EQ(cut_row.rfind("IV,", 0), 0u) << cut_row;
-  EXPECT_EQ(cut_values.at(at - names.begin()), "") << cut_row;
+  const testing_support::CsvTable cut_table =
+      testing_support::ReadCsvTable(out + "/cut/summary.csv");
+  EXPECT_EQ(cut_table.header, table.header);
+  ASSERT_EQ(cut_table.rows.size(), 1u);
+  ASSERT_EQ(cut_table.rows[0].at("case"), "IV");
+  EXPECT_EQ(cut_table.rows[0].at("max_plastic_ratio_mean"), "");
   std::filesystem::remove_all(out);
 }
 

@@ -517,7 +517,7 @@ TEST(Batch, ResultsWithoutAFigureAddedSinceAreStillRead) {
   for (const char* rep : {"rep_00", "rep_01"}) {
     const fs::path file = out / "case_I" / rep / "summary.json";
     nlohmann::json j = testing_support::ReadJson(file);
-    j.erase("board_lift_offs");
+    j.erase("law_final_displacement_rad");  // (a figure these runs give: not null anyway)
     std::ofstream(file) << j.dump(2);
   }
   const Outcome summary = Shell(kTestbed + " summary " + out.string());
@@ -525,18 +525,13 @@ TEST(Batch, ResultsWithoutAFigureAddedSinceAreStillRead) {
   const std::string table = Slurp(out / "summary.csv");
   EXPECT_NE(table.find("circle_error_rms_m_mean"), std::string::npos);
   // (the columns are every figure's: the old runs' has no value)
-  const std::string header = table.substr(0, table.find('\n'));
-  const size_t first = header.size() + 1;
-  const std::string row = table.substr(first, table.find('\n', first) - first);
-  const size_t column =
-      std::count(header.begin(), header.begin() + header.find("board_lift_offs_mean"), ',');
-  std::vector<std::string> values;
-  std::stringstream cells(row);
-  for (std::string value; std::getline(cells, value, ',');) values.push_back(value);
-  ASSERT_GT(values.size(), column + 2) << row;
-  EXPECT_EQ(values[column], "") << row;
-  EXPECT_EQ(values[column + 1], "") << row;  // (its min and max)
-  EXPECT_EQ(values[column + 2], "") << row;
+  const std::map<std::string, std::string> row =
+      testing_support::ReadCsvTable(out / "summary.csv").rows.at(0);
+  for (const char* column : {"law_final_displacement_rad_mean", "law_final_displacement_rad_min",
+                             "law_final_displacement_rad_max"}) {
+    ASSERT_TRUE(row.count(column)) << column;
+    EXPECT_EQ(row.at(column), "") << column;
+  }
   const Outcome check = Shell(kTestbed + " check " + out.string() + " --baseline " +
                               BaselineOf("I", Fresh("batch_older_baseline")).string());
   EXPECT_EQ(check.code, 0) << check.output;

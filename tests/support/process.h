@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -60,6 +61,36 @@ inline std::filesystem::path TempPath(const std::string& name) {
 // a JSON file as a user's script reads it
 inline nlohmann::json ReadJson(const std::filesystem::path& path) {
   return nlohmann::json::parse(Slurp(path));
+}
+
+// a table the testbed writes (summary.csv), as a script reads its numbers: the header's names in
+// order and each row's cells by name (an empty cell is ""; split at every comma: for the
+// numeric columns, not a quoted text with a comma in it)
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+};
+
+inline CsvTable ReadCsvTable(const std::filesystem::path& path) {
+  auto cells = [](const std::string& line) {
+    std::vector<std::string> out;
+    size_t from = 0;
+    for (size_t comma; (comma = line.find(',', from)) != std::string::npos; from = comma + 1)
+      out.push_back(line.substr(from, comma - from));
+    out.push_back(line.substr(from));
+    return out;
+  };
+  std::istringstream in(Slurp(path));
+  CsvTable table;
+  std::string line;
+  if (std::getline(in, line)) table.header = cells(line);
+  while (std::getline(in, line)) {
+    const std::vector<std::string> values = cells(line);
+    std::map<std::string, std::string>& row = table.rows.emplace_back();
+    for (size_t i = 0; i < table.header.size() && i < values.size(); ++i)
+      row[table.header[i]] = values[i];
+  }
+  return table;
 }
 
 }  // namespace testing_support

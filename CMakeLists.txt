@@ -17,9 +17,16 @@ if(TESTBED_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(TESTBED_SANITIZE)
-  # -O1 and line tables only (-g1): half the build time of -O2 -g, the reports keep their
-  # functions, files and lines
-  add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # line tables only (-g1): the reports keep their functions, files and lines. GCC at -O1 (half
+  # the build time of -O2 -g); clang at -O2, which it compiles in the time of its -O1 and which
+  # runs the sanitized suite about a tenth sooner
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    set(TESTBED_SANITIZE_OPTIMIZE -O2)
+  else()
+    set(TESTBED_SANITIZE_OPTIMIZE -O1)
+  endif()
+  add_compile_options(${TESTBED_SANITIZE_OPTIMIZE} -g1 -fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

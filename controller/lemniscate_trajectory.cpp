@@ -41,12 +41,18 @@ void LemniscateTrajectory::Evaluate(double t, Eigen::Vector3d* p_W, Eigen::Vecto
 }
 
 double LemniscateTrajectory::Deviation(const Eigen::Vector3d& p_W) const {
-  const Eigen::Vector2d p = p_W.head<2>();
+  // the distance to each of the 4096 chords, in scalars (a run's figures call this once a period:
+  // without a small vector's expression per chord, a sanitized build 16 times sooner; the
+  // same operations in the same order as Eigen's)
+  const double px = p_W.x(), py = p_W.y();
   double best = std::numeric_limits<double>::infinity();
   for (size_t k = 0; k + 1 < path_.size(); ++k) {
-    const Eigen::Vector2d d = path_[k + 1] - path_[k];
-    const double u = std::clamp((p - path_[k]).dot(d) / std::max(d.squaredNorm(), 1e-30), 0.0, 1.0);
-    best = std::min(best, (path_[k] + u * d - p).norm());
+    const double ax = path_[k].x(), ay = path_[k].y();
+    const double dx = path_[k + 1].x() - ax, dy = path_[k + 1].y() - ay;
+    const double along = (px - ax) * dx + (py - ay) * dy;
+    const double u = std::clamp(along / std::max(dx * dx + dy * dy, 1e-30), 0.0, 1.0);
+    const double ex = ax + u * dx - px, ey = ay + u * dy - py;
+    best = std::min(best, std::sqrt(ex * ex + ey * ey));
   }
   return best;
 }

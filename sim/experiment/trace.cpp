@@ -17,15 +17,8 @@
 #include <type_traits>
 #include <vector>
 
-#if defined(__SANITIZE_ADDRESS__)
-#define TESTBED_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define TESTBED_ASAN 1
-#endif
-#endif
+#include "sim/experiment/address_sanitizer.h"
 #if defined(TESTBED_ASAN)
-#include <sanitizer/asan_interface.h>
 #define TESTBED_POISON(p, bytes) ASAN_POISON_MEMORY_REGION(p, bytes)
 #define TESTBED_UNPOISON(p, bytes) ASAN_UNPOISON_MEMORY_REGION(p, bytes)
 #else

@@ -4,6 +4,8 @@
 #include <cerrno>
 #include <cstddef>
 
+#include "sim/experiment/address_sanitizer.h"
+
 namespace {
 std::atomic<bool> g_counting{false};
 std::atomic<long> g_allocations{0};
@@ -13,8 +15,9 @@ void Count() {
 }
 }  // namespace
 
-#if defined(__SANITIZE_ADDRESS__)
-// the sanitizers' allocator interface (GCC ships the runtime, not its header)
+#if defined(TESTBED_ASAN)
+// under AddressSanitizer malloc is the sanitizer's: its allocator's hooks count (its interface
+// declared here: GCC ships the runtime, not this header)
 extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
                                                                              size_t),
                                                          void (*free_hook)(const volatile void*));

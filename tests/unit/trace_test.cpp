@@ -2,10 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#if defined(__SANITIZE_ADDRESS__)
-#include <sanitizer/asan_interface.h>
-#endif
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -15,6 +11,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "sim/experiment/address_sanitizer.h"
 
 namespace sim {
 namespace trace_test {
@@ -136,7 +134,7 @@ TEST(Trace, ItsColumnsAreAlignedAndApartInOneBlock) {
       EXPECT_EQ(reinterpret_cast<uintptr_t>(data) % 64, 0u) << samples << " rows";
       EXPECT_EQ(size % samples, 0) << samples << " rows";
     }
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(TESTBED_ASAN)
     // under AddressSanitizer the gap after a column to its next 64 bytes is unreadable
     if (samples % 8 != 0) EXPECT_TRUE(__asan_address_is_poisoned(tr.t.data() + samples));
     EXPECT_FALSE(__asan_address_is_poisoned(tr.t.data() + samples - 1));

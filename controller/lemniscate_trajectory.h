@@ -27,7 +27,8 @@ class LemniscateTrajectory : public ClosedPath {
   Eigen::Vector3d PointAt(double theta) const;  // the point at the path angle theta
   void Evaluate(double t, Eigen::Vector3d* p_W, Eigen::Vector3d* v_W) const override;
   Eigen::Vector3d center() const override { return p0_; }
-  // the horizontal distance to the path (a polyline of 4096 chords: sagitta below 1e-8 m)
+  // the horizontal distance to the path (a polyline of 4096 chords: sagitta below 7e-8 m at
+  // a = 0.1 m, 6.2e-8 m where the loops bend most)
   double Deviation(const Eigen::Vector3d& p_W) const override;
 
  private:

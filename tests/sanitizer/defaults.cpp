@@ -10,7 +10,12 @@
 // so under one results path and not under a shorter one, as the heap's layout fell. Without the
 // interception of __tls_get_addr the dynamic blocks are not scanned (their pointers are
 // OSMesa's, whose allocations are suppressed below).
-extern "C" const char* __asan_default_options() { return "intercept_tls_get_addr=0"; }
+// A quarantine of 64 MB instead of 256: a freed block stays unreadable for the next 64 MB freed
+// (about twenty frames of a rendered run), and a rendered run takes the memory its last frames
+// freed instead of new pages (a sanitized rendered run's test 17.4 -> 14.4 s).
+extern "C" const char* __asan_default_options() {
+  return "intercept_tls_get_addr=0:quarantine_size_mb=64";
+}
 
 extern "C" const char* __ubsan_default_options() { return "print_stacktrace=1:halt_on_error=1"; }
 

@@ -44,7 +44,7 @@ TEST(CircleTrajectory, StartsAtTheTipHeadingPlusXCounterClockwiseAndCloses) {
 // The figure eight's distance: a point moved off the path along its normal is that far from it,
 // and the distance is, to the bit, Eigen's expression of the distance to the nearest chord
 TEST(LemniscateTrajectory, APointsDeviationIsItsDistanceToTheNearestChordAsEigenComputesIt) {
-  LemniscateParams params;  // a = 0.1 m, heading +x
+  LemniscateParams params;  // a = 0.1 m, here along x = y
   params.heading = Eigen::Vector3d(1.0, 1.0, 0.0);
   const Eigen::Vector3d p0(0.61, 0.02, 0.008);
   const LemniscateTrajectory eight(params, p0);

@@ -42,6 +42,8 @@ GetProc RealGetProc() {
 struct Real {
   void (*enable)(GLenum) = nullptr;
   void (*disable)(GLenum) = nullptr;
+  GLboolean (*is_enabled)(GLenum) = nullptr;
+  void (*line_width)(GLfloat) = nullptr;
   void (*scissor)(GLint, GLint, GLsizei, GLsizei) = nullptr;
   void (*get_floats)(GLenum, GLfloat*) = nullptr;
   PFNGLBINDFRAMEBUFFERPROC bind_framebuffer = nullptr;
@@ -69,6 +71,8 @@ const Real& RealGl() {
     };
     load("glEnable", &r.enable);
     load("glDisable", &r.disable);
+    load("glIsEnabled", &r.is_enabled);
+    load("glLineWidth", &r.line_width);
     load("glScissor", &r.scissor);
     load("glGetFloatv", &r.get_floats);
     load("glBindFramebuffer", &r.bind_framebuffer);
@@ -82,10 +86,11 @@ const Real& RealGl() {
     load("glFramebufferRenderbuffer", &r.attach);
     load("glCheckFramebufferStatus", &r.status);
     load("glBlitFramebuffer", &r.blit);
-    r.complete = r.enable && r.disable && r.scissor && r.get_floats && r.bind_framebuffer &&
-                 r.gen_framebuffers && r.delete_framebuffers && r.gen_renderbuffers &&
-                 r.delete_renderbuffers && r.bind_renderbuffer && r.renderbuffer_parameter &&
-                 r.storage && r.attach && r.status && r.blit;
+    r.complete = r.enable && r.disable && r.is_enabled && r.line_width && r.scissor &&
+                 r.get_floats && r.bind_framebuffer && r.gen_framebuffers &&
+                 r.delete_framebuffers && r.gen_renderbuffers && r.delete_renderbuffers &&
+                 r.bind_renderbuffer && r.renderbuffer_parameter && r.storage && r.attach &&
+                 r.status && r.blit;
     return r;
   }();
   return real;
@@ -102,6 +107,33 @@ struct Clip {
 };
 thread_local Clip clip;
 std::atomic<bool> intercepting{false};
+
+// the line width and the lighting switch while a scope is open, as MuJoCo set them and as GL has
+// them (the header: they wait for a call that draws or reads them)
+struct Deferred {
+  GLfloat width = 1.0f, gl_width = 1.0f;  // as MuJoCo set it, as GL has it
+  GLboolean lighting = GL_FALSE, gl_lighting = GL_FALSE;
+};
+thread_local Deferred deferred;
+
+// GL's line width and lighting, read back
+void ReadDeferred() {
+  RealGl().get_floats(GL_LINE_WIDTH, &deferred.gl_width);
+  deferred.gl_lighting = RealGl().is_enabled(GL_LIGHTING);
+}
+
+// GL's state made what MuJoCo set
+void Settle() {
+  if (!clip.open) return;
+  if (deferred.width != deferred.gl_width) {
+    RealGl().line_width(deferred.width);
+    deferred.gl_width = deferred.width;
+  }
+  if (deferred.lighting != deferred.gl_lighting) {
+    (deferred.lighting ? RealGl().enable : RealGl().disable)(GL_LIGHTING);
+    deferred.gl_lighting = deferred.lighting;
+  }
+}
 
 void ScissorOn(const PixelRect& r) {
   RealGl().enable(GL_SCISSOR_TEST);
@@ -153,8 +185,82 @@ PixelRect ShadowTexels() {
 
 void WrappedDisable(GLenum cap) {
   if (cap == GL_SCISSOR_TEST && clip.open) return;
+  if (cap == GL_LIGHTING && clip.open) {
+    deferred.lighting = GL_FALSE;
+    return;
+  }
   RealGl().disable(cap);
 }
+
+void WrappedEnable(GLenum cap) {
+  if (cap == GL_LIGHTING && clip.open) {
+    deferred.lighting = GL_TRUE;
+    return;
+  }
+  RealGl().enable(cap);
+}
+
+GLboolean WrappedIsEnabled(GLenum cap) {
+  if (cap == GL_LIGHTING && clip.open) return deferred.lighting;
+  return RealGl().is_enabled(cap);
+}
+
+void WrappedLineWidth(GLfloat width) {
+  if (!clip.open) return RealGl().line_width(width);
+  deferred.width = width;
+}
+
+// a GL function's name, as a template argument
+template <size_t N>
+struct GlName {
+  char text[N];
+  constexpr GlName(const char (&name)[N]) { std::copy_n(name, N, text); }
+};
+
+// the GL function `kName` of type F, called with the deferred state settled first
+template <GlName kName, typename F>
+struct SettledFirst;
+template <GlName kName, typename R, typename... A>
+struct SettledFirst<kName, R (*)(A...)> {
+  static inline R (*real)(A...) = nullptr;
+  static R Call(A... a) {
+    Settle();
+    return real(a...);
+  }
+};
+
+struct Wrapper {
+  const char* name;
+  OSMESAproc call;
+  void (*set_real)(OSMESAproc);
+};
+template <GlName kName, typename F>
+Wrapper Settling() {
+  using W = SettledFirst<kName, F>;
+  return {kName.text, reinterpret_cast<OSMESAproc>(&W::Call),
+          [](OSMESAproc f) { W::real = reinterpret_cast<decltype(W::real)>(f); }};
+}
+
+// the functions that MuJoCo 2.2's renderer calls (its code, read) that draw, or read the state
+// that waits (a raster position's colour is lit); MuJoCo's display lists hold no state of it
+const Wrapper kSettledFirst[] = {
+    Settling<"glBegin", decltype(&glBegin)>(),
+    Settling<"glCallList", decltype(&glCallList)>(),
+    Settling<"glCallLists", decltype(&glCallLists)>(),
+    Settling<"glDrawArrays", decltype(&glDrawArrays)>(),
+    Settling<"glDrawArraysEXT", decltype(&glDrawArrays)>(),
+    Settling<"glDrawElements", decltype(&glDrawElements)>(),
+    Settling<"glBitmap", decltype(&glBitmap)>(),
+    Settling<"glDrawPixels", decltype(&glDrawPixels)>(),
+    Settling<"glRasterPos2i", decltype(&glRasterPos2i)>(),
+    Settling<"glRasterPos3f", decltype(&glRasterPos3f)>(),
+    Settling<"glRasterPos3i", decltype(&glRasterPos3i)>(),
+    Settling<"glWindowPos2i", decltype(&glRasterPos2i)>(),
+    Settling<"glWindowPos2iARB", decltype(&glRasterPos2i)>(),
+    Settling<"glGetBooleanv", decltype(&glGetBooleanv)>(),
+    Settling<"glGetFloatv", decltype(&glGetFloatv)>(),
+    Settling<"glGetIntegerv", decltype(&glGetIntegerv)>(),
+};
 
 void WrappedScissor(GLint x, GLint y, GLsizei w, GLsizei h) {
   if (!clip.open) return RealGl().scissor(x, y, w, h);
@@ -200,6 +306,8 @@ RedrawOnly::RedrawOnly(const PixelRect& rect, const FrameBuffers& buffers,
   RealGl().disable(GL_SCISSOR_TEST);
   saved_ = edges_ != nullptr &&
            edges_->Save(Leaks(rect), buffers.frame, buffers.color, buffers.width, buffers.height);
+  ReadDeferred();
+  deferred.width = deferred.gl_width, deferred.lighting = deferred.gl_lighting;
   clip.open = true;
   clip.rect = clip.current = rect;
   clip.frame_buffer = buffers.frame;
@@ -211,6 +319,7 @@ RedrawOnly::RedrawOnly(const PixelRect& rect, const FrameBuffers& buffers,
 }
 
 RedrawOnly::~RedrawOnly() {
+  Settle();
   clip.open = false;
   clip.casters = nullptr;
   RealGl().bind_framebuffer(GL_FRAMEBUFFER, clip.frame_buffer);
@@ -286,5 +395,18 @@ extern "C" __attribute__((visibility("default"))) OSMESAproc OSMesaGetProcAddres
     return reinterpret_cast<OSMESAproc>(&sim::WrappedScissor);
   if (std::strcmp(name, "glBindFramebuffer") == 0)
     return reinterpret_cast<OSMESAproc>(&sim::WrappedBindFramebuffer);
+  if (std::strcmp(name, "glEnable") == 0) return reinterpret_cast<OSMESAproc>(&sim::WrappedEnable);
+  if (std::strcmp(name, "glIsEnabled") == 0)
+    return reinterpret_cast<OSMESAproc>(&sim::WrappedIsEnabled);
+  if (std::strcmp(name, "glLineWidth") == 0)
+    return reinterpret_cast<OSMESAproc>(&sim::WrappedLineWidth);
+  for (const sim::Wrapper& w : sim::kSettledFirst) {
+    if (std::strcmp(name, w.name) == 0) {
+      const OSMESAproc f = real(name);
+      if (f == nullptr) return nullptr;
+      w.set_real(f);
+      return w.call;
+    }
+  }
   return real(name);
 }

@@ -8,8 +8,13 @@
 // glDisable keeps the scissor test on, glScissor narrows MuJoCo's rectangle (its clear) to the
 // scope's, and glBindFramebuffer sets the scissor of the buffer it binds: the frame's rectangle
 // for the frame's buffer, and for the shadow map the texels where the geoms that moved were or
-// are, seen from the light (the projection and view MuJoCo sets before it binds the map). Outside a
-// scope the three pass every call through unchanged.
+// are, seen from the light (the projection and view MuJoCo sets before it binds the map).
+// In a scope the line width and the lighting switch also wait: MuJoCo sets both for each line
+// geom and back after it, and llvmpipe takes each change as a new state (about 20 us, most of
+// what a line costs); glLineWidth, glEnable, glDisable and glIsEnabled keep what MuJoCo set, and
+// the calls that draw or read GL's state first make GL's what was set where it differs (a run of
+// lines then draws with none), as does the scope's end. Outside a scope every call passes through
+// unchanged.
 //
 // A pixel inside the rectangle is computed as in a whole frame (the scissor discards fragments
 // outside it; what lies inside is rasterized, shaded and resolved the same), so a frame redrawn

@@ -1,4 +1,5 @@
 // Off-screen rendering and the whiteboard drawing.
+#include <GL/osmesa.h>
 #include <gtest/gtest.h>
 #include <png.h>
 
@@ -385,52 +386,67 @@ TEST(Render, AnUnchangedSceneIsNotDrawnAgainAndTheTextIsBlendedOverTheSceneOnly)
   EXPECT_TRUE(frame(dir / "part", 3) == frame(dir / "whole", 1)) << "the narrower text's frame";
 }
 
+// MuJoCo's renderer at 320 x 240 on the fixture's scene from the overview camera, called here
+// directly (not through the FrameRenderer): the scene, with room for 100 geoms more
+struct DirectRendering {
+  static constexpr int kWidth = 320, kHeight = 240;
+  Fixture f;
+  const OffscreenContext context{kWidth, kHeight};
+  mjvScene scn;
+  mjvOption option;
+  mjvCamera camera;
+  mjrContext con;
+  const mjrRect viewport{0, 0, kWidth, kHeight};
+  DirectRendering() {
+    mjv_defaultScene(&scn);
+    mjv_defaultOption(&option);
+    mjv_defaultCamera(&camera);
+    mjr_defaultContext(&con);
+    mjv_makeScene(f.model.get(), &scn, f.model->ngeom + 100);
+    mjr_makeContext(f.model.get(), &con, mjFONTSCALE_100);
+    mjr_setBuffer(mjFB_OFFSCREEN, &con);
+    camera.type = mjCAMERA_FIXED;
+    camera.fixedcamid = mj_name2id(f.model.get(), mjOBJ_CAMERA, "overview");
+    mjv_updateScene(f.model.get(), f.data.get(), &option, nullptr, &camera, mjCAT_ALL, &scn);
+  }
+  ~DirectRendering() {
+    mjr_freeContext(&con);
+    mjv_freeScene(&scn);
+  }
+  std::vector<uint8_t> Pixels() {
+    std::vector<uint8_t> rgb(static_cast<size_t>(kWidth) * kHeight * 3);
+    mjr_readPixels(rgb.data(), nullptr, viewport, &con);
+    return rgb;
+  }
+  FrameBuffers Buffers() const {
+    return {con.offFBO, con.offColor, kWidth, kHeight, con.shadowFBO, con.shadowSize};
+  }
+};
+
 // A redraw confined to a rectangle (sim/render/gl_clip.h) changes the pixels of the rectangle, each
 // as the whole frame has it, and no pixel outside it: every geom recoloured, redrawn in
 // rectangles that cut through the arm, the board and the table, at even and odd offsets.
 // (Mesa 22.3's llvmpipe, with 4x multisampling, writes half the samples of the column left of and
 // the row below a scissor rectangle wherever a triangle or a line crosses them.)
 TEST(Render, ARedrawInARectangleChangesItsPixelsAndNoOthers) {
-  Fixture f;
-  constexpr int kWidth = 320, kHeight = 240;
-  const OffscreenContext context(kWidth, kHeight);
-  mjvScene scn;
-  mjvOption option;
-  mjvCamera camera;
-  mjrContext con;
-  mjv_defaultScene(&scn);
-  mjv_defaultOption(&option);
-  mjv_defaultCamera(&camera);
-  mjr_defaultContext(&con);
-  mjv_makeScene(f.model.get(), &scn, f.model->ngeom + 100);
-  mjr_makeContext(f.model.get(), &con, mjFONTSCALE_100);
-  mjr_setBuffer(mjFB_OFFSCREEN, &con);
+  DirectRendering r;
   ASSERT_TRUE(Intercepting()) << "MuJoCo takes its GL functions through gl_clip";
-  ASSERT_GT(f.model->vis.quality.offsamples, 1) << "the frames are multisampled";
-  camera.type = mjCAMERA_FIXED;
-  camera.fixedcamid = mj_name2id(f.model.get(), mjOBJ_CAMERA, "overview");
-  mjv_updateScene(f.model.get(), f.data.get(), &option, nullptr, &camera, mjCAT_ALL, &scn);
-  const mjrRect viewport{0, 0, kWidth, kHeight};
-  const auto pixels = [&] {
-    std::vector<uint8_t> rgb(static_cast<size_t>(kWidth) * kHeight * 3);
-    mjr_readPixels(rgb.data(), nullptr, viewport, &con);
-    return rgb;
-  };
-  std::vector<mjvGeom> plain(scn.geoms, scn.geoms + scn.ngeom), recoloured = plain;
+  ASSERT_GT(r.f.model->vis.quality.offsamples, 1) << "the frames are multisampled";
+  const auto pixels = [&r] { return r.Pixels(); };
+  std::vector<mjvGeom> plain(r.scn.geoms, r.scn.geoms + r.scn.ngeom), recoloured = plain;
   for (mjvGeom& g : recoloured) {
     for (int k = 0; k < 3; ++k) g.rgba[k] = 1.0f - 0.8f * g.rgba[k];
   }
   const auto draw = [&](const std::vector<mjvGeom>& geoms) {
-    std::copy(geoms.begin(), geoms.end(), scn.geoms);
-    mjr_render(viewport, &scn, &con);
+    std::copy(geoms.begin(), geoms.end(), r.scn.geoms);
+    mjr_render(r.viewport, &r.scn, &r.con);
   };
   draw(plain);
   const std::vector<uint8_t> before = pixels();
   draw(recoloured);
   const std::vector<uint8_t> after = pixels();
   ASSERT_NE(before, after);
-  const FrameBuffers buffers{con.offFBO, con.offColor,  kWidth,
-                             kHeight,    con.shadowFBO, con.shadowSize};
+  const FrameBuffers buffers = r.Buffers();
   Backdrop edges;
   const std::vector<Capsule> no_casters;  // (the shadows as they were)
   for (const PixelRect& rect : {PixelRect{100, 60, 220, 180}, PixelRect{101, 33, 187, 97},
@@ -438,16 +454,16 @@ TEST(Render, ARedrawInARectangleChangesItsPixelsAndNoOthers) {
     SCOPED_TRACE(testing::Message() << "columns " << rect.x0 << "-" << rect.x1 << ", rows "
                                     << rect.y0 << "-" << rect.y1);
     draw(plain);
-    std::copy(recoloured.begin(), recoloured.end(), scn.geoms);
+    std::copy(recoloured.begin(), recoloured.end(), r.scn.geoms);
     {
       const RedrawOnly only(rect, buffers, no_casters, &edges);
-      mjr_render(viewport, &scn, &con);
+      mjr_render(r.viewport, &r.scn, &r.con);
     }
     const std::vector<uint8_t> redrawn = pixels();
     int outside = 0, inside = 0, changed = 0;
-    for (int y = 0; y < kHeight; ++y) {
-      for (int x = 0; x < kWidth; ++x) {
-        const size_t i = (static_cast<size_t>(y) * kWidth + x) * 3;
+    for (int y = 0; y < r.kHeight; ++y) {
+      for (int x = 0; x < r.kWidth; ++x) {
+        const size_t i = (static_cast<size_t>(y) * r.kWidth + x) * 3;
         const bool in = x >= rect.x0 && x < rect.x1 && y >= rect.y0 && y < rect.y1;
         const std::vector<uint8_t>& expected = in ? after : before;
         if (!std::equal(expected.begin() + i, expected.begin() + i + 3, redrawn.begin() + i)) {
@@ -461,8 +477,61 @@ TEST(Render, ARedrawInARectangleChangesItsPixelsAndNoOthers) {
     EXPECT_GT(changed, rect.area() / 2) << "(the recolouring shows in the rectangle)";
   }
   edges.Release();
-  mjr_freeContext(&con);
-  mjv_freeScene(&scn);
+}
+
+// Inside a redraw's rectangle the line width and the lighting that MuJoCo sets around each line
+// geom reach GL only when something is drawn (sim/render/gl_clip.h): lines of four widths, lit
+// geoms between them, drawn in a rectangle over the whole frame, are the frame drawn whole, and GL
+// is left with the width and the lighting that the whole frame leaves it.
+TEST(Render, LinesRedrawnInARectangleHaveTheWidthsAndTheLightingOfTheWholeFrame) {
+  DirectRendering r;
+  ASSERT_TRUE(Intercepting()) << "MuJoCo takes its GL functions through gl_clip";
+  // lines across the board, 1 to 4 pixels wide, and after every fifth a lit sphere
+  const float line_rgba[4] = {0.1f, 0.2f, 0.8f, 1.0f}, ball_rgba[4] = {0.9f, 0.5f, 0.1f, 1.0f};
+  for (int i = 0; i < 40; ++i) {
+    mjvGeom* g = r.scn.geoms + r.scn.ngeom++;
+    const double y = -0.1 + 0.005 * i;
+    mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, line_rgba);
+    mjv_makeConnector(g, mjGEOM_LINE, 1 + i % 4, 0.5, y, 0.01, 0.75, y + 0.05, 0.01);
+    g->category = mjCAT_DECOR;
+    if (i % 5 == 4) {
+      g = r.scn.geoms + r.scn.ngeom++;
+      const mjtNum size[3] = {0.012, 0, 0}, pos[3] = {0.45, y, 0.05};
+      mjv_initGeom(g, mjGEOM_SPHERE, size, pos, nullptr, ball_rgba);
+      g->category = mjCAT_DECOR;
+    }
+  }
+  const auto pixels = [&r] { return r.Pixels(); };
+  const auto get_floats =
+      reinterpret_cast<void (*)(GLenum, GLfloat*)>(OSMesaGetProcAddress("glGetFloatv"));
+  const auto is_enabled =
+      reinterpret_cast<GLboolean (*)(GLenum)>(OSMesaGetProcAddress("glIsEnabled"));
+  const auto state = [&] {
+    GLfloat width = 0.0f;
+    get_floats(GL_LINE_WIDTH, &width);
+    return std::make_pair(width, is_enabled(GL_LIGHTING));
+  };
+  mjr_render(r.viewport, &r.scn, &r.con);
+  const std::vector<uint8_t> whole = pixels();
+  const auto whole_state = state();
+  // the same frame recoloured (its shadows as they are), then redrawn in its own colours
+  const std::vector<mjvGeom> plain(r.scn.geoms, r.scn.geoms + r.scn.ngeom);
+  for (int i = 0; i < r.scn.ngeom; ++i) {
+    for (int k = 0; k < 3; ++k) r.scn.geoms[i].rgba[k] = 1.0f - 0.8f * r.scn.geoms[i].rgba[k];
+  }
+  mjr_render(r.viewport, &r.scn, &r.con);
+  ASSERT_NE(pixels(), whole);
+  std::copy(plain.begin(), plain.end(), r.scn.geoms);
+  const FrameBuffers buffers = r.Buffers();
+  Backdrop edges;
+  const std::vector<Capsule> no_casters;
+  {
+    const RedrawOnly only(PixelRect{0, 0, r.kWidth, r.kHeight}, buffers, no_casters, &edges);
+    mjr_render(r.viewport, &r.scn, &r.con);
+  }
+  EXPECT_TRUE(pixels() == whole) << "the lines redrawn in the rectangle are not the whole frame's";
+  EXPECT_EQ(state(), whole_state) << "GL's line width and lighting after the redraw";
+  edges.Release();
 }
 
 // A frame redraws only what changed since the frame before (sim/render/damage.h): the arm, its

@@ -4,17 +4,18 @@
 // mjr_render clears and draws its whole viewport, and turns the scissor test off before it draws.
 // MuJoCo takes every GL function from OSMesa by name (OSMesaGetProcAddress, looked up in the
 // process); this unit defines that function in the executable, so MuJoCo's lookup finds it first.
-// It hands out OSMesa's own functions, except three that it wraps while a RedrawOnly scope is open:
+// It hands out OSMesa's own functions, except some that it wraps while a RedrawOnly scope is open:
 // glDisable keeps the scissor test on, glScissor narrows MuJoCo's rectangle (its clear) to the
 // scope's, and glBindFramebuffer sets the scissor of the buffer it binds: the frame's rectangle
 // for the frame's buffer, and for the shadow map the texels where the geoms that moved were or
 // are, seen from the light (the projection and view MuJoCo sets before it binds the map).
 // In a scope the line width and the lighting switch also wait: MuJoCo sets both for each line
-// geom and back after it, and llvmpipe takes each change as a new state (about 20 us, most of
-// what a line costs); glLineWidth, glEnable, glDisable and glIsEnabled keep what MuJoCo set, and
-// the calls that draw or read GL's state first make GL's what was set where it differs (a run of
-// lines then draws with none), as does the scope's end. Outside a scope every call passes through
-// unchanged.
+// geom and back after it, and llvmpipe takes each change as a new state (12 to 22 us, against
+// 3.4 us for a line drawn without them). glLineWidth, glEnable and glDisable record what MuJoCo
+// sets and glIsEnabled answers from it; the calls of MuJoCo 2.2's renderer that draw or read GL's
+// state (gl_clip.cpp's list) first bring GL's state to it where it differs, as does the scope's
+// end, so that a run of lines draws with no change between its segments. Outside a scope every
+// call passes through unchanged.
 //
 // A pixel inside the rectangle is computed as in a whole frame (the scissor discards fragments
 // outside it; what lies inside is rasterized, shaded and resolved the same), so a frame redrawn

@@ -116,10 +116,11 @@ struct Deferred {
 };
 thread_local Deferred deferred;
 
-// GL's line width and lighting, read back
+// both as GL has them (when a scope opens)
 void ReadDeferred() {
   RealGl().get_floats(GL_LINE_WIDTH, &deferred.gl_width);
   deferred.gl_lighting = RealGl().is_enabled(GL_LIGHTING);
+  deferred.width = deferred.gl_width, deferred.lighting = deferred.gl_lighting;
 }
 
 // GL's state made what MuJoCo set
@@ -307,7 +308,6 @@ RedrawOnly::RedrawOnly(const PixelRect& rect, const FrameBuffers& buffers,
   saved_ = edges_ != nullptr &&
            edges_->Save(Leaks(rect), buffers.frame, buffers.color, buffers.width, buffers.height);
   ReadDeferred();
-  deferred.width = deferred.gl_width, deferred.lighting = deferred.gl_lighting;
   clip.open = true;
   clip.rect = clip.current = rect;
   clip.frame_buffer = buffers.frame;

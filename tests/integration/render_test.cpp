@@ -432,7 +432,6 @@ TEST(Render, ARedrawInARectangleChangesItsPixelsAndNoOthers) {
   DirectRendering r;
   ASSERT_TRUE(Intercepting()) << "MuJoCo takes its GL functions through gl_clip";
   ASSERT_GT(r.f.model->vis.quality.offsamples, 1) << "the frames are multisampled";
-  const auto pixels = [&r] { return r.Pixels(); };
   std::vector<mjvGeom> plain(r.scn.geoms, r.scn.geoms + r.scn.ngeom), recoloured = plain;
   for (mjvGeom& g : recoloured) {
     for (int k = 0; k < 3; ++k) g.rgba[k] = 1.0f - 0.8f * g.rgba[k];
@@ -442,9 +441,9 @@ TEST(Render, ARedrawInARectangleChangesItsPixelsAndNoOthers) {
     mjr_render(r.viewport, &r.scn, &r.con);
   };
   draw(plain);
-  const std::vector<uint8_t> before = pixels();
+  const std::vector<uint8_t> before = r.Pixels();
   draw(recoloured);
-  const std::vector<uint8_t> after = pixels();
+  const std::vector<uint8_t> after = r.Pixels();
   ASSERT_NE(before, after);
   const FrameBuffers buffers = r.Buffers();
   Backdrop edges;
@@ -459,7 +458,7 @@ TEST(Render, ARedrawInARectangleChangesItsPixelsAndNoOthers) {
       const RedrawOnly only(rect, buffers, no_casters, &edges);
       mjr_render(r.viewport, &r.scn, &r.con);
     }
-    const std::vector<uint8_t> redrawn = pixels();
+    const std::vector<uint8_t> redrawn = r.Pixels();
     int outside = 0, inside = 0, changed = 0;
     for (int y = 0; y < r.kHeight; ++y) {
       for (int x = 0; x < r.kWidth; ++x) {
@@ -501,7 +500,6 @@ TEST(Render, LinesRedrawnInARectangleHaveTheWidthsAndTheLightingOfTheWholeFrame)
       g->category = mjCAT_DECOR;
     }
   }
-  const auto pixels = [&r] { return r.Pixels(); };
   const auto get_floats =
       reinterpret_cast<void (*)(GLenum, GLfloat*)>(OSMesaGetProcAddress("glGetFloatv"));
   const auto is_enabled =
@@ -512,7 +510,7 @@ TEST(Render, LinesRedrawnInARectangleHaveTheWidthsAndTheLightingOfTheWholeFrame)
     return std::make_pair(width, is_enabled(GL_LIGHTING));
   };
   mjr_render(r.viewport, &r.scn, &r.con);
-  const std::vector<uint8_t> whole = pixels();
+  const std::vector<uint8_t> whole = r.Pixels();
   const auto whole_state = state();
   // the same frame recoloured (its shadows as they are), then redrawn in its own colours
   const std::vector<mjvGeom> plain(r.scn.geoms, r.scn.geoms + r.scn.ngeom);
@@ -520,7 +518,7 @@ TEST(Render, LinesRedrawnInARectangleHaveTheWidthsAndTheLightingOfTheWholeFrame)
     for (int k = 0; k < 3; ++k) r.scn.geoms[i].rgba[k] = 1.0f - 0.8f * r.scn.geoms[i].rgba[k];
   }
   mjr_render(r.viewport, &r.scn, &r.con);
-  ASSERT_NE(pixels(), whole);
+  ASSERT_NE(r.Pixels(), whole);
   std::copy(plain.begin(), plain.end(), r.scn.geoms);
   const FrameBuffers buffers = r.Buffers();
   Backdrop edges;
@@ -529,7 +527,8 @@ TEST(Render, LinesRedrawnInARectangleHaveTheWidthsAndTheLightingOfTheWholeFrame)
     const RedrawOnly only(PixelRect{0, 0, r.kWidth, r.kHeight}, buffers, no_casters, &edges);
     mjr_render(r.viewport, &r.scn, &r.con);
   }
-  EXPECT_TRUE(pixels() == whole) << "the lines redrawn in the rectangle are not the whole frame's";
+  EXPECT_TRUE(r.Pixels() == whole)
+      << "the lines redrawn in the rectangle are not the whole frame's";
   EXPECT_EQ(state(), whole_state) << "GL's line width and lighting after the redraw";
   edges.Release();
 }

@@ -613,7 +613,8 @@ TEST(Render, Mp4AssemblesOneVideoPerCameraFromItsFrames) {
     const auto encoded = testing_support::Shell(
         "ffmpeg -loglevel error -y -framerate 10 -i '" +
         (dir / "renders/case_I" / camera / "frame_%05d.png").string() +
-        "' -c:v libx264 -preset veryfast -pix_fmt yuv420p -f mp4 '" + again.string() + "'");
+        "' -c:v libx264 -preset veryfast -threads 1 -pix_fmt yuv420p -f mp4 '" + again.string() +
+        "'");
     ASSERT_EQ(encoded.code, 0) << encoded.output;
     EXPECT_TRUE(testing_support::Slurp(video.string()) == testing_support::Slurp(again.string()))
         << camera;

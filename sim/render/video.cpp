@@ -22,7 +22,7 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
   const std::string rate = std::to_string(fps);
   // x264's veryfast preset: 60 % of the medium preset's CPU time for a case, at 48 dB PSNR
   // against the frames (50 dB); in one thread, the same pictures (decoded, to the byte) in about
-  // 15 % less CPU time than x264's own threads take (the rendered run keeps the other core busy)
+  // 12 % less CPU time than x264's own threads take (the rendered run keeps the other core busy)
   std::vector<std::string> args{"ffmpeg",     "-loglevel", "error",    "-y",       "-f",
                                 "rawvideo",   "-pix_fmt",  "rgb24",    "-s",       size,
                                 "-framerate", rate,        "-i",       "pipe:0",   "-c:v",

@@ -148,16 +148,24 @@ class Figures(unittest.TestCase):
 
 class ContactSheet(unittest.TestCase):
     def test_shows_the_frame_at_each_pushs_peak(self):
-        import numpy
+        from PIL import Image
+        # the renderer's frames are RGB; frames with an alpha channel are shown as they are
+        for mode in ("RGB", "RGBA"):
+            with self.subTest(mode=mode):
+                self.check_sheet(Image, mode)
+
+    def check_sheet(self, Image, mode):
         root = tempfile.mkdtemp(prefix="testbed_sheet_")
         try:
             results, renders = os.path.join(root, "results"), os.path.join(root, "renders")
             frames = os.path.join(renders, "case_IV", "overview")
             os.makedirs(frames)
-            # 2 s at 30 fps: frame k is grey level k / 60
+            # 2 s at 30 fps: frame k is grey level 4 k (of 255)
             for k in range(60):
-                image = numpy.full((9, 16, 3), k / 60.0)
-                matplotlib.image.imsave(os.path.join(frames, f"frame_{k:05d}.png"), image)
+                image = numpy.full((9, 16, len(mode)), 4 * k, dtype=numpy.uint8)
+                if mode == "RGBA":
+                    image[..., 3] = 255
+                Image.fromarray(image, mode).save(os.path.join(frames, f"frame_{k:05d}.png"))
             run = os.path.join(results, "case_IV", "rep_00")
             os.makedirs(run)
             pushes = [{"start_s": 0.3, "duration_s": 0.4, "peak_force_n": 100.0},
@@ -171,9 +179,13 @@ class ContactSheet(unittest.TestCase):
             self.assertIsNotNone(fig)
             shown = [ax.images[0].get_array() for ax in fig.axes if ax.images]
             self.assertEqual(len(shown), 2)
-            for image, expected in zip(shown, (15, 39)):  # 0.5 s and 1.3 s at 30 fps
-                self.assertAlmostEqual(float(image[4, 8, 0]), expected / 60.0, delta=1.0 / 255)
-            self.assertTrue(os.path.exists(os.path.join(out, "case_IV_pushes.png")))
+            png = os.path.join(out, "case_IV_pushes.png")
+            self.assertTrue(os.path.exists(png))
+            for image, k in zip(shown, (15, 39)):  # 0.5 s and 1.3 s at 30 fps
+                self.assertAlmostEqual(float(image[4, 8, 0]), 4 * k / 255.0, delta=0.5 / 255)
+                self.assertEqual(float(image[4, 8, 3]), 1.0)  # opaque
+                grey = 4 * k / 255.0
+                self.assertGreater(pixels(png, (grey, grey, grey), 1.5 / 255), 100, k)
             self.assertIsNone(figures.contact_sheet(results, frames, out, "I"))  # no run
             self.assertIsNone(figures.contact_sheet(results, os.path.join(renders, "none"), out, "IV"))
         finally:

@@ -14,6 +14,9 @@
 namespace sim {
 namespace {
 
+// the scenario's keys that hold lists (read by ReadList below)
+const std::vector<std::string> kListKeys = {"tasks", "pushes", "hands"};
+
 constexpr double kDeg = M_PI / 180.0;
 
 // a default angle in radians as the degrees a scenario records (60, not 59.99999999999999);
@@ -316,7 +319,7 @@ Scenario ParseScenarioTree(const std::string& text, const std::string& path,
   std::map<std::string, std::string> origin_of;  // each key set, by what (--set, --seed, ...)
   for (const std::string& o : overrides) {
     std::string key;
-    ApplyOverride(root, path, o, &key);
+    ApplyOverride(root, path, o, &key, kListKeys);
     const std::string origin = SplitOrigin(o).first;
     if (const auto [at, first] = origin_of.emplace(key, origin); !first) {
       throw ScenarioError(path + ": " + origin + " '" + key + "': given twice" +

@@ -304,7 +304,7 @@ void MapReader::Finish() const {
 }
 
 void ApplyOverride(YAML::Node root, const std::string& file, const std::string& entry,
-                   std::string* path_out) {
+                   std::string* path_out, const std::vector<std::string>& lists) {
   const auto [origin, assignment] = SplitOrigin(entry);
   const size_t eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
@@ -349,6 +349,20 @@ void ApplyOverride(YAML::Node root, const std::string& file, const std::string& 
         if (IsIndex(parts[i + 1])) {
           std::string list = parts[0];
           for (size_t k = 1; k <= i; ++k) list += "." + parts[k];
+          if (i == 0 && !lists.empty() &&
+              std::find(lists.begin(), lists.end(), list) == lists.end()) {
+            // not a list that a scenario may have: a misspelt one, or no list at all
+            std::string near, names;
+            for (int best = 3; const std::string& l : lists) {
+              const int d = EditDistance(list, l);
+              if (d < best) best = d, near = l;
+              names += (names.empty() ? "" : ", ") + l;
+            }
+            throw ScenarioError(file + ": " + origin + " '" + path + "': '" + list +
+                                "': unknown key" +
+                                (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                                "; the lists a scenario has: " + names);
+          }
           std::string message = file + ": " + origin + " '" + path +
                                 "': the scenario has no list '" + list +
                                 "' to index: give it whole ('" + list + "=[...]')";

@@ -122,9 +122,11 @@ std::string Shortest(double v);
 // origin.
 std::pair<std::string, std::string> SplitOrigin(const std::string& assignment);
 
-// applies "a.b.0.c=value" (value in YAML) to the tree, creating absent keys; returns the path
+// applies "a.b.0.c=value" (value in YAML) to the tree, creating absent keys; returns the path.
+// `lists`: the top-level keys that hold lists (an index into one the tree lacks is refused with
+// a word on giving it whole; into any other top-level key, as an unknown key)
 void ApplyOverride(YAML::Node root, const std::string& file, const std::string& assignment,
-                   std::string* path = nullptr);
+                   std::string* path = nullptr, const std::vector<std::string>& lists = {});
 
 // The keys of a mapping, refused if one is written twice ("file:line: 'key': written twice").
 void CheckUniqueKeys(const YAML::Node& map, const std::string& file, const std::string& path,

@@ -400,15 +400,15 @@ def contact_sheet(results, frames_dir, out, case):
     for ax in axes.flat:
         ax.set_axis_off()
     for ax, (k, index, p) in zip(axes.flat, shown):
-        # (given as RGBA, opaque as matplotlib would make it: it would convert the frame again for
-        # each file it writes)
-        rgb = mpimg.imread(os.path.join(frames_dir, frames[index]))
-        if rgb.ndim == 3 and rgb.shape[2] == 3:
-            rgba = numpy.empty(rgb.shape[:2] + (4,), dtype=rgb.dtype)
-            rgba[..., :3] = rgb
-            rgba[..., 3] = 1
-            rgb = rgba
-        ax.imshow(rgb)
+        # (an RGB frame given as RGBA, opaque as matplotlib would make it: it would convert the
+        # frame again for each file it writes)
+        image = mpimg.imread(os.path.join(frames_dir, frames[index]))
+        if image.ndim == 3 and image.shape[2] == 3:
+            rgba = numpy.empty(image.shape[:2] + (4,), dtype=image.dtype)
+            rgba[..., :3] = image
+            rgba[..., 3] = 255 if image.dtype == numpy.uint8 else 1
+            image = rgba
+        ax.imshow(image)
         ax.set_title(f"push {k}: t = {index / fps:.2f} s, {p['peak_force_n']:.0f} N", fontsize=8)
     fig.suptitle(f"Case {case}: the arm at each push's peak", fontsize=8)
     return save(fig, out, f"case_{case}_pushes")

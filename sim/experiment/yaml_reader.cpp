@@ -345,24 +345,14 @@ void ApplyOverride(YAML::Node root, const std::string& file, const std::string& 
       }
       if (!parent[parts[i]]) {
         // an index into a list the scenario does not have (its pushes, its hands): the list
-        // would be made a mapping, and refused as "expected a list" with no word of this option
-        if (IsIndex(parts[i + 1])) {
+        // would be made a mapping, and refused as "expected a list" with no word of this option.
+        // At the top, a key that is not one of `lists` is made a mapping: the reader names it
+        // an unknown key (pushs.0.start_s: did you mean 'pushes'?), or a key unknown inside it
+        const bool top_other = i == 0 && !lists.empty() &&
+                               std::find(lists.begin(), lists.end(), parts[0]) == lists.end();
+        if (IsIndex(parts[i + 1]) && !top_other) {
           std::string list = parts[0];
           for (size_t k = 1; k <= i; ++k) list += "." + parts[k];
-          if (i == 0 && !lists.empty() &&
-              std::find(lists.begin(), lists.end(), list) == lists.end()) {
-            // not a list that a scenario may have: a misspelt one, or no list at all
-            std::string near, names;
-            for (int best = 3; const std::string& l : lists) {
-              const int d = EditDistance(list, l);
-              if (d < best) best = d, near = l;
-              names += (names.empty() ? "" : ", ") + l;
-            }
-            throw ScenarioError(file + ": " + origin + " '" + path + "': '" + list +
-                                "': unknown key" +
-                                (near.empty() ? "" : " (did you mean '" + near + "'?)") +
-                                "; the lists a scenario has: " + names);
-          }
           std::string message = file + ": " + origin + " '" + path +
                                 "': the scenario has no list '" + list +
                                 "' to index: give it whole ('" + list + "=[...]')";

@@ -123,8 +123,9 @@ std::string Shortest(double v);
 std::pair<std::string, std::string> SplitOrigin(const std::string& assignment);
 
 // applies "a.b.0.c=value" (value in YAML) to the tree, creating absent keys; returns the path.
-// `lists`: the top-level keys that hold lists (an index into one the tree lacks is refused with
-// a word on giving it whole; into any other top-level key, as an unknown key)
+// An index into a list the tree lacks is refused, with a hint to give the whole list; `lists`,
+// where given, are the top-level keys that may hold one: any other top-level key the tree lacks
+// is created as a mapping, for the reader to name as an unknown key
 void ApplyOverride(YAML::Node root, const std::string& file, const std::string& assignment,
                    std::string* path = nullptr, const std::vector<std::string>& lists = {});
 

@@ -22,9 +22,10 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
   const std::string rate = std::to_string(fps);
   // x264's veryfast preset: 60 % of the medium preset's CPU time for a case, at 48 dB PSNR
   // against the frames (50 dB); in one thread: 12 % less CPU time than x264's own threads take
-  // (the rendered run keeps the other core busy), for pictures as good: the six cases' videos
-  // within 57 dB PSNR of the threaded encoder's in their worst frame (84 to 104 dB on average, two
-  // of them the same pictures), where either is 48 dB from the frames, and of the same size
+  // (the rendered run keeps the other core busy), for pictures as good: the six cases' videos at
+  // least 57 dB PSNR against the threaded encoder's in their worst frame (84 to 104 dB on average,
+  // two of them the same pictures), where either is 48 dB from the frames, and within 20 bytes of
+  // their size
   std::vector<std::string> args{"ffmpeg",     "-loglevel", "error",    "-y",       "-f",
                                 "rawvideo",   "-pix_fmt",  "rgb24",    "-s",       size,
                                 "-framerate", rate,        "-i",       "pipe:0",   "-c:v",

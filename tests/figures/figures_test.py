@@ -149,7 +149,7 @@ class Figures(unittest.TestCase):
 class ContactSheet(unittest.TestCase):
     def test_shows_the_frame_at_each_pushs_peak(self):
         from PIL import Image
-        # the renderer's frames are RGB; frames with an alpha channel are shown as they are
+        # the renderer's frames are RGB (shown opaque); frames with an alpha channel as they are
         for mode in ("RGB", "RGBA"):
             with self.subTest(mode=mode):
                 self.check_sheet(Image, mode)
@@ -164,7 +164,7 @@ class ContactSheet(unittest.TestCase):
             for k in range(60):
                 image = numpy.full((9, 16, len(mode)), 4 * k, dtype=numpy.uint8)
                 if mode == "RGBA":
-                    image[..., 3] = 255
+                    image[..., 3] = 128  # (translucent: shown as it is)
                 Image.fromarray(image, mode).save(os.path.join(frames, f"frame_{k:05d}.png"))
             run = os.path.join(results, "case_IV", "rep_00")
             os.makedirs(run)
@@ -183,9 +183,12 @@ class ContactSheet(unittest.TestCase):
             self.assertTrue(os.path.exists(png))
             for image, k in zip(shown, (15, 39)):  # 0.5 s and 1.3 s at 30 fps
                 self.assertAlmostEqual(float(image[4, 8, 0]), 4 * k / 255.0, delta=0.5 / 255)
-                self.assertEqual(float(image[4, 8, 3]), 1.0)  # opaque
-                grey = 4 * k / 255.0
-                self.assertGreater(pixels(png, (grey, grey, grey), 1.5 / 255), 100, k)
+                if mode == "RGB":  # opaque, at the frame's own grey
+                    self.assertEqual(float(image[4, 8, 3]), 1.0)
+                    grey = 4 * k / 255.0
+                    self.assertGreater(pixels(png, (grey, grey, grey), 1.5 / 255), 100, k)
+                else:  # its alpha kept
+                    self.assertAlmostEqual(float(image[4, 8, 3]), 128 / 255.0, delta=0.5 / 255)
             self.assertIsNone(figures.contact_sheet(results, frames, out, "I"))  # no run
             self.assertIsNone(figures.contact_sheet(results, os.path.join(renders, "none"), out, "IV"))
         finally:

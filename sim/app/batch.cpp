@@ -189,6 +189,32 @@ std::string ShellQuote(const std::string& s) {
   return out + "'";
 }
 
+// where --emit-jobs may write its list: a new file, or one that holds a job list (an earlier
+// one); never a file of another kind (a scenario that the shell's glob put after the option) or
+// a folder, and only in a folder that exists and can be written
+void CheckJobListPath(const std::string& path) {
+  const std::string option = "--emit-jobs '" + path + "': ";
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw ScenarioError(option + "is a folder; expected a file");
+  if (fs::exists(path, ec)) {
+    std::ifstream in(path);
+    for (std::string line; std::getline(in, line);) {
+      if (line.empty()) continue;
+      // (each line of a list: the program, `run`, a scenario, `--out`, ...)
+      if (line.find(" run ") == std::string::npos || line.find(" --out ") == std::string::npos) {
+        throw ScenarioError(option + "the file exists and is not a job list (a line of it: '" +
+                            line.substr(0, 60) +
+                            "'); nothing written: give a new file, or remove that one");
+      }
+    }
+  }
+  const fs::path parent = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : ".";
+  if (!fs::is_directory(parent, ec) || ::access(parent.c_str(), W_OK) != 0) {
+    throw ScenarioError(option + "cannot write into " + parent.string() +
+                        " (no such folder, or not writable)");
+  }
+}
+
 // starts the run with its standard error into `log`, for the reason of a failure
 pid_t Spawn(const Job& job, const fs::path& log) {
   std::vector<std::string> args = job.args;
@@ -383,6 +409,7 @@ int RunBatch(const BatchOptions& o) {
 
   // emitted: one command per line, for another engine
   if (!o.emit_jobs.empty()) {
+    CheckJobListPath(o.emit_jobs);  // (before anything is written)
     refuse_mixing();
     CreateOutputDirectory(out);
     write_sweep();

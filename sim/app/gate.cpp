@@ -124,6 +124,10 @@ CaseRuns ReadResults(const std::string& dir, CaseSetUps* setups) {
     } catch (const std::runtime_error& e) {
       throw GateError(e.what());
     }
+    const RunSummary& read = cases[run.case_name].back();
+    if (const std::string misplaced = MisplacedRun(run, read.case_name, read.rep);
+        !misplaced.empty())
+      throw GateError(misplaced);
     const fs::path scenario = run.dir / "scenario.yaml";
     if (!fs::exists(scenario)) throw GateError(run.dir.string() + ": no scenario.yaml");
     try {
@@ -173,11 +177,18 @@ Baseline ReadBaseline(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw GateError(path + ": cannot read the baseline: " + e.msg);
   }
-  if (!root["cases"] || !root["cases"].IsMap())
+  if (!root.IsMap() || !root["cases"] || !root["cases"].IsMap())
     throw GateError(path + ": expected a 'cases' mapping");
   Baseline baseline;
   for (const auto& c : root["cases"]) {
     const std::string name = c.first.as<std::string>();
+    // a gate that watches nothing would pass whatever the runs did
+    if (!c.second.IsMap() || c.second.size() == 0) {
+      throw GateError(path + ":" + std::to_string(c.second.Mark().line + 1) + ": case '" + name +
+                      "': expected a mapping of the figures it watches ({figure: {value, "
+                      "tolerance}}), got " +
+                      (c.second.IsMap() ? std::string("none") : "'" + FlowText(c.second) + "'"));
+    }
     for (const auto& f : c.second) {
       Watch w;
       w.figure = f.first.as<std::string>();
@@ -215,6 +226,9 @@ Baseline ReadBaseline(const std::string& path) {
       throw GateError(path + ":" + std::to_string(c.second.Mark().line + 1) + ": 'measured." +
                       name + "': expected {duration_s: seconds, setup: {key: value, ...}}");
     }
+  }
+  if (baseline.cases.empty()) {
+    throw GateError(path + ": 'cases' watches no case; a gate needs at least one figure");
   }
   return baseline;
 }

@@ -84,6 +84,13 @@ std::string SelfPath(const char* argv0) {
   return ec ? std::string(argv0) : p.string();
 }
 
+// a path option given an empty value (an unset shell variable): refused, not read as absent
+const CLI::Validator kNonEmpty(
+    [](const std::string& value) {
+      return value.empty() ? std::string("expected a path, got an empty value") : std::string();
+    },
+    "PATH");
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -104,7 +111,8 @@ int main(int argc, char** argv) {
                     "cameras, comma-separated (default overview; also side, top, board)");
     cmd->add_option("--fps", fps, "frames per second (default 30)")->check(CLI::Range(0.1, 1000.0));
     cmd->add_option("--size", size, "frame size WIDTHxHEIGHT (default 1280x720)");
-    cmd->add_option("--render-dir", render_dir, "where frames go (default renders)");
+    cmd->add_option("--render-dir", render_dir, "where frames go (default renders)")
+        ->check(kNonEmpty);
     cmd->add_flag("--mp4", mp4, "also assemble an MP4 per camera (needs ffmpeg)");
     cmd->add_flag("--render-whole", render_whole,
                   "draw every frame whole (slower, the same frames: by default a frame redraws "
@@ -121,7 +129,8 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   run->add_option("--out", out_dir,
                   "results directory (required: no run lands where it would replace another's)")
-      ->required();
+      ->required()
+      ->check(kNonEmpty);
   run->add_flag("--force", force,
                 "write into --out even where it holds a run of another scenario (replacing it)");
   CLI::Option* seed_opt = run->add_option("--seed", seed, "override the scenario's seed");
@@ -130,7 +139,8 @@ int main(int argc, char** argv) {
   run->add_option("--set", overrides, "override a scenario value: key.path=value");
   run->add_option("--profile", profile,
                   "apply a profile's settings first: FILE or FILE:group,group (README, 'Robot "
-                  "interface profiles')");
+                  "interface profiles')")
+      ->check(kNonEmpty);
   run->add_flag("--quiet", quiet, "print nothing on success");
   run->add_flag("--no-jitter", no_jitter,
                 "the pushes' start, size and direction as the file writes them, in every "
@@ -154,19 +164,23 @@ int main(int argc, char** argv) {
   batch->add_option("--reps", reps, "repetitions per scenario (default 10)")
       ->check(CLI::Range(1, 10000));
   batch->add_option("--jobs", jobs, "parallel runs (default 1)")->check(CLI::Range(1, 256));
-  batch->add_option("--out", out_dir, "results directory (required)")->required();
+  batch->add_option("--out", out_dir, "results directory (required)")->required()->check(kNonEmpty);
   batch->add_flag("--force", force,
                   "run into --out even where it holds runs of another scenario or more "
                   "repetitions than --reps (they would be mixed into the tables)");
   batch->add_option("--set", overrides, "override a scenario value in every run: key.path=value");
-  batch->add_option("--profile", profile,
-                    "apply a profile's settings to every run first: FILE or FILE:group,group");
+  batch
+      ->add_option("--profile", profile,
+                   "apply a profile's settings to every run first: FILE or FILE:group,group")
+      ->check(kNonEmpty);
   batch->add_option("--sweep", sweeps,
                     "sweep a value over a grid: key.path=v1,v2,... (repeatable)");
   batch->add_option("--sweep-file", sweep_file, "sweep file: YAML key.path: [values]")
       ->check(CLI::ExistingFile);
-  batch->add_option("--emit-jobs", emit_jobs,
-                    "write the run commands to FILE, one per line, and run nothing");
+  batch
+      ->add_option("--emit-jobs", emit_jobs,
+                   "write the run commands to FILE, one per line, and run nothing")
+      ->check(kNonEmpty);
   batch->add_flag("--resume", resume, "keep the runs that already finished, run the others");
   batch->add_flag("--no-jitter", no_jitter,
                   "the pushes' start, size and direction as the files write them, in every "
@@ -189,12 +203,14 @@ int main(int argc, char** argv) {
 
   CLI::App* report = app.add_subcommand("report", "write DIR/report.md with figures and tables");
   report->add_option("dir", out_dir, "results directory")->required();
-  report->add_option("--render-dir", render_dir, "where the frames are (default renders)");
+  report->add_option("--render-dir", render_dir, "where the frames are (default renders)")
+      ->check(kNonEmpty);
 
   CLI::App* check = app.add_subcommand("check", "compare a batch's figures with a baseline");
   check->add_option("dir", out_dir, "results directory")->required();
   check->add_option("--baseline", baseline, "baseline YAML file")->required();
-  check->add_option("--junit", junit, "JUnit XML output (default: DIR/junit.xml)");
+  check->add_option("--junit", junit, "JUnit XML output (default: DIR/junit.xml)")
+      ->check(kNonEmpty);
   CLI::Option* update_flag =
       check->add_flag("--update", update, "rewrite the baseline from the results");
   check
@@ -207,9 +223,10 @@ int main(int argc, char** argv) {
   scene->add_option("scenario", scenario_path, "scenario YAML file")
       ->required()
       ->check(CLI::ExistingFile);
-  scene->add_option("-o,--output", scene_out, "output file (default: standard output)");
+  scene->add_option("-o,--output", scene_out, "output file (default: standard output)")
+      ->check(kNonEmpty);
   scene->add_option("--set", overrides, "override a scenario value: key.path=value");
-  scene->add_option("--profile", profile, "apply a profile's settings first");
+  scene->add_option("--profile", profile, "apply a profile's settings first")->check(kNonEmpty);
 
   CLI::App* resolved = app.add_subcommand(
       "scenario",
@@ -218,7 +235,7 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   resolved->add_option("--set", overrides, "override a scenario value: key.path=value");
-  resolved->add_option("--profile", profile, "apply a profile's settings first");
+  resolved->add_option("--profile", profile, "apply a profile's settings first")->check(kNonEmpty);
   resolved->add_flag("--no-jitter", no_jitter, "the pushes as the file writes them (not jittered)");
 
   CLI::App* keys = app.add_subcommand(

@@ -428,6 +428,7 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
     if (!rows.empty()) {
       rows.pop_back();
       md << words.Fill("contacts", {{"contact_table", rows}});
+      if (drawn("hand_force.png")) md << words.Fill("contacts_figure");
     }
   }
   if (fs::exists(dir / "ablation" / "ablation.md")) {  // tools/ablation.sh DIR/ablation

@@ -117,6 +117,7 @@ contacts: |
   |---|---|---|---|---|---|---|---|---|---|---|
   {contact_table}
 
+contacts_figure: |
   ![hand force](figures/hand_force.png)
 
   **The force on the hand** over time. Pressing: the stiff arm keeps pushing back with the whole 30 N; Voigt yields and keeps a small return force; Maxwell yields and then, ringing (damping ratio 0.12 with the paper's coefficients), swings back into the held hand ("returns"). Struck: the 9 ms impact is over before any law can answer, the same under all three.

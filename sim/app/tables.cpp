@@ -29,8 +29,11 @@ std::vector<RunRecord> CollectRuns(const fs::path& dir, const std::string& point
   std::vector<RunRecord> runs;
   for (const RunLocation& run : FindRuns(dir)) {
     if (!fs::exists(run.dir / "summary.json")) continue;
-    runs.push_back(
-        {point, run.case_name, run.rep, ReadRunSummary((run.dir / "summary.json").string())});
+    RunSummary summary = ReadRunSummary((run.dir / "summary.json").string());
+    if (const std::string misplaced = MisplacedRun(run, summary.case_name, summary.rep);
+        !misplaced.empty())
+      throw std::runtime_error(misplaced);
+    runs.push_back({point, run.case_name, run.rep, std::move(summary)});
   }
   return runs;
 }
@@ -63,8 +66,24 @@ std::string WriteBatchSummary(const std::string& out_dir) {
   // the runs, per sweep point if this is a sweep
   std::vector<std::pair<std::string, YAML::Node>> points;  // name, parameters
   if (fs::exists(out / "sweep.yaml")) {
-    for (const auto& p : YAML::LoadFile((out / "sweep.yaml").string())) {
-      points.emplace_back(p["point"].as<std::string>(), p["parameters"]);
+    // (written by the batch; read as a file a user may have broken)
+    const std::string path = (out / "sweep.yaml").string();
+    const std::string expected =
+        ": expected the sweep's list of points, as testbed batch "
+        "writes it ({point: point_NNN, parameters: {key: value}})";
+    YAML::Node record;
+    try {
+      record = YAML::LoadFile(path);
+    } catch (const YAML::Exception& e) {
+      throw std::runtime_error(path + ": malformed YAML (" + e.msg + ")" + expected);
+    }
+    if (!record.IsSequence() || record.size() == 0) throw std::runtime_error(path + expected);
+    for (const YAML::Node& p : record) {
+      if (!p.IsMap() || !p["point"] || !p["point"].IsScalar() || p["point"].Scalar().empty() ||
+          !p["parameters"] || !p["parameters"].IsMap()) {
+        throw std::runtime_error(path + expected);
+      }
+      points.emplace_back(p["point"].Scalar(), p["parameters"]);
     }
   } else {
     points.emplace_back("", YAML::Node());

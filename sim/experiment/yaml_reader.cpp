@@ -54,8 +54,9 @@ YAML::Node Recorded<std::vector<double>>(const std::vector<double>& value) {
   return list;
 }
 
+// digits (as many as an index of any list can have: longer ones are no index, not an overflow)
 bool IsIndex(const std::string& s) {
-  return !s.empty() &&
+  return !s.empty() && s.size() <= 9 &&
          std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
 }
 

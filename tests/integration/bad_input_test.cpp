@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "support/process.h"
 #include "support/source_paths.h"
@@ -26,6 +27,17 @@ std::string Expectation(const fs::path& scenario) {
   std::getline(in, line);
   const std::string tag = "# expect: ";
   return line.rfind(tag, 0) == 0 ? line.substr(tag.size()) : "";
+}
+
+// a short batch of the repository's scenarios (names under scenarios/), without time series or
+// push-free twins, into `out`
+Outcome QuickBatch(const std::string& scenarios, const std::string& extra, const fs::path& out) {
+  std::string files;
+  std::stringstream names(scenarios);
+  for (std::string name; names >> name;)
+    files += " " + std::string(testing_support::kSourceDir) + "/scenarios/" + name;
+  return Shell(std::string(testing_support::kTestbedBinary) + " batch" + files +
+               " --no-timeseries --no-push-free " + extra + " --out " + out.string());
 }
 
 TEST(BadInput, EveryScenarioOfTheCorpusGetsItsMessageAndExitCodeTwo) {
@@ -144,6 +156,128 @@ TEST(BadInput, ABatchIntoAFolderItCannotCreateSaysSo) {
               std::string::npos)
         << o.output;
   }
+}
+
+// --emit-jobs writes a new file or replaces an earlier job list, never another file (a scenario
+// that the shell's glob put after the option), a folder, or a path that is empty
+TEST(BadInput, EmitJobsNeverReplacesAFileThatIsNotAJobList) {
+  const fs::path dir = testing_support::TempPath("bad_emit");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path scenario = fs::path(testing_support::kSourceDir) / "scenarios" / "case_1.yaml";
+  const fs::path victim = dir / "case_3.yaml";
+  fs::copy_file(fs::path(testing_support::kSourceDir) / "scenarios" / "case_3.yaml", victim);
+  const std::string before = testing_support::Slurp(victim.string());
+  const fs::path out = dir / "results";
+  const std::string batch = std::string(testing_support::kTestbedBinary) + " batch " +
+                            scenario.string() + " --reps 1 --out " + out.string() +
+                            " --sweep tasks.0.gain_per_s=40,50 --emit-jobs ";
+  for (const auto& [target, expected] :
+       {std::pair<std::string, std::string>{victim.string(),
+                                            "the file exists and is not a job list"},
+        {dir.string(), "is a folder; expected a file"},
+        {"''", "--emit-jobs: expected a path, got an empty value"},
+        {(dir / "none" / "jobs.txt").string(), "cannot write into"}}) {
+    const Outcome o = Shell(batch + target);
+    EXPECT_EQ(o.code, 2) << target << "\n" << o.output;
+    EXPECT_NE(o.output.find(expected), std::string::npos) << target << "\n" << o.output;
+    EXPECT_FALSE(fs::exists(out)) << target << ": nothing written, not even the sweep's record";
+  }
+  EXPECT_EQ(testing_support::Slurp(victim.string()), before) << "the scenario is left as it was";
+  // an earlier list is replaced
+  const fs::path jobs = dir / "jobs.txt";
+  ASSERT_EQ(Shell(batch + jobs.string()).code, 0);
+  const Outcome again = Shell(batch + jobs.string() + " --resume");
+  EXPECT_EQ(again.code, 0) << again.output;
+  fs::remove_all(dir);
+}
+
+// a sweep's record (sweep.yaml) broken by hand: its file named, no crash
+TEST(BadInput, ABrokenSweepRecordIsNamedNotACrash) {
+  const fs::path out = testing_support::TempPath("bad_sweep_record");
+  fs::remove_all(out);
+  const Outcome made =
+      QuickBatch("case_1.yaml",
+                 "--reps 1 --set simulation.duration_s=0.1 --sweep tasks.0.gain_per_s=40,50", out);
+  ASSERT_EQ(made.code, 0) << made.output;
+  for (const std::string& text :
+       {std::string(""), std::string("- {point: point_000, parameters: {a: 1}\n"),
+        std::string("- 5\n"), std::string("[]\n"), std::string("- {point: point_000}\n")}) {
+    {
+      std::ofstream record(out / "sweep.yaml");
+      record << text;
+    }
+    const Outcome o =
+        Shell(std::string(testing_support::kTestbedBinary) + " summary " + out.string());
+    EXPECT_EQ(o.code, 2) << "'" << text << "'\n" << o.output;
+    EXPECT_NE(o.output.find((out / "sweep.yaml").string() + ":"), std::string::npos)
+        << "'" << text << "'\n"
+        << o.output;
+    EXPECT_NE(o.output.find("expected the sweep's list of points"), std::string::npos) << o.output;
+  }
+  fs::remove_all(out);
+}
+
+// a baseline that watches no figure would pass whatever the runs did: refused
+TEST(BadInput, ABaselineThatWatchesNothingIsRefused) {
+  const fs::path dir = testing_support::TempPath("bad_baseline");
+  fs::remove_all(dir);
+  const Outcome made = QuickBatch("case_1.yaml", "--reps 1", dir / "results");
+  ASSERT_EQ(made.code, 0) << made.output;
+  for (const auto& [text, expected] :
+       {std::pair<std::string, std::string>{"cases: {}\n", "'cases' watches no case"},
+        {"cases: {I: {}}\n", "case 'I': expected a mapping of the figures it watches"},
+        {"cases: {I: 5}\n", "got '5'"},
+        {"- 1\n", "expected a 'cases' mapping"}}) {
+    const fs::path baseline = dir / "baseline.yaml";
+    {
+      std::ofstream out(baseline);
+      out << text;
+    }
+    const Outcome o = Shell(std::string(testing_support::kTestbedBinary) + " check " +
+                            (dir / "results").string() + " --baseline " + baseline.string());
+    EXPECT_EQ(o.code, 2) << text << o.output;
+    EXPECT_NE(o.output.find(baseline.string()), std::string::npos) << text << o.output;
+    EXPECT_NE(o.output.find(expected), std::string::npos) << text << o.output;
+  }
+  fs::remove_all(dir);
+}
+
+// a run copied or moved into another's folder would be counted as that one: the tables and the
+// gate refuse it, naming it
+TEST(BadInput, ARunInAnotherRunsFolderIsRefusedNotCounted) {
+  const fs::path dir = testing_support::TempPath("bad_misplaced");
+  fs::remove_all(dir);
+  ASSERT_EQ(QuickBatch("case_1.yaml case_2.yaml", "--reps 2 --set simulation.duration_s=0.1",
+                       dir / "results")
+                .code,
+            0);
+  const fs::path baseline =
+      fs::path(testing_support::kSourceDir) / "tests" / "regression" / "baseline.yaml";
+  for (const auto& [from, to, expected] :
+       {std::tuple<std::string, std::string, std::string>{
+            "case_I/rep_00", "case_I/rep_01",
+            "the run of case 'I', repetition 0, in the folder "
+            "of case 'I', repetition 1"},
+        {"case_II/rep_01", "case_I/rep_01",
+         "the run of case 'II', repetition 1, in the folder of case 'I', repetition 1"}}) {
+    const fs::path results = dir / "copy";
+    fs::remove_all(results);
+    fs::copy(dir / "results", results, fs::copy_options::recursive);
+    fs::remove_all(results / to);
+    fs::copy(results / from, results / to, fs::copy_options::recursive);
+    for (const std::string& command :
+         {std::string(" summary ") + results.string(),
+          " check " + results.string() + " --baseline " + baseline.string()}) {
+      const Outcome o = Shell(std::string(testing_support::kTestbedBinary) + command);
+      EXPECT_EQ(o.code, 2) << command << "\n" << o.output;
+      EXPECT_NE(o.output.find((results / to / "summary.json").string() + ": " + expected),
+                std::string::npos)
+          << command << "\n"
+          << o.output;
+    }
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace bad_input_test

@@ -1016,6 +1016,15 @@ TEST(Report, LinksOnlyWhatItDrewAndRefusesASweep) {
   EXPECT_EQ(MissingFigures(twinless), std::vector<std::string>{});
   EXPECT_EQ(md.find("## Frames"), std::string::npos) << "no frames of this batch were rendered";
   EXPECT_EQ(report.output.find(".figures.partial"), std::string::npos) << report.output;
+  // the hands' table without their time series: no plot of the hand's force to link
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/human/press_voigt.yaml", 1, twinless / "human",
+                        "--no-timeseries"))
+                .code,
+            0);
+  const Outcome with_hands = Shell(kTestbed + " report " + twinless.string());
+  ASSERT_EQ(with_hands.code, 0) << with_hands.output;
+  EXPECT_NE(Slurp(twinless / "report.md").find("## A hand on the arm"), std::string::npos);
+  EXPECT_EQ(MissingFigures(twinless), std::vector<std::string>{});
 
   const fs::path shape = Fresh("report_shape");
   ASSERT_EQ(Shell(Batch(kSource + "/scenarios/shapes/lemniscate.yaml", 1, shape)).code, 0);

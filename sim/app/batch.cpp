@@ -290,9 +290,9 @@ int RunBatch(const BatchOptions& o) {
     }
     for (const std::string& entry : o.overrides) {
       const auto [origin, set] = SplitOrigin(entry);
-      if (origin == "--set" && set.rfind(o.sweep[i].key + "=", 0) == 0) {
-        throw ScenarioError("--sweep '" + o.sweep[i].key +
-                            "': also given by --set; a key may be set or swept, once");
+      if (origin.rfind("profile ", 0) != 0 && set.rfind(o.sweep[i].key + "=", 0) == 0) {
+        throw ScenarioError("--sweep '" + o.sweep[i].key + "': also given by " + origin +
+                            "; a key may be set or swept, once");
       }
     }
   }

@@ -283,13 +283,14 @@ int main(int argc, char** argv) {
     return 0;
   }
   try {
-    if (!profile.empty()) overrides = sim::WithProfile(sim::ReadProfile(profile), overrides);
+    // (a profile's setting gives way to --no-jitter, as to a --set)
     if (no_jitter) {
       for (const char* key : {"repetitions.jitter.time_s", "repetitions.jitter.amplitude_fraction",
                               "repetitions.jitter.direction_deg"}) {
-        overrides.push_back(std::string(key) + "=0");
+        overrides.push_back(std::string("--no-jitter\t") + key + "=0");
       }
     }
+    if (!profile.empty()) overrides = sim::WithProfile(sim::ReadProfile(profile), overrides);
     if (*resolved) {
       const sim::Scenario s = sim::LoadScenario(scenario_path, overrides);
       std::cout << sim::ResolvedText(s);

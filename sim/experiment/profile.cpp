@@ -8,12 +8,14 @@
 #include <sstream>
 
 #include "sim/experiment/scenario.h"
+#include "sim/experiment/yaml_reader.h"
 
 namespace sim {
 namespace {
 
-std::string KeyOf(const std::string& assignment) {
-  return assignment.substr(0, assignment.find('='));
+std::string KeyOf(const std::string& assignment) {  // (after its origin, if it has one)
+  const std::string set = SplitOrigin(assignment).second;
+  return set.substr(0, set.find('='));
 }
 
 }  // namespace

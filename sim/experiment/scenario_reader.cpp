@@ -17,6 +17,19 @@ namespace {
 // the scenario's keys that hold lists (read by ReadList below)
 const std::vector<std::string> kListKeys = {"tasks", "pushes", "hands"};
 
+// a key path's parts, an index without its leading zeros (as the reader takes it)
+std::vector<std::string> KeyParts(const std::string& key) {
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  for (std::string part; std::getline(ss, part, '.');) {
+    const size_t digits = part.find_first_not_of('0');
+    const bool index = !part.empty() && part.size() <= 9 &&
+                       part.find_first_not_of("0123456789") == std::string::npos;
+    parts.push_back(index ? (digits == std::string::npos ? "0" : part.substr(digits)) : part);
+  }
+  return parts;
+}
+
 constexpr double kDeg = M_PI / 180.0;
 
 // a default angle in radians as the degrees a scenario records (60, not 59.99999999999999);
@@ -316,16 +329,34 @@ Scenario ParseScenarioTree(const std::string& text, const std::string& path,
                         ": malformed YAML: " + e.msg);
   }
   if (!root.IsMap()) throw ScenarioError(path + ": expected a mapping at the top level");
-  std::map<std::string, std::string> origin_of;  // each key set, by what (--set, --seed, ...)
+  // each key set, by what (--set, --seed, ...): a key set twice, or inside another that is set
+  // (tasks.1.Cd and tasks.1), would lose one of the values
+  struct Given {
+    std::vector<std::string> parts;  // (indices without leading zeros: tasks.01 is tasks.1)
+    std::string key, origin;
+  };
+  std::vector<Given> given;
   for (const std::string& o : overrides) {
     std::string key;
     ApplyOverride(root, path, o, &key, kListKeys);
     const std::string origin = SplitOrigin(o).first;
-    if (const auto [at, first] = origin_of.emplace(key, origin); !first) {
-      throw ScenarioError(path + ": " + origin + " '" + key + "': given twice" +
-                          (at->second == origin ? "" : " (also by " + at->second + ")") +
-                          "; a key may be set once");
+    Given g{KeyParts(key), key, origin};
+    for (const Given& other : given) {
+      const size_t common = std::min(g.parts.size(), other.parts.size());
+      if (!std::equal(g.parts.begin(), g.parts.begin() + common, other.parts.begin())) continue;
+      const std::string by =
+          other.origin == origin ? std::string() : " (also by " + other.origin + ")";
+      if (g.parts.size() == other.parts.size()) {
+        throw ScenarioError(path + ": " + origin + " '" + key + "': given twice" + by +
+                            "; a key may be set once");
+      }
+      const bool inside = g.parts.size() > other.parts.size();
+      throw ScenarioError(path + ": " + origin + " '" + key + "': " +
+                          (inside ? "inside '" + other.key + "', set as well"
+                                  : "holds '" + other.key + "', set as well") +
+                          by + ": the one would replace the other's value; set each once");
     }
+    given.push_back(std::move(g));
     s.overridden.push_back(origin + "\t" + key);
   }
 

@@ -61,18 +61,25 @@ def timeseries(run):
     return None
 
 
+class BadResults(Exception):
+    """A results file that is not as testbed writes it: the report names it and stops (exit 2)."""
+
+
 def read_columns(path):
     """A time series as {column: values}, from either format."""
-    if path.endswith(".npy"):
-        table = numpy.load(path)
-        return {name: table[name].astype(float).tolist() for name in table.dtype.names}
-    with open(path) as f:
-        header = f.readline().rstrip("\n").split(",")
-        # NumPy's C parser: the same correctly rounded values as float(), a fifth of the time of
-        # the csv module's
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")  # no rows: an empty table, not a warning
-            table = numpy.loadtxt(f, delimiter=",", ndmin=2, dtype=float)
+    try:
+        if path.endswith(".npy"):
+            table = numpy.load(path)
+            return {name: table[name].astype(float).tolist() for name in table.dtype.names}
+        with open(path) as f:
+            header = f.readline().rstrip("\n").split(",")
+            # NumPy's C parser: the same correctly rounded values as float(), a fifth of the time
+            # of the csv module's
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")  # no rows: an empty table, not a warning
+                table = numpy.loadtxt(f, delimiter=",", ndmin=2, dtype=float)
+    except (OSError, ValueError, TypeError) as e:
+        raise BadResults(f"{path}: not a time series as testbed writes it ({e})") from None
     if table.size == 0:
         return {name: [] for name in header}
     return {name: table[:, k].tolist() for k, name in enumerate(header)}
@@ -464,11 +471,15 @@ def main():
             pool = multiprocessing.get_context("fork").Pool(workers)
         except OSError as e:  # no shared memory for the pool's locks (some containers): in turn
             print(f"figures.py: drawing the figures in turn ({e})", file=sys.stderr)
-    if pool is not None:
-        with pool:
-            made = pool.map(draw, jobs, chunksize=1)
-    else:
-        made = [draw(job) for job in jobs]
+    try:
+        if pool is not None:
+            with pool:
+                made = pool.map(draw, jobs, chunksize=1)
+        else:
+            made = [draw(job) for job in jobs]
+    except BadResults as e:
+        print(f"figures.py: {e}", file=sys.stderr)
+        sys.exit(2)
     made = [args[2] for (f, args), drew in zip(jobs, made) if f is case_figures and drew]
     # (where --out names a folder the caller moves into place, it says where they went)
     where = "" if "--out" in sys.argv[2:] else f" in {out}"

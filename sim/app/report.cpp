@@ -1,5 +1,6 @@
 #include "sim/app/report.h"
 
+#include <sys/wait.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -295,7 +296,10 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
         command += " --frames " + name + "='" + fs::absolute(camera).string() + "'";
     }
   }
-  if (std::system(command.c_str()) != 0) {
+  if (const int status = std::system(command.c_str()); status != 0) {
+    // (2: it found a results file it could not read, and said which)
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 2)
+      throw std::runtime_error(dir.string() + ": the plotting step refused the results (above)");
     throw std::runtime_error("the plotting step failed (" + command +
                              "); it needs python3-matplotlib, which tools/setup.sh installs");
   }

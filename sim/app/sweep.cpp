@@ -59,7 +59,8 @@ std::vector<SweepParameter> ParseSweepFile(const std::string& text, const std::s
   } catch (const YAML::Exception& e) {
     throw ScenarioError(path + ": cannot read the sweep file: " + e.msg);
   }
-  if (!root.IsMap()) throw ScenarioError(path + ": expected a mapping of key.path: [values]");
+  if (!root.IsMap() || root.size() == 0)  // ({} would run a batch that sweeps nothing)
+    throw ScenarioError(path + ": expected a mapping of key.path: [values]");
   CheckUniqueKeys(root, path, "");
   std::vector<SweepParameter> sweep;
   for (const auto& kv : root) {

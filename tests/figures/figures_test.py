@@ -53,6 +53,13 @@ def write_run(results, case, torque_offset=0.3, npy=False):
                    "circle_error_rms_m": 3.5e-6, "radial_error_rms_m": 3.5e-6}, f)
 
 
+def write_summary(results, rows):
+    """A summary.csv of the circle error's columns, one row per case ("case,mean,min,max")."""
+    with open(os.path.join(results, "summary.csv"), "w") as f:
+        f.write("case,circle_error_rms_m_mean,circle_error_rms_m_min,circle_error_rms_m_max\n")
+        f.write("".join(row + "\n" for row in rows))
+
+
 def pixels(png, colour, tolerance=0.06):
     image = matplotlib.image.imread(png)
     return sum(1 for row in image for p in row
@@ -214,6 +221,30 @@ class Reading(unittest.TestCase):
             with open(path, "w") as f:
                 f.write("t,a\n")  # a header and no rows: empty columns
             self.assertEqual(figures.read_columns(path), {"t": [], "a": []})
+            with open(path, "w") as f:
+                f.write("t,a\n0,1\n1\n")  # cut short: named, not a bare parser error
+            with self.assertRaises(figures.BadResults) as caught:
+                figures.read_columns(path)
+            self.assertIn(path + ": not a time series as testbed writes it", str(caught.exception))
+
+    def test_a_broken_time_series_stops_the_figures_naming_it(self):
+        import subprocess
+        script = os.path.join(os.path.dirname(__file__), "..", "..", "tools", "figures.py")
+        root = tempfile.mkdtemp(prefix="testbed_broken_")
+        try:
+            write_run(root, "I")
+            write_summary(root, ["I,2.8e-06,2.7e-06,2.9e-06"])
+            series = os.path.join(root, "case_I", "rep_00", "timeseries.csv")
+            with open(series) as f:
+                text = f.read()
+            with open(series, "w") as f:
+                f.write(text[: len(text) // 2].rsplit(",", 1)[0] + "\n")
+            done = subprocess.run([sys.executable, script, root], capture_output=True, text=True)
+            self.assertEqual(done.returncode, 2, done.stderr)
+            self.assertIn(series + ": not a time series as testbed writes it", done.stderr)
+            self.assertNotIn("Traceback", done.stderr)
+        finally:
+            shutil.rmtree(root)
 
 
 class Report(unittest.TestCase):
@@ -251,9 +282,7 @@ class Report(unittest.TestCase):
         root = tempfile.mkdtemp(prefix="testbed_report_")
         try:
             write_run(root, "I")
-            with open(os.path.join(root, "summary.csv"), "w") as f:
-                f.write("case,circle_error_rms_m_mean,circle_error_rms_m_min,circle_error_rms_m_max\n"
-                        "I,2.8e-06,2.7e-06,2.9e-06\n")
+            write_summary(root, ["I,2.8e-06,2.7e-06,2.9e-06"])
 
             def no_pool(method):
                 raise OSError(38, "Function not implemented")

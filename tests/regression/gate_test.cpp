@@ -609,6 +609,13 @@ TEST(Sweep, ABadValueOrKeyNamesTheSweepAndTheValue) {
             std::string::npos)
       << o.output;
   EXPECT_EQ(o.output.find("--set"), std::string::npos) << o.output;
+  // a sweep file that sweeps nothing: refused, not run as a plain batch
+  std::ofstream(file) << "{}\n";
+  o = Shell(batch + " --sweep-file " + file.string());
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find(file.string() + ": expected a mapping of key.path: [values]"),
+            std::string::npos)
+      << o.output;
   EXPECT_FALSE(fs::exists(out)) << "nothing is written";
 }
 

@@ -368,13 +368,18 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
   std::string paper_rows = paper.str();
   if (!paper_rows.empty()) paper_rows.pop_back();
 
+  // the repetitions each case ran ("10", or "2 to 10" where the cases differ)
+  int fewest = 0, most = 0;
+  for (const auto& [name, r] : rows) {
+    const int reps = std::stoi(r.at("reps"));
+    fewest = fewest == 0 ? reps : std::min(fewest, reps), most = std::max(most, reps);
+  }
+  const std::string reps =
+      std::to_string(fewest) + (most > fewest ? " to " + std::to_string(most) : "");
   std::ostringstream md;
   md << words.Fill(
       "header",
-      {{"dir", dir.string()},
-       {"version", TESTBED_VERSION},
-       {"reps", std::to_string(rows.empty() ? 0 : std::stoi(rows.begin()->second.at("reps")))},
-       {"table", table_rows}});
+      {{"dir", dir.string()}, {"version", TESTBED_VERSION}, {"reps", reps}, {"table", table_rows}});
   if (drawn("fig12_circle_error.png")) {
     auto range = [&](bool wag) {  // "3.87e-05 to 3.99e-05 m"
       const auto& r = by_wag.at(wag).second;

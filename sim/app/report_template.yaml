@@ -53,7 +53,7 @@ fig12: |
   **Fig. 12.** The RMS circle error of each case over its repetitions (dots: mean, bars: min to max), on a log scale, with the paper's published values for cases III and V (squares). {wag}
 
 other_cases: |
-  Cases other than the paper's six ({cases}) are in the table above alone: the report's figures are of cases I–VI. `tools/figures.py --run {dir}/case_<c>/rep_00` draws a run's joints, torques, path and error.
+  Cases other than the paper's six ({cases}) are in the table above and in Fig. 12 alone: the report's other figures are of cases I–VI. `tools/figures.py --run {dir}/case_<c>/rep_00` draws a run's joints, torques, path and error.
 
 whiteboards: |
   ## The whiteboard (Fig. 11)

@@ -1033,6 +1033,16 @@ TEST(Report, LinksOnlyWhatItDrewAndRefusesASweep) {
   EXPECT_NE(Slurp(twinless / "report.md").find("## A hand on the arm"), std::string::npos);
   EXPECT_EQ(MissingFigures(twinless), std::vector<std::string>{});
 
+  // cases of different repetitions: the report says the range, not the first case's
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_1.yaml", 2, twinless,
+                        "--force --no-push-free --set simulation.duration_s=1"))
+                .code,
+            0);
+  ASSERT_EQ(Shell(kTestbed + " report " + twinless.string()).code, 0);
+  EXPECT_NE(Slurp(twinless / "report.md").find("Each case ran 1 to 2 repetitions"),
+            std::string::npos)
+      << Slurp(twinless / "report.md");
+
   const fs::path shape = Fresh("report_shape");
   ASSERT_EQ(Shell(Batch(kSource + "/scenarios/shapes/lemniscate.yaml", 1, shape)).code, 0);
   const Outcome shape_report = Shell(kTestbed + " report " + shape.string());

@@ -120,14 +120,10 @@ CaseRuns ReadResults(const std::string& dir, CaseSetUps* setups) {
     const fs::path file = run.dir / "summary.json";
     if (!fs::exists(file)) throw GateError(run.dir.string() + ": no summary.json");
     try {
-      cases[run.case_name].push_back(ReadRunSummary(file.string()));
+      cases[run.case_name].push_back(ReadRunSummaryAt(run));
     } catch (const std::runtime_error& e) {
       throw GateError(e.what());
     }
-    const RunSummary& read = cases[run.case_name].back();
-    if (const std::string misplaced = MisplacedRun(run, read.case_name, read.rep);
-        !misplaced.empty())
-      throw GateError(misplaced);
     const fs::path scenario = run.dir / "scenario.yaml";
     if (!fs::exists(scenario)) throw GateError(run.dir.string() + ": no scenario.yaml");
     try {

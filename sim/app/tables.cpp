@@ -29,11 +29,7 @@ std::vector<RunRecord> CollectRuns(const fs::path& dir, const std::string& point
   std::vector<RunRecord> runs;
   for (const RunLocation& run : FindRuns(dir)) {
     if (!fs::exists(run.dir / "summary.json")) continue;
-    RunSummary summary = ReadRunSummary((run.dir / "summary.json").string());
-    if (const std::string misplaced = MisplacedRun(run, summary.case_name, summary.rep);
-        !misplaced.empty())
-      throw std::runtime_error(misplaced);
-    runs.push_back({point, run.case_name, run.rep, std::move(summary)});
+    runs.push_back({point, run.case_name, run.rep, ReadRunSummaryAt(run)});
   }
   return runs;
 }

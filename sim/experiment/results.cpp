@@ -54,17 +54,6 @@ std::vector<RunLocation> FindRuns(const fs::path& dir) {
   return runs;
 }
 
-std::string MisplacedRun(const RunLocation& at, const std::string& case_name, int rep) {
-  // (the record of a run that stopped names its repetition alone)
-  const std::string named = case_name.empty() ? at.case_name : case_name;
-  if (RunDirectory("", named, rep) == RunDirectory("", at.case_name, at.rep)) return "";
-  return (at.dir / "summary.json").string() + ": the run of case '" + named + "', repetition " +
-         std::to_string(rep) + ", in the folder of case '" + at.case_name + "', repetition " +
-         std::to_string(at.rep) +
-         ": a run copied or moved there would be counted as that one; put it back where it "
-         "belongs, or remove it";
-}
-
 bool IsSweepResults(const fs::path& dir) { return fs::exists(dir / "sweep.yaml"); }
 
 void RemoveStagingDirectories(const fs::path& dir) {

@@ -26,10 +26,6 @@ struct RunLocation {
   std::filesystem::path dir;
 };
 std::vector<RunLocation> FindRuns(const std::filesystem::path& dir);
-// Why the run whose summary names `case_name` (empty: a stopped run's record, which names its
-// repetition alone) and `rep` is not the run of its folder `at` (a run copied or moved into
-// another's folder, which the tables would count as that one), or "".
-std::string MisplacedRun(const RunLocation& at, const std::string& case_name, int rep);
 
 // Whether `dir` holds a sweep's results (its sweep.yaml: points, not a batch's cases).
 bool IsSweepResults(const std::filesystem::path& dir);

@@ -337,4 +337,18 @@ RunSummary ReadRunSummary(const std::string& path) {
   return s;
 }
 
+RunSummary ReadRunSummaryAt(const RunLocation& run) {
+  const std::string path = (run.dir / "summary.json").string();
+  RunSummary s = ReadRunSummary(path);
+  const std::string named = s.case_name.empty() ? run.case_name : s.case_name;
+  if (RunDirectory("", named, s.rep) != RunDirectory("", run.case_name, run.rep)) {
+    throw std::runtime_error(path + ": the run of case '" + named + "', repetition " +
+                             std::to_string(s.rep) + ", in the folder of case '" + run.case_name +
+                             "', repetition " + std::to_string(run.rep) +
+                             ": a run copied or moved there would be counted as that one; put it "
+                             "back where it belongs, or remove it");
+  }
+  return s;
+}
+
 }  // namespace sim

@@ -17,19 +17,6 @@ namespace {
 // the scenario's keys that hold lists (read by ReadList below)
 const std::vector<std::string> kListKeys = {"tasks", "pushes", "hands"};
 
-// a key path's parts, an index without its leading zeros (as the reader takes it)
-std::vector<std::string> KeyParts(const std::string& key) {
-  std::vector<std::string> parts;
-  std::stringstream ss(key);
-  for (std::string part; std::getline(ss, part, '.');) {
-    const size_t digits = part.find_first_not_of('0');
-    const bool index = !part.empty() && part.size() <= 9 &&
-                       part.find_first_not_of("0123456789") == std::string::npos;
-    parts.push_back(index ? (digits == std::string::npos ? "0" : part.substr(digits)) : part);
-  }
-  return parts;
-}
-
 constexpr double kDeg = M_PI / 180.0;
 
 // a default angle in radians as the degrees a scenario records (60, not 59.99999999999999);
@@ -340,7 +327,7 @@ Scenario ParseScenarioTree(const std::string& text, const std::string& path,
     std::string key;
     ApplyOverride(root, path, o, &key, kListKeys);
     const std::string origin = SplitOrigin(o).first;
-    Given g{KeyParts(key), key, origin};
+    Given g{KeyPathParts(key), key, origin};
     for (const Given& other : given) {
       const size_t common = std::min(g.parts.size(), other.parts.size());
       if (!std::equal(g.parts.begin(), g.parts.begin() + common, other.parts.begin())) continue;

@@ -74,6 +74,14 @@ std::string Shortest(double v) {
   return std::string(text, r.ptr);
 }
 
+std::vector<std::string> KeyPathParts(const std::string& path) {
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  for (std::string part; std::getline(ss, part, '.');)
+    parts.push_back(IsIndex(part) ? std::to_string(std::stoul(part)) : part);
+  return parts;
+}
+
 std::pair<std::string, std::string> SplitOrigin(const std::string& assignment) {
   const size_t tab = assignment.find('\t');
   if (tab == std::string::npos) return {"--set", assignment};

@@ -122,6 +122,10 @@ std::string Shortest(double v);
 // origin.
 std::pair<std::string, std::string> SplitOrigin(const std::string& assignment);
 
+// a key path's parts ("tasks.01.Cd": tasks, 1, Cd), an index without its leading zeros, as an
+// override takes it
+std::vector<std::string> KeyPathParts(const std::string& path);
+
 // applies "a.b.0.c=value" (value in YAML) to the tree, creating absent keys; returns the path.
 // An index into a list the tree lacks is refused, with a hint to give the whole list; `lists`,
 // where given, are the top-level keys that may hold one: any other top-level key the tree lacks

@@ -124,17 +124,20 @@ testbed_layer(experiment
     sim/experiment/scenario_reader.cpp
     sim/experiment/trace.cpp sim/experiment/yaml_reader.cpp
   LINKS PUBLIC controller plant render files yaml-cpp PRIVATE nlohmann_json::nlohmann_json)
-target_compile_definitions(experiment PUBLIC TESTBED_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(experiment PUBLIC TESTBED_VERSION="${PROJECT_VERSION}"
+  # a summary.json's bad value named by its place in the file (/pushes/0/start_s); nlohmann's
+  # ABI tag keeps such values apart from those of the code built without it
+  PRIVATE JSON_DIAGNOSTICS=1)
 
 # sim/app/: the testbed command, batches, the regression gate, the report
 testbed_layer(app
-  SOURCES sim/app/batch.cpp sim/app/gate.cpp sim/app/report.cpp sim/app/source_paths.cpp
-    sim/app/sweep.cpp sim/app/tables.cpp
+  SOURCES sim/app/batch.cpp sim/app/gate.cpp sim/app/report.cpp sim/app/set_up.cpp
+    sim/app/source_paths.cpp sim/app/sweep.cpp sim/app/tables.cpp
   LINKS PUBLIC experiment)
 # the checkout's paths in a source of their own, outside the unity sources: every other compile is
 # the same in any clone of the same commit (a compiler cache serves them)
 set_source_files_properties(sim/app/source_paths.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
-  COMPILE_DEFINITIONS "TESTBED_TOOLS_DIR=\"${PROJECT_SOURCE_DIR}/tools\";TESTBED_REPORT_TEMPLATE=\"${PROJECT_SOURCE_DIR}/sim/app/report_template.yaml\"")
+  COMPILE_DEFINITIONS "TESTBED_TOOLS_DIR=\"${PROJECT_SOURCE_DIR}/tools\";TESTBED_REPORT_TEMPLATE=\"${PROJECT_SOURCE_DIR}/sim/app/report_template.yaml\";TESTBED_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\"")
 
 add_executable(testbed sim/app/main.cpp)
 target_link_libraries(testbed PRIVATE app CLI11::CLI11)

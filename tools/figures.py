@@ -1,11 +1,15 @@
 #!/usr/bin/env python3
 """The report's plots from a results directory (testbed report calls this).
 
-    figures.py RESULTS_DIR [--frames CASE=FRAMES_DIR ...] [--out DIR]
+    figures.py RESULTS_DIR [--frames CASE=FRAMES_DIR ...] [--paper-cases CASES] [--out DIR]
                                       the report's figures, into RESULTS_DIR/figures/ or DIR
                                       (with a case's overview frames: its contact sheet; testbed
                                       report passes those it found to be of the case's first
-                                      repetition, by the run.json beside them)
+                                      repetition, by the run.json beside them; with
+                                      --paper-cases III,V the paper's values beside those cases
+                                      alone: testbed report names the cases whose runs are the
+                                      paper's experiment, without it every case of the paper's
+                                      name has them)
     figures.py --run RUN_DIR...       the per-run figures of any runs, into RUN_DIR/figures/
 
 Reads the files the testbed wrote (time series as CSV or NumPy's .npy) and writes PNG and SVG
@@ -19,7 +23,7 @@ figures:
   fig11_radial_error  the drawn path's radial deviation from the circle against the angle, per
                       case, in micrometres (the whiteboards of Fig. 11, magnified)
   fig12_circle_error  RMS circle error per case, min-max bars over the repetitions, with the
-                      paper's published values for cases III and V (Fig. 12)
+                      paper's published values for cases III and V (Fig. 12; see --paper-cases)
   voigt_vs_maxwell    a joint's displacement after the same push under each law, from the
                       isolated-push runs in RESULTS_DIR/isolated/ (if present)
   kd_under_the_wag    plastic_ratio of one push under the wag against the laws' Kd, from the
@@ -134,6 +138,9 @@ def case_figures(results, out, case, run=None):
     summary = json.load(open(os.path.join(run, "summary.json")))
     t = c["t"]
     joints = joints_of(c, "q_true")
+    # a run that stopped is drawn as far as it ran, and says so
+    status = summary.get("status", "ok")
+    stopped = "" if status == "ok" else f" (stopped at {t[-1]:.2f} s: {status})"
 
     # joint positions
     fig, ax = plt.subplots(figsize=(6.4, 3.4))
@@ -143,7 +150,7 @@ def case_figures(results, out, case, run=None):
         ax.axvspan(a, b, color="0.85", lw=0)
     ax.set_xlabel("time (s)")
     ax.set_ylabel("joint position (deg)")
-    ax.set_title(f"Case {case}: joint positions")
+    ax.set_title(f"Case {case}: joint positions{stopped}")
     ax.legend(ncol=7, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.22))
     save(fig, out, f"case_{case}_joints")
 
@@ -165,7 +172,8 @@ def case_figures(results, out, case, run=None):
                      color="tab:red", lw=0.8)
             res.axhline(0, color="0.5", lw=0.6)
             res.set_ylabel(f"residual {k} (N m)")
-        grid[0][0].set_title(f"Case {case}: external joint torques, observer against truth (pushes shaded)")
+        grid[0][0].set_title(f"Case {case}: external joint torques, observer against truth (pushes shaded)"
+                             f"{stopped}")
         grid[0][1].set_title("residual: observer - truth")
         grid[0][0].legend(fontsize=7, loc="upper right")
         grid[-1][0].set_xlabel("time (s)")
@@ -185,7 +193,7 @@ def case_figures(results, out, case, run=None):
     ax.set_aspect("equal")
     ax.set_xlabel("X (mm)")
     ax.set_ylabel("Y (mm)")
-    ax.set_title(f"Case {case}: tip path")
+    ax.set_title(f"Case {case}: tip path{stopped}")
     ax.legend(fontsize=7, loc="center")
     if circle:
         mag = axes[0][1]
@@ -212,7 +220,8 @@ def case_figures(results, out, case, run=None):
     ax.plot(t, [1e6 * v for v in c["error"]], color=INK.get(case, "k"), lw=0.8)
     ax.set_xlabel("time (s)")
     ax.set_ylabel("circle error (µm)")
-    ax.set_title(f"Case {case}: circle error |p(q) - p_d|, RMS {summary['circle_error_rms_m'] * 1e6:.1f} µm")
+    ax.set_title(f"Case {case}: circle error |p(q) - p_d|, RMS {summary['circle_error_rms_m'] * 1e6:.1f} µm"
+                 f"{stopped}")
     save(fig, out, f"case_{case}_error")
     return True
 
@@ -243,7 +252,7 @@ def fig11_radial_error(results, out):
     return save(fig, out, "fig11_radial_error")
 
 
-def fig12(results, out):
+def fig12(results, out, paper_cases=None):
     path = os.path.join(results, "summary.csv")
     rows = {r["case"]: r for r in csv.DictReader(open(path))}
     cases = [k for k in CASES if k in rows] + sorted(k for k in rows if k not in CASES)
@@ -253,7 +262,7 @@ def fig12(results, out):
     shown = []  # every value drawn, um: the axis hugs them
     # the cases every repetition of which stopped (their cells empty): no bar of ours, the paper's alone
     stopped = {k for k in cases if not rows[k].get("circle_error_rms_m_mean")}
-    labelled = False
+    labelled = paper_labelled = False
     for i, k in enumerate(cases):
         if k not in stopped:
             mean, lo, hi = (float(rows[k][f"circle_error_rms_m_{s}"]) * 1e6 for s in ("mean", "min", "max"))
@@ -263,19 +272,19 @@ def fig12(results, out):
                         color=INK.get(k, "k"), elinewidth=2.0, capsize=6, capthick=1.5,
                         label=None if labelled else "simulation (this testbed)")
             labelled = True
-        if k in PAPER:
+        if k in PAPER and (paper_cases is None or k in paper_cases):
             m, pl, ph = (v * 1e6 for v in PAPER[k])
             shown += [pl, ph]
             ax.errorbar(i + 0.12, m, yerr=[[m - pl], [ph - m]], fmt="s", ms=4, mfc="white", color="0.3",
                         elinewidth=2.0, capsize=6, capthick=1.5,
-                        label="paper, real robot (Fig. 12)" if k == "III" else None)
+                        label=None if paper_labelled else "paper, real robot (Fig. 12)")
+            paper_labelled = True
     if not shown:
         plt.close(fig)
         return
     ax.set_xticks(range(len(cases)))
     ax.set_xticklabels([f"case {k}\n(stopped)" if k in stopped else f"case {k}" for k in cases])
-    if stopped:
-        ax.set_xlim(-0.5, len(cases) - 0.5)  # (the stopped cases' places kept)
+    ax.set_xlim(-0.5, len(cases) - 0.5)  # (each case in its place: a lone one, the stopped ones)
     ax.set_ylabel("RMS circle error (µm)")
     ax.set_yscale("log")
     low, high = min(shown) / 1.5, max(shown) * 1.5
@@ -446,13 +455,15 @@ def main():
     if len(sys.argv) < 2 or sys.argv[1].startswith("-"):
         sys.exit(__doc__)
     results = sys.argv[1]
-    out, frames = os.path.join(results, "figures"), {}
+    out, frames, paper_cases = os.path.join(results, "figures"), {}, None
     rest = sys.argv[2:]
     while rest:
-        if len(rest) < 2 or rest[0] not in ("--out", "--frames"):
+        if len(rest) < 2 or rest[0] not in ("--out", "--frames", "--paper-cases"):
             sys.exit(__doc__)
         if rest[0] == "--out":
             out = rest[1]
+        elif rest[0] == "--paper-cases":
+            paper_cases = {k for k in rest[1].split(",") if k}
         elif "=" in rest[1] and rest[1].split("=", 1)[0] in CASES:
             case, frames[case] = rest[1].split("=", 1)
         else:
@@ -463,7 +474,8 @@ def main():
     # is drawn alone in its process, so the files are those of one process drawing them in turn)
     jobs = [(fig11_radial_error, (results, out))] + [(case_figures, (results, out, k)) for k in CASES]
     jobs += [(contact_sheet, (results, frames[k], out, k)) for k in CASES if k in frames]
-    jobs += [(f, (results, out)) for f in (fig12, voigt_vs_maxwell, kd_under_the_wag, hand_force)]
+    jobs += [(fig12, (results, out, paper_cases))]
+    jobs += [(f, (results, out)) for f in (voigt_vs_maxwell, kd_under_the_wag, hand_force)]
     workers = min(len(jobs), len(os.sched_getaffinity(0)))
     pool = None
     if workers > 1:

@@ -296,13 +296,38 @@ int RunBatch(const BatchOptions& o) {
       }
     }
   }
+  // a bound on the runs, before any is resolved (each job holds its scenario's text: a grid of a
+  // million points would take a hour and gigabytes to resolve, and years to run here)
+  {
+    double runs = static_cast<double>(o.scenarios.size()) * o.reps;
+    std::string grid;
+    for (const SweepParameter& p : o.sweep) {
+      runs *= static_cast<double>(p.values.size());
+      grid += (grid.empty() ? "" : " x ") + std::to_string(p.values.size());
+    }
+    if (runs > kMaxBatchRuns) {
+      char count[32];
+      std::snprintf(count, sizeof(count), "%.0f", runs);
+      throw ScenarioError(
+          std::string("a batch of ") + count + " runs (" + std::to_string(o.scenarios.size()) +
+          " scenario(s) x " + std::to_string(o.reps) + " repetition(s)" +
+          (grid.empty() ? "" : " x a sweep of " + grid + " values") + "), more than the " +
+          std::to_string(kMaxBatchRuns) +
+          " a batch takes: sweep fewer values, or split the grid into batches of their own --out");
+    }
+  }
   const auto points = Grid(o.sweep);
   const bool is_sweep = !o.sweep.empty();
 
   // every job, each scenario and point checked before anything runs
   std::vector<Job> jobs;
-  std::string errors;  // the scenarios', each once
-  std::set<std::string> seen_errors;
+  // the scenarios' errors, each once: one that a swept key's every value meets (a misspelt key)
+  // is said once, with the values beside it
+  struct Error {
+    std::string text, same_for;
+  };
+  std::vector<Error> errors;
+  std::map<std::string, size_t> error_of;  // its text with the swept value's origin taken out
   YAML::Node sweep_record(YAML::NodeType::Sequence);
   for (size_t p = 0; p < points.size(); ++p) {
     // a profile's setting of a swept key gives way to the sweep, as to a --set
@@ -329,7 +354,20 @@ int RunBatch(const BatchOptions& o) {
         CheckScenario(s);  // (a run's configuration error is the batch's, before anything runs)
       } catch (const std::exception& e) {
         // (every file's errors at once: one fixed a try is slow work for a batch of copies)
-        if (seen_errors.insert(e.what()).second) errors += std::string(e.what()) + "\n";
+        std::string generic = e.what(), value;
+        for (size_t k = 0; k < o.sweep.size() && value.empty(); ++k) {
+          const std::string origin = o.sweep[k].OriginOf(points[p][k]);
+          if (const size_t at = generic.find(origin); at != std::string::npos) {
+            generic.replace(at, origin.size(), "\n" + o.sweep[k].key);
+            value = points[p][k];
+          }
+        }
+        if (const auto [it, added] = error_of.emplace(generic, errors.size()); added) {
+          errors.push_back({e.what(), ""});
+        } else if (!value.empty()) {
+          Error& first = errors[it->second];
+          first.same_for += (first.same_for.empty() ? "" : ", ") + value;
+        }
         continue;
       }
       for (int r = 0; r < o.reps; ++r) {
@@ -368,8 +406,12 @@ int RunBatch(const BatchOptions& o) {
     }
   }
   if (!errors.empty()) {
-    errors.pop_back();
-    throw ScenarioError(errors);
+    std::string text;
+    for (const Error& e : errors) {
+      text += (text.empty() ? "" : "\n") + e.text +
+              (e.same_for.empty() ? "" : " (the same for its value(s) " + e.same_for + ")");
+    }
+    throw ScenarioError(text);
   }
   // one run a directory: two scenarios of one case name would write over each other's runs
   std::map<fs::path, const Job*> by_dir;
@@ -399,8 +441,17 @@ int RunBatch(const BatchOptions& o) {
                                "(the tables will count them)");
     }
   };
-  // the sweep's grid, for the tables (written once nothing refused the batch)
+  // the sweep's grid, for the tables (written once nothing refused the batch); with --resume or
+  // --force, the runs of another scenario that the batch will replace go first, so that none is
+  // left where the tables would count it as the new one's (the batch stopped, or its jobs only
+  // emitted)
   auto write_sweep = [&] {
+    if (o.resume || o.force) {
+      for (const Job& job : jobs) {
+        if (fs::exists(job.dir / "scenario.yaml") && Recorded(job.dir) != job.scenario)
+          fs::remove_all(job.dir);
+      }
+    }
     if (!is_sweep) return;
     YAML::Emitter e;
     e << sweep_record;

@@ -43,6 +43,10 @@ struct BatchOptions {
   std::string executable;                                       // path of the testbed binary
 };
 
+// The most runs a batch takes (scenarios x repetitions x sweep points): 100 000 runs of the
+// paper's length are about two hours of both cores here, and their jobs some 400 MB to hold.
+constexpr int kMaxBatchRuns = 100000;
+
 // Returns the process exit code: 0 if every run is ok, 3 if some failed, 130 if SIGINT stopped
 // it (the runs under way are stopped, the tables of what finished are written).
 int RunBatch(const BatchOptions& options);

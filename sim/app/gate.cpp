@@ -10,6 +10,7 @@
 #include <sstream>
 #include <vector>
 
+#include "sim/app/set_up.h"
 #include "sim/experiment/figures.h"
 #include "sim/experiment/results.h"
 #include "sim/experiment/run_summary.h"
@@ -56,34 +57,7 @@ constexpr DefaultWatch kDefaults[] = {
     {"max_measured_velocity_ratio", "each", 0.0, 1.0},  // the true joint speeds
 };
 
-// What of a run's scenario describes the robot and its surroundings, not the experiment on them
-// (the start, the tasks, the path, the pushes and hands, the seed, the length, the error bound):
-// the robot and its servo, the interface, the plant, the board, the periods and the noise. A
-// profile changes these. Keys dotted as in --set, each value as YAML flow text, a URDF by its file
-// name (clones differ in their paths).
-using SetUp = std::map<std::string, std::string>;
-constexpr const char* kSetUpSections[] = {"robot", "simulation", "interface", "plant", "board"};
-constexpr const char* kNotSetUp[] = {"robot.start_q_deg", "simulation.seed",
-                                     "simulation.duration_s", "simulation.max_circle_error_m"};
-
-void Flatten(const YAML::Node& node, const std::string& key, SetUp* setup) {
-  if (node.IsMap()) {
-    for (const auto& entry : node) Flatten(entry.second, key + "." + entry.first.Scalar(), setup);
-    return;
-  }
-  if (std::find(std::begin(kNotSetUp), std::end(kNotSetUp), key) != std::end(kNotSetUp)) return;
-  const bool urdf = key.size() >= 5 && key.compare(key.size() - 5, 5, ".urdf") == 0;
-  (*setup)[key] = FlowText(
-      urdf && node.IsScalar() ? YAML::Node(fs::path(node.Scalar()).filename().string()) : node);
-}
-
-SetUp SetUpOf(const YAML::Node& scenario) {
-  SetUp setup;
-  for (const char* section : kSetUpSections) {
-    if (scenario[section]) Flatten(scenario[section], section, &setup);
-  }
-  return setup;
-}
+using SetUp = ScenarioValues;  // (set_up.h)
 
 // where the runs' set-up differs from a recorded one: the first key with both values, and how
 // many more ("" where they agree). A key the record lacks is not compared: the record was made
@@ -117,8 +91,6 @@ CaseRuns ReadResults(const std::string& dir, CaseSetUps* setups) {
   if (!fs::is_directory(dir)) throw GateError(dir + ": no such results directory");
   CaseRuns cases;
   for (const RunLocation& run : FindRuns(dir)) {
-    const fs::path file = run.dir / "summary.json";
-    if (!fs::exists(file)) throw GateError(run.dir.string() + ": no summary.json");
     try {
       cases[run.case_name].push_back(ReadRunSummaryAt(run));
     } catch (const std::runtime_error& e) {

@@ -19,7 +19,9 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -91,6 +93,37 @@ const CLI::Validator kNonEmpty(
     },
     "PATH");
 
+// a whole number from lo to hi, or a number from lo to hi: named with what it got ("--reps ten"
+// is not a number, not "out of range")
+CLI::Validator WholeNumber(long lo, long hi) {
+  return CLI::Validator(
+      [lo, hi](const std::string& value) {
+        long v = 0;
+        const char* end = value.data() + value.size();
+        const auto [at, ec] = std::from_chars(value.data(), end, v);
+        if (ec != std::errc() || at != end || v < lo || v > hi) {
+          return "expected a whole number from " + std::to_string(lo) + " to " +
+                 std::to_string(hi) + ", got '" + value + "'";
+        }
+        return std::string();
+      },
+      "INT");
+}
+CLI::Validator Number(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](const std::string& value) {
+        char* end = nullptr;
+        const double v = std::strtod(value.c_str(), &end);
+        if (value.empty() || *end != '\0' || !(v >= lo && v <= hi)) {
+          char range[64];
+          std::snprintf(range, sizeof(range), "%g to %g", lo, hi);
+          return "expected a number from " + std::string(range) + ", got '" + value + "'";
+        }
+        return std::string();
+      },
+      "NUMBER");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -109,7 +142,7 @@ int main(int argc, char** argv) {
   auto add_render_options = [&](CLI::App* cmd) {
     cmd->add_option("--cameras", cameras,
                     "cameras, comma-separated (default overview; also side, top, board)");
-    cmd->add_option("--fps", fps, "frames per second (default 30)")->check(CLI::Range(0.1, 1000.0));
+    cmd->add_option("--fps", fps, "frames per second (default 30)")->check(Number(0.1, 1000.0));
     cmd->add_option("--size", size, "frame size WIDTHxHEIGHT (default 1280x720)");
     cmd->add_option("--render-dir", render_dir, "where frames go (default renders)")
         ->check(kNonEmpty);
@@ -135,7 +168,7 @@ int main(int argc, char** argv) {
                 "write into --out even where it holds a run of another scenario (replacing it)");
   CLI::Option* seed_opt = run->add_option("--seed", seed, "override the scenario's seed");
   run->add_option("--rep", rep, "repetition number (seed offset, jittered pushes)")
-      ->check(CLI::Range(0, 9999));
+      ->check(WholeNumber(0, 9999));
   run->add_option("--set", overrides, "override a scenario value: key.path=value");
   run->add_option("--profile", profile,
                   "apply a profile's settings first: FILE or FILE:group,group (README, 'Robot "
@@ -162,8 +195,8 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   batch->add_option("--reps", reps, "repetitions per scenario (default 10)")
-      ->check(CLI::Range(1, 10000));
-  batch->add_option("--jobs", jobs, "parallel runs (default 1)")->check(CLI::Range(1, 256));
+      ->check(WholeNumber(1, 10000));
+  batch->add_option("--jobs", jobs, "parallel runs (default 1)")->check(WholeNumber(1, 256));
   batch->add_option("--out", out_dir, "results directory (required)")->required()->check(kNonEmpty);
   batch->add_flag("--force", force,
                   "run into --out even where it holds runs of another scenario or more "

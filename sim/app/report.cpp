@@ -11,13 +11,18 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "sim/app/batch.h"
+#include "sim/app/set_up.h"
 #include "sim/app/source_paths.h"
 #include "sim/experiment/results.h"
 #include "sim/experiment/run_summary.h"
+#include "sim/experiment/scenario_reader.h"
 #include "sim/files/atomic.h"
 #include "sim/files/digest.h"
 #include "sim/render/whiteboard.h"
@@ -122,8 +127,7 @@ std::string PushRows(const fs::path& run) {
 std::string ContactRows(const fs::path& dir) {
   std::ostringstream md;
   for (const RunLocation& run : FindRuns(dir)) {
-    if (!fs::exists(run.dir / "summary.json")) continue;
-    const RunSummary summary = ReadRunSummary((run.dir / "summary.json").string());
+    const RunSummary summary = ReadRunSummaryAt(run);
     for (const ContactRecord& c : summary.contacts) {
       const bool press = c.kind == "press";
       const double limit = press ? c.quasi_static_limit_n : c.transient_limit_n;
@@ -253,6 +257,57 @@ std::map<std::string, std::vector<fs::path>> FramesOf(const fs::path& dir,
   return frames;
 }
 
+// Per case of the paper's names among `cases`, why its runs are not the paper's experiment ("" if
+// they are): that is the repository's scenario of the case (scenarios/case_*.yaml) up to the
+// robot's set-up (set_up.h: a profile, the board's contact, the periods and the noise may differ;
+// not the robot's model, its start, the controller, the path, the pushes or the length). An iiwa
+// 7 run, a 3 s run or a lemniscate named III is not the paper's case III, and gets none of its
+// figures beside it.
+std::map<std::string, std::string> NotThePapers(const fs::path& dir,
+                                                const std::vector<std::string>& cases) {
+  std::map<std::string, std::pair<std::string, ScenarioValues>> papers;  // file, experiment
+  for (const auto& e : fs::directory_iterator(kScenariosDir)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("case_", 0) != 0 || e.path().extension() != ".yaml") continue;
+    const Scenario s = LoadScenario(e.path().string());
+    papers[s.case_name] = {"scenarios/" + name, ExperimentOf(YAML::Load(ResolvedText(s)))};
+  }
+  std::map<std::string, std::string> why;
+  for (const std::string& name : cases) {
+    const auto paper = papers.find(name);
+    if (paper == papers.end()) continue;
+    const auto& [file, expected] = paper->second;
+    // the first run that recorded its scenario (a stopped run's record has none)
+    std::optional<ScenarioValues> ran;
+    for (const RunLocation& run : FindRuns(dir)) {
+      if (run.case_name == name && fs::exists(run.dir / "scenario.yaml")) {
+        ran = ExperimentOf(YAML::LoadFile((run.dir / "scenario.yaml").string()));
+        break;
+      }
+    }
+    if (!ran) {
+      why[name] = "no run of it recorded its scenario";
+      continue;
+    }
+    // (a key the runs lack is not compared: an older testbed ran them)
+    std::vector<std::string> differ;
+    for (const auto& [key, value] : *ran) {
+      const auto it = expected.find(key);
+      if (it == expected.end() || it->second != value) differ.push_back(key);
+    }
+    if (differ.empty()) continue;
+    // (the robot's model named first where it differs: the rest follows from it)
+    std::stable_partition(differ.begin(), differ.end(),
+                          [](const std::string& k) { return k == "robot.urdf"; });
+    const std::string& key = differ.front();
+    const auto it = expected.find(key);
+    why[name] = key + " is " + ran->at(key) + " in its runs, " +
+                (it == expected.end() ? "unset" : it->second) + " in " + file +
+                (differ.size() > 1 ? " (and " + std::to_string(differ.size() - 1) + " more)" : "");
+  }
+  return why;
+}
+
 }  // namespace
 
 std::string WriteReport(const std::string& results_dir, const std::string& renders_dir) {
@@ -282,11 +337,22 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
   DrawCases(dir, staging);
   auto drawn = [&](const std::string& name) { return fs::exists(staging / name); };
 
+  // the cases of the paper's names whose runs are another experiment: none of its figures
+  std::set<std::string> names;
+  for (const RunLocation& run : FindRuns(dir)) names.insert(run.case_name);
+  const std::map<std::string, std::string> not_the_papers =
+      NotThePapers(dir, std::vector<std::string>(names.begin(), names.end()));
+  auto papers = [&](const std::string& name) { return !not_the_papers.count(name); };
+  std::string paper_cases;  // (for Fig. 12's squares)
+  for (const std::string& name : names) {
+    if (papers(name)) paper_cases += (paper_cases.empty() ? "" : ",") + name;
+  }
+
   // the plots
   // Debian's interpreter, where python3-matplotlib is installed (not a python3 earlier on PATH)
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   std::string command = python + " '" + kToolsDir + "/figures.py' '" + dir.string() + "' --out '" +
-                        staging.string() + "'";
+                        staging.string() + "' --paper-cases '" + paper_cases + "'";
   std::string notes;
   const auto frames = FramesOf(dir, renders_dir, &notes);
   std::fprintf(stderr, "%s", notes.c_str());
@@ -334,10 +400,11 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
             : "—";
     table << "| " << name << " | " << (levels.empty() ? "—" : levels) << " | "
           << get("circle_error_rms_m_mean") << " (" << get("circle_error_rms_m_min") << " – "
-          << get("circle_error_rms_m_max") << ") | " << words.Entry("paper_fig12", name, "—")
-          << " | " << get("circle_error_max_m_max") << " | " << obs << " | "
-          << get("max_torque_ratio_max") << " | "
-          << std::stoi(r.at("reps")) - std::stoi(r.at("failed")) << " / " << r.at("reps") << " |\n";
+          << get("circle_error_rms_m_max") << ") | "
+          << (papers(name) ? words.Entry("paper_fig12", name, "—") : "—") << " | "
+          << get("circle_error_max_m_max") << " | " << obs << " | " << get("max_torque_ratio_max")
+          << " | " << std::stoi(r.at("reps")) - std::stoi(r.at("failed")) << " / " << r.at("reps")
+          << " |\n";
   }
   std::string table_rows = table.str();
   if (!table_rows.empty()) table_rows.pop_back();
@@ -346,7 +413,7 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
   std::ostringstream paper;
   for (const auto& entry : rows) {
     const auto& r = entry.second;
-    if (words.Entry("paper_tau_range", entry.first, "").empty() ||
+    if (words.Entry("paper_tau_range", entry.first, "").empty() || !papers(entry.first) ||
         !r.count("push_tau_ext_hat_min_nm_min")) {
       continue;
     }
@@ -394,7 +461,26 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
                                       " with the wag in the null space " + cases(true) + ", " +
                                       range(false) + " without it " + cases(false) + "."
                                 : "";
-    md << words.Fill("fig12", {{"wag", wag}});
+    std::string squares;  // "cases III and V"
+    for (const char* c : {"III", "V"}) {
+      if (rows.count(c) && papers(c)) squares += std::string(squares.empty() ? "" : " and ") + c;
+    }
+    if (!squares.empty()) {
+      squares = ", with the paper's published values for case" +
+                std::string(squares.size() > 3 ? "s " : " ") + squares + " (squares)";
+    }
+    md << words.Fill("fig12", {{"wag", wag}, {"papers", squares}});
+  }
+  if (!not_the_papers.empty()) {
+    std::string cases;
+    for (const auto& [name, why] : not_the_papers) {
+      cases += (cases.empty() ? "" : "; ") + std::string("case ") + name + " (" + why + ")";
+      std::fprintf(stderr,
+                   "report: case %s is not the paper's experiment (%s): no paper figures beside "
+                   "it\n",
+                   name.c_str(), why.c_str());
+    }
+    md << words.Fill("not_the_papers", {{"cases", cases}});
   }
   {
     // the cases of the results that are not the paper's: in the table, not in the figures

@@ -50,7 +50,10 @@ header: |
 fig12: |
   ![Fig. 12](figures/fig12_circle_error.png)
 
-  **Fig. 12.** The RMS circle error of each case over its repetitions (dots: mean, bars: min to max), on a log scale, with the paper's published values for cases III and V (squares). {wag}
+  **Fig. 12.** The RMS circle error of each case over its repetitions (dots: mean, bars: min to max), on a log scale{papers}. {wag}
+
+not_the_papers: |
+  The paper's figures are beside the cases whose runs are the paper's experiment: the repository's scenario of the case, whatever the robot's interface, noise, periods or board (a profile, the board's contact). Not beside these, whose runs are another experiment: {cases}.
 
 other_cases: |
   Cases other than the paper's six ({cases}) are in the table above and in Fig. 12 alone: the report's other figures are of cases I–VI. `tools/figures.py --run {dir}/case_<c>/rep_00` draws a run's joints, torques, path and error.

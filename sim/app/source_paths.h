@@ -7,5 +7,6 @@ namespace sim {
 
 extern const char kToolsDir[];        // tools/, absolute
 extern const char kReportTemplate[];  // sim/app/report_template.yaml, absolute
+extern const char kScenariosDir[];    // scenarios/, absolute: the paper's cases
 
 }  // namespace sim

@@ -18,11 +18,35 @@ SweepParameter ParseSweep(const std::string& text) {
   }
   SweepParameter p;
   p.key = text.substr(0, eq);
+  // values split at the commas outside YAML's brackets and quoted scalars: [0, 50, 0] and "a, b"
+  // are one (a quote opens a quoted scalar where one begins, not inside a plain one: it's)
+  const std::string list = text.substr(eq + 1);
   std::string current;
   int depth = 0;
-  for (char c : text.substr(eq + 1)) {
-    if (c == '[' || c == '{') ++depth;
-    if (c == ']' || c == '}') --depth;
+  char quote = 0;  // the quote a value is in (' or "), or none
+  for (size_t i = 0; i < list.size(); ++i) {
+    const char c = list[i];
+    const bool next_too = i + 1 < list.size() && list[i + 1] == c;
+    if (quote != 0) {
+      current += c;
+      if (quote == '"' && c == '\\' && i + 1 < list.size()) {
+        current += list[++i];  // (an escaped character: \" does not end the scalar)
+      } else if (c == quote && quote == '\'' && next_too) {
+        current += list[++i];  // ('' is a quote)
+      } else if (c == quote) {
+        quote = 0;
+      }
+      continue;
+    }
+    const size_t last = current.find_last_not_of(' ');
+    if ((c == '"' || c == '\'') && (last == std::string::npos ||
+                                    std::string("[{,:").find(current[last]) != std::string::npos)) {
+      quote = c;
+    } else if (c == '[' || c == '{') {
+      ++depth;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
     if (c == ',' && depth == 0) {
       p.values.push_back(current);
       current.clear();
@@ -57,7 +81,8 @@ std::vector<SweepParameter> ParseSweepFile(const std::string& text, const std::s
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ScenarioError(path + ": cannot read the sweep file: " + e.msg);
+    throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) +
+                        ": cannot read the sweep file: malformed YAML: " + e.msg);
   }
   if (!root.IsMap() || root.size() == 0)  // ({} would run a batch that sweeps nothing)
     throw ScenarioError(path + ": expected a mapping of key.path: [values]");

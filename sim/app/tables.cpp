@@ -28,7 +28,6 @@ struct RunRecord {
 std::vector<RunRecord> CollectRuns(const fs::path& dir, const std::string& point) {
   std::vector<RunRecord> runs;
   for (const RunLocation& run : FindRuns(dir)) {
-    if (!fs::exists(run.dir / "summary.json")) continue;
     runs.push_back({point, run.case_name, run.rep, ReadRunSummaryAt(run)});
   }
   return runs;

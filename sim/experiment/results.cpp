@@ -45,8 +45,14 @@ std::vector<RunLocation> FindRuns(const fs::path& dir) {
     if (!c.is_directory() || name.rfind("case_", 0) != 0) continue;
     for (const auto& r : fs::directory_iterator(c.path())) {
       const std::string rep = r.path().filename().string();
-      if (!r.is_directory() || rep.rfind("rep_", 0) != 0 || rep.size() < 5) continue;
-      runs.push_back({name.substr(5), std::atoi(rep.c_str() + 4), r.path()});
+      // (only a name the runs are given: a copy beside a run, rep_00_old, is none)
+      const std::string digits = rep.substr(std::min<size_t>(rep.size(), 4));
+      if (!r.is_directory() || rep.rfind("rep_", 0) != 0 || digits.empty() || digits.size() > 9 ||
+          digits.find_first_not_of("0123456789") != std::string::npos ||
+          RepDirectoryName(std::stoi(digits)) != rep) {
+        continue;
+      }
+      runs.push_back({name.substr(5), std::stoi(digits), r.path()});
     }
   }
   std::sort(runs.begin(), runs.end(),

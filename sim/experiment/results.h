@@ -19,7 +19,8 @@ std::filesystem::path RunDirectory(const std::filesystem::path& out, const std::
 std::filesystem::path RenderDirectory(const std::filesystem::path& renders,
                                       const std::string& case_name, int rep);
 
-// The run directories under `dir` (case_*/rep_*), sorted; with or without their summary.json.
+// The run directories under `dir` (case_*/rep_NN, named as a batch names them: a copy beside a
+// run, rep_00_old, is none), sorted; with or without their summary.json.
 struct RunLocation {
   std::string case_name;
   int rep = 0;

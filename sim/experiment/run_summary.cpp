@@ -1,6 +1,7 @@
 #include "sim/experiment/run_summary.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -293,6 +294,24 @@ std::string SummaryJson(const RunSummary& s) {
   return j.dump(2) + "\n";
 }
 
+namespace {
+
+// nlohmann's message without its code, its value's place first: "/duration_s: type must be
+// number, but is string"
+std::string Said(const json::exception& e) {
+  std::string text = e.what();
+  if (const size_t code = text.find("] ");
+      text.rfind("[json.exception.", 0) == 0 && code != std::string::npos)
+    text.erase(0, code + 2);
+  if (text.rfind("(/", 0) == 0) {
+    if (const size_t end = text.find(") "); end != std::string::npos)
+      text = text.substr(1, end - 1) + ": " + text.substr(end + 2);
+  }
+  return text;
+}
+
+}  // namespace
+
 RunSummary ReadRunSummary(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open");
@@ -301,7 +320,7 @@ RunSummary ReadRunSummary(const std::string& path) {
   try {
     j = json::parse(in);
   } catch (const json::exception& e) {
-    throw std::runtime_error(path + ": not valid JSON: " + e.what());
+    throw std::runtime_error(path + ": not valid JSON: " + Said(e));
   }
   try {
     s.status = j.at("status").get<std::string>();
@@ -332,13 +351,18 @@ RunSummary ReadRunSummary(const std::string& path) {
     s.render_wall_time_s = j.value("render_wall_time_s", 0.0);
     s.render_redrawn_share = j.value("render_redrawn_share", 0.0);
   } catch (const json::exception& e) {
-    throw std::runtime_error(path + ": not a run's summary.json: " + e.what());
+    throw std::runtime_error(path + ": not a run's summary.json: " + Said(e));
   }
   return s;
 }
 
 RunSummary ReadRunSummaryAt(const RunLocation& run) {
   const std::string path = (run.dir / "summary.json").string();
+  if (!std::filesystem::exists(path)) {
+    throw std::runtime_error(run.dir.string() +
+                             ": no summary.json (a run's folder holds one once the run ended; "
+                             "run it again, e.g. testbed batch --resume, or remove the folder)");
+  }
   RunSummary s = ReadRunSummary(path);
   const std::string named = s.case_name.empty() ? run.case_name : s.case_name;
   if (RunDirectory("", named, s.rep) != RunDirectory("", run.case_name, run.rep)) {

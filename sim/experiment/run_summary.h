@@ -122,9 +122,9 @@ extern const std::vector<std::string> kTimingKeys;
 std::string SummaryJson(const RunSummary& summary);  // the file's text
 // Throws std::runtime_error naming the file if it is not a summary.
 RunSummary ReadRunSummary(const std::string& path);
-// the summary.json of the run at `run`, refused where it names another case or repetition than
-// its folder (a run copied or moved there, which the tables would count as that one; the record
-// of a run that stopped names its repetition alone)
+// the summary.json of the run at `run`, refused where there is none, or where it names another
+// case or repetition than its folder (a run copied or moved there, which the tables would count as
+// that one; the record of a run that stopped names its repetition alone)
 RunSummary ReadRunSummaryAt(const RunLocation& run);
 
 }  // namespace sim

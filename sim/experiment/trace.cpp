@@ -324,13 +324,21 @@ TimeseriesTable ReadCsv(const std::string& path) {
   std::stringstream hs(header);
   for (std::string name; std::getline(hs, name, ',');) table.names.push_back(name);
   std::vector<double> data;
+  int number = 1;  // (the header's line)
   for (std::string line; std::getline(in, line);) {
+    ++number;
     const char* p = line.c_str();
     for (size_t j = 0; j < table.names.size(); ++j) {
       char* end = nullptr;
       data.push_back(std::strtod(p, &end));
-      if (end == p) throw std::runtime_error(path + ": a malformed row");
-      p = *end == ',' ? end + 1 : end;
+      const bool last = j + 1 == table.names.size();
+      if (end == p || *end != (last ? '\0' : ',')) {
+        throw std::runtime_error(path + ":" + std::to_string(number) +
+                                 ": a malformed row: expected " +
+                                 std::to_string(table.names.size()) +
+                                 " numbers separated by commas, one for each column of the header");
+      }
+      p = end + 1;
     }
   }
   const Eigen::Index cols = static_cast<Eigen::Index>(table.names.size());

@@ -22,7 +22,7 @@ def deviation(theta):
     return 5e-6 * math.sin(3 * theta)  # the drawn path's radial error, m
 
 
-def write_run(results, case, torque_offset=0.3, npy=False):
+def write_run(results, case, torque_offset=0.3, npy=False, status="ok"):
     run = os.path.join(results, f"case_{case}", "rep_00")
     os.makedirs(run, exist_ok=True)
     names = (["t"] + [f"q_true{j}" for j in range(1, 8)] + [f"tau_ext_true{j}" for j in range(1, 8)]
@@ -49,8 +49,8 @@ def write_run(results, case, torque_offset=0.3, npy=False):
             w.writerow(names)
             w.writerows(rows)
     with open(os.path.join(run, "summary.json"), "w") as f:
-        json.dump({"case": case, "circle_center_m": [CENTER[0], CENTER[1], 0.008], "circle_radius_m": RADIUS,
-                   "circle_error_rms_m": 3.5e-6, "radial_error_rms_m": 3.5e-6}, f)
+        json.dump({"case": case, "status": status, "circle_center_m": [CENTER[0], CENTER[1], 0.008],
+                   "circle_radius_m": RADIUS, "circle_error_rms_m": 3.5e-6, "radial_error_rms_m": 3.5e-6}, f)
 
 
 def write_summary(results, rows):
@@ -89,6 +89,20 @@ class Figures(unittest.TestCase):
         bars = [c for c in ax.collections if c.get_linewidth()[0] >= 2.0]
         self.assertGreaterEqual(len(bars), 3)
 
+    def test_fig12_gives_the_papers_values_to_the_papers_experiments_alone_each_case_in_its_place(self):
+        write_summary(self.dir, ["V,4.0e-05,3.9e-05,4.1e-05"])
+        # a lone case: its bar and the paper's square about its tick, not at the axes' edges
+        ax = figures.fig12(self.dir, self.out).axes[0]
+        self.assertEqual(ax.get_xlim(), (-0.5, 0.5))
+        self.assertEqual(sorted({line.get_xdata()[0] for line in ax.lines}), [-0.12, 0.12])
+        # the paper's square is named in the legend whichever of its cases is shown
+        self.assertIn("paper, real robot (Fig. 12)", [t.get_text() for t in ax.get_legend().get_texts()])
+        figures.plt.close("all")
+        # runs that are not the paper's case V (the report names those that are): no square
+        ax = figures.fig12(self.dir, self.out, paper_cases={"III"}).axes[0]
+        self.assertEqual({line.get_xdata()[0] for line in ax.lines}, {-0.12})
+        self.assertNotIn("paper, real robot (Fig. 12)", [t.get_text() for t in ax.get_legend().get_texts()])
+
     def test_kd_sweep_labels_every_kd_it_ran(self):
         os.makedirs(os.path.join(self.dir, "isolated_kd"))
         with open(os.path.join(self.dir, "isolated_kd", "sweep.csv"), "w") as f:
@@ -120,6 +134,19 @@ class Figures(unittest.TestCase):
                if "torques" in figures.plt.figure(n).axes[0].get_title()][0]
         residual = [ax for ax in fig.axes if ax.get_title().startswith("residual")][0]
         self.assertAlmostEqual(max(residual.lines[0].get_ydata()), 0.3, places=9)  # the offset
+
+    def test_a_run_that_stopped_says_so_in_each_of_its_figures(self):
+        for status, said in (("ok", None), ("limit_violation", " (stopped at 7.19 s: limit_violation)")):
+            write_run(self.dir, "III", status=status)
+            figures.case_figures(self.dir, self.out, "III")
+            titles = [figures.plt.figure(n).axes[0].get_title() for n in figures.plt.get_fignums()]
+            self.assertEqual(len(titles), 4)  # joints, torques, path, error
+            for title in titles:
+                if said is None:
+                    self.assertNotIn("stopped", title)
+                else:
+                    self.assertTrue(title.endswith(said), title)
+            figures.plt.close("all")
 
     def test_path_shows_the_desired_circle_over_the_pen_and_the_error_magnified(self):
         write_run(self.dir, "I")

@@ -280,4 +280,101 @@ TEST(BadInput, ARunInAnotherRunsFolderIsRefusedNotCounted) {
   fs::remove_all(dir);
 }
 
+// a batch's counts are whole numbers in their range, named as such ("--reps ten" is no number),
+// and its runs are bounded: a grid too large is refused before any job is resolved
+TEST(BadInput, ABatchsCountsAreWholeNumbersAndItsRunsBounded) {
+  const fs::path out = testing_support::TempPath("bad_counts");
+  fs::remove_all(out);
+  for (const auto& [option, expected] :
+       {std::pair<std::string, std::string>{"--reps ten",
+                                            "--reps: expected a whole number from "
+                                            "1 to 10000, got 'ten'"},
+        {"--reps 2.5", "got '2.5'"},
+        {"--reps 0", "got '0'"},
+        {"--jobs 3x",
+         "--jobs: expected a whole number from 1 to "
+         "256, got '3x'"}}) {
+    const Outcome o = QuickBatch("case_1.yaml", option, out);
+    EXPECT_EQ(o.code, 2) << option << "\n" << o.output;
+    EXPECT_NE(o.output.find(expected), std::string::npos) << option << "\n" << o.output;
+    EXPECT_FALSE(fs::exists(out)) << option;
+  }
+  // (its jobs only emitted: were the bound broken, the test would end at once all the same)
+  const fs::path jobs = testing_support::TempPath("bad_counts.jobs");
+  fs::remove(jobs);
+  const Outcome o =
+      QuickBatch("case_1.yaml",
+                 "--reps 10000 --sweep tasks.0.gain_per_s=1,2,3,4,5,6,7,8,9,10,11 --emit-jobs " +
+                     jobs.string(),
+                 out);
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("a batch of 110000 runs (1 scenario(s) x 10000 repetition(s) x a sweep "
+                          "of 11 values), more than the 100000 a batch takes"),
+            std::string::npos)
+      << o.output;
+  EXPECT_FALSE(fs::exists(jobs));
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// the repetitions summary.csv counts for case I (its `reps` column)
+std::string RepsOfCaseI(const fs::path& results) {
+  std::ifstream in(results / "summary.csv");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("I,", 0) == 0) return line.substr(2, line.find(',', 2) - 2);
+  }
+  return "(no row)";
+}
+
+// a run's folder without its summary.json is refused by the tables as by the gate, not skipped
+// (the statistics would silently be of fewer repetitions); a folder that is not named as a run
+// (a copy beside it, rep_00_old) is no run, not a second repetition 0
+TEST(BadInput, ARunFolderWithoutItsSummaryIsRefusedAndACopyBesideItIsNoRun) {
+  const fs::path dir = testing_support::TempPath("bad_run_folders");
+  fs::remove_all(dir);
+  const fs::path results = dir / "results";
+  ASSERT_EQ(QuickBatch("case_1.yaml", "--reps 2 --set simulation.duration_s=0.1", results).code, 0);
+  const std::string summary = std::string(testing_support::kTestbedBinary) + " summary ";
+  const std::string check =
+      std::string(testing_support::kTestbedBinary) + " check " + results.string() + " --baseline " +
+      (fs::path(testing_support::kSourceDir) / "tests" / "regression" / "baseline.yaml").string();
+  ASSERT_EQ(RepsOfCaseI(results), "2");
+
+  for (const std::string& copy : {"rep_00_old", "rep_1", "rep_01.bak"}) {
+    fs::copy(results / "case_I" / "rep_00", results / "case_I" / copy, fs::copy_options::recursive);
+    const Outcome o = Shell(summary + results.string());
+    EXPECT_EQ(o.code, 0) << copy << "\n" << o.output;
+    EXPECT_EQ(RepsOfCaseI(results), "2") << copy;
+    fs::remove_all(results / "case_I" / copy);
+  }
+
+  fs::create_directories(results / "case_I" / "rep_02");
+  for (const std::string& command : {summary + results.string(), check}) {
+    const Outcome o = Shell(command);
+    EXPECT_EQ(o.code, 2) << command << "\n" << o.output;
+    EXPECT_NE(o.output.find((results / "case_I" / "rep_02").string() + ": no summary.json"),
+              std::string::npos)
+        << command << "\n"
+        << o.output;
+  }
+  EXPECT_EQ(RepsOfCaseI(results), "2");  // (the tables as they were)
+  fs::remove_all(results / "case_I" / "rep_02");
+
+  // a summary with a value of the wrong type: the value named by its place in the file
+  const fs::path file = results / "case_I" / "rep_01" / "summary.json";
+  std::string text = testing_support::Slurp(file);
+  const std::string length = "\"duration_s\": 0.1";
+  ASSERT_NE(text.find(length), std::string::npos) << text;
+  text.replace(text.find(length), length.size(), "\"duration_s\": \"long\"");
+  std::ofstream(file) << text;
+  const Outcome o = Shell(summary + results.string());
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find(file.string() +
+                          ": not a run's summary.json: /duration_s: type must be number, but is "
+                          "string"),
+            std::string::npos)
+      << o.output;
+  EXPECT_EQ(o.output.find("json.exception"), std::string::npos) << o.output;
+  fs::remove_all(dir);
+}
+
 }  // namespace bad_input_test

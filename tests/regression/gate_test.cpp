@@ -472,7 +472,9 @@ TEST(Ablation, ARefusedVariantStopsItBeforeAnythingIsReplaced) {
   const Outcome o = Shell("TESTBED=" + kTestbed + " bash " + kSource + "/tools/ablation.sh " +
                           out.string() + " 0");
   EXPECT_EQ(o.code, 2) << o.output;
-  EXPECT_NE(o.output.find("--reps: Value 0 not in range"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("--reps: expected a whole number from 1 to 10000, got '0'"),
+            std::string::npos)
+      << o.output;
   EXPECT_NE(o.output.find("variant 'ideal' refused (above): nothing run, nothing replaced"),
             std::string::npos)
       << o.output;
@@ -596,10 +598,13 @@ TEST(Sweep, ABadValueOrKeyNamesTheSweepAndTheValue) {
       o.output.find("case_4.yaml: --sweep, its value -60 of 'tasks.1.Cd': expected numbers > 0"),
       std::string::npos)
       << o.output;
-  o = Shell(batch + " --sweep tasks.1.cd=30,60");
+  o = Shell(batch + " --sweep tasks.1.cd=30,60,90");
   EXPECT_EQ(o.code, 2) << o.output;
   EXPECT_NE(o.output.find("--sweep, its value 30 of 'tasks.1.cd': unknown key"), std::string::npos)
       << o.output;
+  // (said once, not once a value)
+  EXPECT_EQ(o.output.find("its value 60 of"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("(the same for its value(s) 60, 90)"), std::string::npos) << o.output;
   const fs::path file = Fresh("sweep_bad_file") / "sweep.yaml";
   fs::create_directories(file.parent_path());
   std::ofstream(file) << "tasks.1.Cd:\n  - 30\n  - -60\n";
@@ -609,6 +614,13 @@ TEST(Sweep, ABadValueOrKeyNamesTheSweepAndTheValue) {
             std::string::npos)
       << o.output;
   EXPECT_EQ(o.output.find("--set"), std::string::npos) << o.output;
+  // a sweep file that is not YAML: its line named
+  std::ofstream(file) << "tasks.1.Cd: [30, 60\nsimulation.seed: [3]\n";
+  o = Shell(batch + " --sweep-file " + file.string());
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find(file.string() + ":2: cannot read the sweep file: malformed YAML: "),
+            std::string::npos)
+      << o.output;
   // a sweep file that sweeps nothing: refused, not run as a plain batch
   std::ofstream(file) << "{}\n";
   o = Shell(batch + " --sweep-file " + file.string());
@@ -667,6 +679,37 @@ TEST(Sweep, ASweepFileGivesTheSameGridAsTheCommandLine) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("expected a list of values"), std::string::npos) << bad.output;
   EXPECT_FALSE(fs::exists(testing_support::TempPath("sweep_bad") / "point_000"));
+}
+
+// a sweep resumed with other values: from the moment its new grid is written, no run of an old
+// value stands where the tables would label it with a new one (here the new jobs are only
+// emitted, so they have not run yet); what did not change stays
+TEST(Sweep, AResumeWithNewValuesLeavesNoRunUnderAnotherValuesLabel) {
+  const fs::path out = Fresh("sweep_resumed");
+  const std::string scenario = kSource + "/scenarios/case_1.yaml";
+  const std::string quick = "--no-push-free --no-timeseries --set simulation.duration_s=0.1 ";
+  ASSERT_EQ(Shell(Batch(scenario, 1, out, quick + "--sweep tasks.0.gain_per_s=40,50")).code, 0);
+  const std::string kept = Slurp(out / "point_000" / "case_I" / "rep_00" / "summary.json");
+  const fs::path jobs = testing_support::TempPath("sweep_resumed.jobs");
+  fs::remove(jobs);
+  const Outcome emitted = Shell(
+      Batch(scenario, 1, out,
+            quick + "--resume --sweep tasks.0.gain_per_s=40,60 --emit-jobs " + jobs.string()));
+  ASSERT_EQ(emitted.code, 0) << emitted.output;
+  const Outcome summary = Shell(kTestbed + " summary " + out.string());
+  ASSERT_EQ(summary.code, 0) << summary.output;
+  const std::string tidy = Slurp(out / "sweep.csv");
+  EXPECT_EQ(tidy.find("point_001,"), std::string::npos) << tidy;  // (its run is yet to come)
+  EXPECT_NE(tidy.find("point_000,40,I,0,"), std::string::npos) << tidy;
+  EXPECT_EQ(Slurp(out / "point_000" / "case_I" / "rep_00" / "summary.json"), kept);
+  // the resume itself, run here: the new value's run under its label
+  ASSERT_EQ(
+      Shell(Batch(scenario, 1, out, quick + "--resume --sweep tasks.0.gain_per_s=40,60")).code, 0);
+  const YAML::Node resolved =
+      YAML::LoadFile((out / "point_001" / "case_I" / "rep_00" / "scenario.yaml").string());
+  EXPECT_EQ(resolved["tasks"][0]["gain_per_s"].as<double>(), 60.0);
+  EXPECT_EQ(Slurp(out / "point_000" / "case_I" / "rep_00" / "summary.json"), kept);
+  fs::remove(jobs);
 }
 
 TEST(EmittedJobs, RunUnderGnuParallelWithTheBuiltInRunnersResults) {
@@ -1005,6 +1048,73 @@ TEST(Report, ItsTaskColumnAndFig12SayWhatTheCasesRan) {
   EXPECT_NE(md.find("| II | circle |"), std::string::npos) << md;
   EXPECT_EQ(md.find("joint-1 wag"), std::string::npos) << md;
   EXPECT_EQ(md.find("with the wag in the null space"), std::string::npos) << md;
+}
+
+// The paper's figures stand beside a case whose runs are the paper's experiment, under another
+// robot interface too (a profile), and not beside runs of another experiment named as the
+// paper's case (here case III with another Kd): the report says which and why, in its table, its
+// other figures' table and Fig. 12
+TEST(Report, ThePapersFiguresStandBesideThePapersExperimentsAlone) {
+  const fs::path out = Fresh("report_papers");
+  const std::string cases =
+      kSource + "/scenarios/case_3.yaml " + kSource + "/scenarios/case_5.yaml";
+  const std::string quick =
+      "--no-timeseries --profile " + kSource + "/scenarios/profiles/realistic.yaml:latency";
+  ASSERT_EQ(Shell(Batch(cases, 1, out, quick)).code, 0);
+  ASSERT_EQ(Shell(kTestbed + " report " + out.string()).code, 0);
+  std::string md = Slurp(out / "report.md");
+  EXPECT_NE(md.find("| 2.81e-5 (2.73e-5 – 2.93e-5) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 4.61e-5 (4.48e-5 – 4.67e-5) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("−32.2 … 34.8"), std::string::npos) << md;  // III's torques, the paper's
+  EXPECT_NE(md.find("with the paper's published values for cases III and V (squares)"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("another experiment"), std::string::npos) << md;
+
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_3.yaml", 1, out,
+                        quick + " --force --set tasks.1.Kd=200"))
+                .code,
+            0);
+  const Outcome other = Shell(kTestbed + " report " + out.string());
+  ASSERT_EQ(other.code, 0) << other.output;
+  md = Slurp(out / "report.md");
+  EXPECT_EQ(md.find("2.81e-5"), std::string::npos) << md;
+  EXPECT_EQ(md.find("−32.2 … 34.8"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 4.61e-5 (4.48e-5 – 4.67e-5) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("−41.9 … 32.3"), std::string::npos) << md;  // V's, still beside it
+  EXPECT_NE(md.find("with the paper's published values for case V (squares)"), std::string::npos)
+      << md;
+  const std::string why = "case III (tasks.1.Kd is 200 in its runs, 100 in scenarios/case_3.yaml)";
+  EXPECT_NE(md.find("Not beside these, whose runs are another experiment: " + why + "."),
+            std::string::npos)
+      << md;
+  EXPECT_NE(other.output.find("report: case III is not the paper's experiment"), std::string::npos)
+      << other.output;
+
+  // another robot's model, the rest the paper's scenario: named first
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_3.yaml", 1, out,
+                        quick + " --force --set robot.urdf=" + kSource + "/models/iiwa7_pen.urdf"))
+                .code,
+            0);
+  ASSERT_EQ(Shell(kTestbed + " report " + out.string()).code, 0);
+  md = Slurp(out / "report.md");
+  EXPECT_NE(md.find("case III (robot.urdf is iiwa7_pen.urdf in its runs, iiwa14_pen.urdf in "
+                    "scenarios/case_3.yaml)"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("2.81e-5"), std::string::npos) << md;
+
+  // a shorter run of the paper's scenario is not the paper's case either
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_3.yaml", 1, out,
+                        quick + " --force --set simulation.duration_s=3"))
+                .code,
+            0);
+  ASSERT_EQ(Shell(kTestbed + " report " + out.string()).code, 0);
+  md = Slurp(out / "report.md");
+  EXPECT_NE(md.find("case III (simulation.duration_s is 3 in its runs, 17.3 in "
+                    "scenarios/case_3.yaml)"),
+            std::string::npos)
+      << md;
 }
 
 // A report of a batch without push-free twins (--no-push-free), of another shape (the

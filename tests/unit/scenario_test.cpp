@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "sim/app/sweep.h"
 #include "sim/experiment/scenario_reader.h"
 #include "support/process.h"
 #include "test_robot.h"
@@ -166,3 +167,16 @@ TEST(Scenario, BadInputNamesTheFileTheLineAndTheKey) {
 
 }  // namespace scenario_test
 }  // namespace sim
+
+// --sweep's values are split at the commas outside YAML's brackets and quoted scalars
+TEST(Sweep, ValuesSplitAtTheCommasOutsideBracketsAndQuotes) {
+  using Values = std::vector<std::string>;
+  EXPECT_EQ(sim::ParseSweep("pushes.0.force_n=[0, 50, 0],[0, 90, 0]").values,
+            (Values{"[0, 50, 0]", "[0, 90, 0]"}));
+  EXPECT_EQ(sim::ParseSweep("description=\"a, b\",c").values, (Values{"\"a, b\"", "c"}));
+  EXPECT_EQ(sim::ParseSweep("description='it''s, a',\"say \\\"x, y\\\"\"").values,
+            (Values{"'it''s, a'", "\"say \\\"x, y\\\"\""}));
+  EXPECT_EQ(sim::ParseSweep("k=[\"a, b\", c],d").values, (Values{"[\"a, b\", c]", "d"}));
+  // (a quote inside a plain scalar is a character of it)
+  EXPECT_EQ(sim::ParseSweep("description=it's,fine").values, (Values{"it's", "fine"}));
+}

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -121,6 +122,35 @@ std::vector<std::pair<const double*, Eigen::Index>> Extents(const Trace& tr) {
 // A trace's columns share one block: each starts on 64 bytes and none overlaps another, for a
 // trace of a few rows (from the heap) as for a run's (its own mapping); a copy holds the rows
 // filled.
+// a time series the testbed did not write so is refused naming its line, not read short or long
+TEST(TimeSeries, AMalformedRowIsNamedByItsLine) {
+  const std::string dir = ::testing::TempDir() + "/trace_test_malformed";
+  std::filesystem::create_directories(dir);
+  for (const auto& [rows, line] :
+       std::vector<std::pair<std::string, int>>{{"0,1,2\n0.1,1,x\n", 3},
+                                                {"0,1,2\n0.1,1\n", 3},
+                                                {"0,1,2\n0.1,1,2,3\n", 3},
+                                                {"0,1,,2\n", 2},
+                                                {"0;1;2\n", 2}}) {
+    std::ofstream(dir + "/timeseries.csv") << "t,a,b\n" << rows;
+    try {
+      ReadTimeseries(dir);
+      ADD_FAILURE() << rows;
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(dir + "/timeseries.csv:" + std::to_string(line) +
+                                                ": a malformed row: expected 3 numbers",
+                                            0),
+                0u)
+          << e.what();
+    }
+  }
+  std::ofstream(dir + "/timeseries.csv") << "t,a,b\n0,1,2\n0.1,-1e-3,nan\n";
+  const TimeseriesTable table = ReadTimeseries(dir);
+  ASSERT_EQ(table.values.rows(), 2);
+  EXPECT_EQ(table.values(1, 1), -1e-3);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Trace, ItsColumnsAreAlignedAndApartInOneBlock) {
   for (int samples : {3, 8650}) {
     Trace tr(samples, 7, 3, 2);

@@ -444,13 +444,33 @@ def main():
         print(__doc__)
         return
     if len(sys.argv) >= 3 and sys.argv[1] == "--run":
+        refused = False
         for run in sys.argv[2:]:
-            summary = json.load(open(os.path.join(run, "summary.json")))
-            out = os.path.join(run, "figures")
-            os.makedirs(out, exist_ok=True)
-            case_figures(None, out, summary["case"], run)
+            # (a run's folder holds its summary.json, and its time series unless --no-timeseries)
+            if not os.path.isfile(os.path.join(run, "summary.json")):
+                reps = sorted(d for d in os.listdir(run) if d.startswith("rep_")) if os.path.isdir(run) else []
+                hint = f"; give a run's folder, e.g. {os.path.join(run, reps[0])}" if reps else ""
+                print(f"figures.py: {run}: not a run's folder (no summary.json){hint}", file=sys.stderr)
+                refused = True
+                continue
+            if timeseries(run) is None:
+                print(f"figures.py: {run}: no time series (the run was made with --no-timeseries, or it "
+                      "failed before it ran): no figures", file=sys.stderr)
+                refused = True
+                continue
+            try:
+                summary = json.load(open(os.path.join(run, "summary.json")))
+                out = os.path.join(run, "figures")
+                os.makedirs(out, exist_ok=True)
+                case_figures(None, out, summary["case"], run)
+            except BadResults as e:
+                print(f"figures.py: {e}", file=sys.stderr)
+                refused = True
+                continue
             plt.close("all")
             print(f"figures of {run} in {out}")
+        if refused:
+            sys.exit(2)
         return
     if len(sys.argv) < 2 or sys.argv[1].startswith("-"):
         sys.exit(__doc__)

@@ -324,7 +324,8 @@ int RunBatch(const BatchOptions& o) {
   // the scenarios' errors, each once: one that a swept key's every value meets (a misspelt key)
   // is said once, with the values beside it
   struct Error {
-    std::string text, same_for;
+    std::string text, value;          // (the swept value it names, if any)
+    std::vector<std::string> others;  // the other values that met it
   };
   std::vector<Error> errors;
   std::map<std::string, size_t> error_of;  // its text with the swept value's origin taken out
@@ -363,10 +364,12 @@ int RunBatch(const BatchOptions& o) {
           }
         }
         if (const auto [it, added] = error_of.emplace(generic, errors.size()); added) {
-          errors.push_back({e.what(), ""});
-        } else if (!value.empty()) {
-          Error& first = errors[it->second];
-          first.same_for += (first.same_for.empty() ? "" : ", ") + value;
+          errors.push_back({e.what(), value, {}});
+        } else if (Error& first = errors[it->second];
+                   !value.empty() && value != first.value &&
+                   std::find(first.others.begin(), first.others.end(), value) ==
+                       first.others.end()) {
+          first.others.push_back(value);  // (each once: the grid meets it at every other key's)
         }
         continue;
       }
@@ -408,8 +411,10 @@ int RunBatch(const BatchOptions& o) {
   if (!errors.empty()) {
     std::string text;
     for (const Error& e : errors) {
+      std::string others;
+      for (const std::string& v : e.others) others += (others.empty() ? "" : ", ") + v;
       text += (text.empty() ? "" : "\n") + e.text +
-              (e.same_for.empty() ? "" : " (the same for its value(s) " + e.same_for + ")");
+              (others.empty() ? "" : " (the same for its value(s) " + others + ")");
     }
     throw ScenarioError(text);
   }
@@ -446,11 +451,19 @@ int RunBatch(const BatchOptions& o) {
   // left where the tables would count it as the new one's (the batch stopped, or its jobs only
   // emitted)
   auto write_sweep = [&] {
+    bool removed = false;
     if (o.resume || o.force) {
       for (const Job& job : jobs) {
-        if (fs::exists(job.dir / "scenario.yaml") && Recorded(job.dir) != job.scenario)
+        if (fs::exists(job.dir / "scenario.yaml") && Recorded(job.dir) != job.scenario) {
           fs::remove_all(job.dir);
+          removed = true;
+        }
       }
+    }
+    if (removed) {  // (the tables that counted them: made again once the batch's runs are done)
+      std::error_code ec;
+      fs::remove(out / "summary.csv", ec);
+      fs::remove(out / "sweep.csv", ec);
     }
     if (!is_sweep) return;
     YAML::Emitter e;
@@ -461,8 +474,9 @@ int RunBatch(const BatchOptions& o) {
   // emitted: one command per line, for another engine
   if (!o.emit_jobs.empty()) {
     CheckJobListPath(o.emit_jobs);  // (before anything is written)
-    refuse_mixing();
     CreateOutputDirectory(out);
+    const BatchLock lock(out);  // (not while a batch writes there)
+    refuse_mixing();
     write_sweep();
     std::string lines;
     for (const Job& job : jobs) {
@@ -520,7 +534,7 @@ int RunBatch(const BatchOptions& o) {
   fs::create_directories(logs);
   auto log_of = [&logs](pid_t pid) { return logs / (std::to_string(pid) + ".stderr"); };
   size_t started = 0;
-  size_t next = 0, done = 0, failed = 0;
+  size_t next = 0, done = 0, failed = 0, untracked = 0;
   while (done < todo.size()) {
     while (!g_interrupted && running.size() < static_cast<size_t>(std::max(1, o.jobs)) &&
            next < todo.size()) {
@@ -560,9 +574,15 @@ int RunBatch(const BatchOptions& o) {
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::string verdict = ok ? "ok" : (WIFEXITED(status) ? "FAILED" : "CRASHED");
-    if (!ok && fs::exists(it->second->dir / "summary.json")) {
+    if (fs::exists(it->second->dir / "summary.json")) {
+      // (a run that kept its limits but did not draw its path, said so: counted apart)
       try {
-        verdict += ": " + ReadRunSummary((it->second->dir / "summary.json").string()).status;
+        const RunSummary s = ReadRunSummary((it->second->dir / "summary.json").string());
+        if (!ok) verdict += ": " + s.status;
+        if (ok && !s.tracked()) {
+          verdict += ", but " + s.tracking;
+          ++untracked;
+        }
       } catch (const std::runtime_error&) {
       }
     }
@@ -587,7 +607,13 @@ int RunBatch(const BatchOptions& o) {
                  done, todo.size() - done, summary.c_str());
     return 130;
   }
-  std::fprintf(stderr, "%zu runs, %zu failed; summary: %s\n", todo.size(), failed, summary.c_str());
+  std::fprintf(stderr, "%zu runs, %zu failed%s; summary: %s\n", todo.size(), failed,
+               untracked == 0 ? ""
+                              : (", " + std::to_string(untracked) +
+                                 " kept their limits but lost the path (tracking_failed in the "
+                                 "tables)")
+                                    .c_str(),
+               summary.c_str());
   return failed == 0 ? 0 : 3;
 }
 

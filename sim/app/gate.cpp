@@ -139,6 +139,7 @@ struct Baseline {
 };
 
 Baseline ReadBaseline(const std::string& path) {
+  if (!fs::is_regular_file(path)) throw GateError(path + ": no such baseline file");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -386,6 +387,17 @@ int Check(const GateOptions& o, std::string* report) {
   int failed_cases = 0;
   junit << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   std::ostringstream cases_xml;
+  // (every case the results lack, named at once)
+  std::string missing;
+  for (const auto& entry : baseline.cases) {
+    if (!cases.count(entry.first)) missing += (missing.empty() ? "" : ", ") + entry.first;
+  }
+  if (missing.find(',') != std::string::npos) {
+    throw GateError(
+        o.results_dir + ": cases " + missing + " of the baseline " + o.baseline +
+        " have no results (no case_<c>/rep_*/summary.json); give a baseline of the cases "
+        "the results hold");
+  }
   for (const auto& [name, watches] : baseline.cases) {
     auto it = cases.find(name);
     if (it == cases.end()) {

@@ -95,9 +95,11 @@ const CLI::Validator kNonEmpty(
 
 // a whole number from lo to hi, or a number from lo to hi: named with what it got ("--reps ten"
 // is not a number, not "out of range")
+// (the number as read here is the one the option gets: written out again in decimal, since
+// CLI11 would read 010 as octal)
 CLI::Validator WholeNumber(long lo, long hi) {
   return CLI::Validator(
-      [lo, hi](const std::string& value) {
+      [lo, hi](std::string& value) {
         long v = 0;
         const char* end = value.data() + value.size();
         const auto [at, ec] = std::from_chars(value.data(), end, v);
@@ -105,9 +107,10 @@ CLI::Validator WholeNumber(long lo, long hi) {
           return "expected a whole number from " + std::to_string(lo) + " to " +
                  std::to_string(hi) + ", got '" + value + "'";
         }
+        value = std::to_string(v);
         return std::string();
       },
-      "INT");
+      "INT in [" + std::to_string(lo) + " - " + std::to_string(hi) + "]");
 }
 CLI::Validator Number(double lo, double hi) {
   return CLI::Validator(
@@ -121,7 +124,11 @@ CLI::Validator Number(double lo, double hi) {
         }
         return std::string();
       },
-      "NUMBER");
+      [lo, hi] {
+        char range[64];
+        std::snprintf(range, sizeof(range), "NUMBER in [%g - %g]", lo, hi);
+        return std::string(range);
+      }());
 }
 
 }  // namespace
@@ -168,7 +175,7 @@ int main(int argc, char** argv) {
                 "write into --out even where it holds a run of another scenario (replacing it)");
   CLI::Option* seed_opt = run->add_option("--seed", seed, "override the scenario's seed");
   run->add_option("--rep", rep, "repetition number (seed offset, jittered pushes)")
-      ->check(WholeNumber(0, 9999));
+      ->transform(WholeNumber(0, 9999));
   run->add_option("--set", overrides, "override a scenario value: key.path=value");
   run->add_option("--profile", profile,
                   "apply a profile's settings first: FILE or FILE:group,group (README, 'Robot "
@@ -195,8 +202,8 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   batch->add_option("--reps", reps, "repetitions per scenario (default 10)")
-      ->check(WholeNumber(1, 10000));
-  batch->add_option("--jobs", jobs, "parallel runs (default 1)")->check(WholeNumber(1, 256));
+      ->transform(WholeNumber(1, 10000));
+  batch->add_option("--jobs", jobs, "parallel runs (default 1)")->transform(WholeNumber(1, 256));
   batch->add_option("--out", out_dir, "results directory (required)")->required()->check(kNonEmpty);
   batch->add_flag("--force", force,
                   "run into --out even where it holds runs of another scenario or more "
@@ -274,6 +281,26 @@ int main(int argc, char** argv) {
   CLI::App* keys = app.add_subcommand(
       "keys", "print every key of summary.json and every column of the CSV files, with units");
 
+  // a misspelt command: named, with the commands (CLI11 would say that one is required)
+  if (argc >= 2 && argv[1][0] != '-') {
+    std::string names, best;
+    int best_distance = 3;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      if (sub->get_name() == argv[1]) {
+        names.clear();
+        break;
+      }
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+      if (const int d = sim::EditDistance(argv[1], sub->get_name()); d < best_distance)
+        best = sub->get_name(), best_distance = d;
+    }
+    if (!names.empty()) {
+      std::fprintf(stderr, "error: '%s' is not a command%s; the commands: %s (testbed --help)\n",
+                   argv[1], best.empty() ? "" : (" (did you mean '" + best + "'?)").c_str(),
+                   names.c_str());
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

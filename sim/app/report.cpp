@@ -257,8 +257,9 @@ std::map<std::string, std::vector<fs::path>> FramesOf(const fs::path& dir,
   return frames;
 }
 
-// Per case of the paper's names among `cases`, why its runs are not the paper's experiment ("" if
-// they are): that is the repository's scenario of the case (scenarios/case_*.yaml) up to the
+// Per case of the paper's names among `cases` whose runs are not the paper's experiment, why (a
+// case whose runs are, or none of whose runs recorded its scenario, has no entry): the paper's
+// experiment is the repository's scenario of the case (scenarios/case_*.yaml) up to the
 // robot's set-up (set_up.h: a profile, the board's contact, the periods and the noise may differ;
 // not the robot's model, its start, the controller, the path, the pushes or the length). An iiwa
 // 7 run, a 3 s run or a lemniscate named III is not the paper's case III, and gets none of its
@@ -277,33 +278,36 @@ std::map<std::string, std::string> NotThePapers(const fs::path& dir,
     const auto paper = papers.find(name);
     if (paper == papers.end()) continue;
     const auto& [file, expected] = paper->second;
-    // the first run that recorded its scenario (a stopped run's record has none)
-    std::optional<ScenarioValues> ran;
+    // every run that recorded its scenario (the record of a run that failed before it ran has
+    // none: a case with no such run is taken as named)
+    size_t compared = 0, differing = 0;
+    std::string reason;
     for (const RunLocation& run : FindRuns(dir)) {
-      if (run.case_name == name && fs::exists(run.dir / "scenario.yaml")) {
-        ran = ExperimentOf(YAML::LoadFile((run.dir / "scenario.yaml").string()));
-        break;
+      if (run.case_name != name || !fs::exists(run.dir / "scenario.yaml")) continue;
+      ++compared;
+      const ScenarioValues ran = ExperimentOf(YAML::LoadFile((run.dir / "scenario.yaml").string()));
+      // (a key the run lacks is not compared: an older testbed ran it)
+      std::vector<std::string> differ;
+      for (const auto& [key, value] : ran) {
+        const auto it = expected.find(key);
+        if (it == expected.end() || it->second != value) differ.push_back(key);
       }
-    }
-    if (!ran) {
-      why[name] = "no run of it recorded its scenario";
-      continue;
-    }
-    // (a key the runs lack is not compared: an older testbed ran them)
-    std::vector<std::string> differ;
-    for (const auto& [key, value] : *ran) {
+      if (differ.empty()) continue;
+      if (differing++ > 0) continue;
+      // (the robot's model named first where it differs: the rest follows from it)
+      std::stable_partition(differ.begin(), differ.end(),
+                            [](const std::string& k) { return k == "robot.urdf"; });
+      const std::string& key = differ.front();
       const auto it = expected.find(key);
-      if (it == expected.end() || it->second != value) differ.push_back(key);
+      reason = key + " is " + ran.at(key) + " in {runs}, " +
+               (it == expected.end() ? "unset" : it->second) + " in " + file +
+               (differ.size() > 1 ? " (and " + std::to_string(differ.size() - 1) + " more)" : "");
     }
-    if (differ.empty()) continue;
-    // (the robot's model named first where it differs: the rest follows from it)
-    std::stable_partition(differ.begin(), differ.end(),
-                          [](const std::string& k) { return k == "robot.urdf"; });
-    const std::string& key = differ.front();
-    const auto it = expected.find(key);
-    why[name] = key + " is " + ran->at(key) + " in its runs, " +
-                (it == expected.end() ? "unset" : it->second) + " in " + file +
-                (differ.size() > 1 ? " (and " + std::to_string(differ.size() - 1) + " more)" : "");
+    if (differing == 0) continue;
+    const std::string runs = differing == compared ? "its runs"
+                                                   : std::to_string(differing) + " of its " +
+                                                         std::to_string(compared) + " runs";
+    why[name] = reason.replace(reason.find("{runs}"), 6, runs);
   }
   return why;
 }
@@ -495,6 +499,22 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
                    "report: case(s) %s are not the paper's: in the table only (tools/figures.py "
                    "--run draws a run's figures)\n",
                    others.c_str());
+    }
+  }
+  {
+    // the paper's cases whose first repetition wrote no time series: no figures of them, said so
+    std::string without;
+    for (const char* c : kCases) {
+      const fs::path run = dir / CaseDirectoryName(c) / RepDirectoryName(0);
+      if (fs::exists(run / "summary.json") && !HasTimeseries(run.string()))
+        without += (without.empty() ? "" : ", ") + std::string(c);
+    }
+    if (!without.empty()) {
+      md << words.Fill("no_timeseries", {{"cases", without}});
+      std::fprintf(stderr,
+                   "report: the first repetition of case(s) %s wrote no time series "
+                   "(--no-timeseries): no figures of them but Fig. 12\n",
+                   without.c_str());
     }
   }
   if (drawn("whiteboard_cases.png")) md << words.Fill("whiteboards");

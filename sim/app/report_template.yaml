@@ -52,6 +52,9 @@ fig12: |
 
   **Fig. 12.** The RMS circle error of each case over its repetitions (dots: mean, bars: min to max), on a log scale{papers}. {wag}
 
+no_timeseries: |
+  The first repetition of case(s) {cases} wrote no time series (`--no-timeseries`): the report has no whiteboard, joint, torque, path or error figures of them; their figures are in the table and in Fig. 12. Run the batch without `--no-timeseries` for them (`--timeseries-format npy` is the cheaper to write).
+
 not_the_papers: |
   The paper's figures are beside the cases whose runs are the paper's experiment: the repository's scenario of the case, whatever the robot's interface, noise, periods or board (a profile, the board's contact). Not beside these, whose runs are another experiment: {cases}.
 

@@ -38,9 +38,12 @@ SweepParameter ParseSweep(const std::string& text) {
       }
       continue;
     }
+    // (after a mapping's ':' only with a space between: a:"b is a plain scalar)
     const size_t last = current.find_last_not_of(' ');
-    if ((c == '"' || c == '\'') && (last == std::string::npos ||
-                                    std::string("[{,:").find(current[last]) != std::string::npos)) {
+    const bool begins = last == std::string::npos ||
+                        std::string("[{,").find(current[last]) != std::string::npos ||
+                        (current[last] == ':' && last + 1 < current.size());
+    if ((c == '"' || c == '\'') && begins) {
       quote = c;
     } else if (c == '[' || c == '{') {
       ++depth;

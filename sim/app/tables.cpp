@@ -55,8 +55,22 @@ std::string Cell(const std::string& s) {
 }  // namespace
 
 std::string WriteBatchSummary(const std::string& out_dir) {
+  if (fs::exists(out_dir) && !fs::is_directory(out_dir))
+    throw std::runtime_error(out_dir + ": is a file, not a results directory");
   if (!fs::is_directory(out_dir)) throw std::runtime_error(out_dir + ": no such results directory");
   const fs::path out(out_dir);
+  // (one level too deep: a case's or a run's folder, not the results that hold it)
+  const std::string name = fs::path(out_dir).lexically_normal().filename().string();
+  const fs::path up = fs::path(out_dir).lexically_normal().parent_path();
+  if (name.rfind("case_", 0) == 0 && FindRuns(out).empty() && !FindRuns(up).empty()) {
+    throw std::runtime_error(
+        out_dir + ": is a case's folder; give the results folder that holds it, " + up.string());
+  }
+  if (name.rfind("rep_", 0) == 0 && fs::exists(out / "summary.json")) {
+    throw std::runtime_error(out_dir +
+                             ": is a run's folder; give the results folder that holds it, " +
+                             up.parent_path().string());
+  }
 
   // the runs, per sweep point if this is a sweep
   std::vector<std::pair<std::string, YAML::Node>> points;  // name, parameters

@@ -5,7 +5,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -372,60 +374,92 @@ Scenario ParseScenarioTree(const std::string& text, const std::string& path,
     s.robot = ReadRobot(robot, path, &model);
     top.SetRobot(robot.robot());
     const int n = model.n;
-    MapReader simulation = top.Child("simulation");
-    s.simulation = ReadSimulation(simulation, n);
-    MapReader interface = top.Child("interface");
-    s.interface = ReadInterface(interface, n);
-    MapReader plant = top.Child("plant");
-    s.plant = ReadPlant(plant, n, path, s.robot.urdf);
-    MapReader board = top.Child("board");
-    s.board.contact = board.Get<bool>("contact", s.board.contact);
-    ReadNumbers(board, {{"tip_stiffness_n_m", &s.board.tip_stiffness_n_m},
-                        {"tip_damping_n_s_m", &s.board.tip_damping_n_s_m},
-                        {"tip_radius_m", &s.board.tip_radius_m},
-                        {"friction", &s.board.friction},
-                        {"preload_m", &s.board.preload_m},
-                        {"slip_speed_m_s", &s.board.slip_speed_m_s}});
-    board.Check([&] { s.board.Validate(); });
-    board.Finish();
-    s.reference = ReadReference(top, s.simulation.duration_s);
-    MapReader ctrl = top.Child("controller");
-    s.controller = ReadController(ctrl, n, s.simulation.control_period_s);
+    // the sections after the robot, in turn; after a section's error the later ones are still
+    // read for their unknown keys (their own errors, which may follow from it, left unsaid), so
+    // that a copied scenario's misspellings are all named with the first error
+    std::optional<ScenarioError> first;
+    auto section = [&first](const std::function<void()>& read) {
+      try {
+        read();
+      } catch (const ScenarioError& e) {
+        if (!first) first = e;
+      } catch (const std::exception&) {
+        if (!first) throw;
+      }
+    };
+    section([&] {
+      MapReader simulation = top.Child("simulation");
+      s.simulation = ReadSimulation(simulation, n);
+    });
+    section([&] {
+      MapReader interface = top.Child("interface");
+      s.interface = ReadInterface(interface, n);
+    });
+    section([&] {
+      MapReader plant = top.Child("plant");
+      s.plant = ReadPlant(plant, n, path, s.robot.urdf);
+    });
+    section([&] {
+      MapReader board = top.Child("board");
+      s.board.contact = board.Get<bool>("contact", s.board.contact);
+      ReadNumbers(board, {{"tip_stiffness_n_m", &s.board.tip_stiffness_n_m},
+                          {"tip_damping_n_s_m", &s.board.tip_damping_n_s_m},
+                          {"tip_radius_m", &s.board.tip_radius_m},
+                          {"friction", &s.board.friction},
+                          {"preload_m", &s.board.preload_m},
+                          {"slip_speed_m_s", &s.board.slip_speed_m_s}});
+      board.Check([&] { s.board.Validate(); });
+      board.Finish();
+    });
+    section([&] { s.reference = ReadReference(top, s.simulation.duration_s); });
+    section([&] {
+      MapReader ctrl = top.Child("controller");
+      s.controller = ReadController(ctrl, n, s.simulation.control_period_s);
+    });
 
     // tasks, highest priority first
-    if (!top.Has("tasks"))
-      top.Fail(root, "tasks", "required key is missing" + top.LookAlike("tasks"));
-    const YAML::Node tasks = top.Raw("tasks");
-    if (!tasks.IsSequence() || tasks.size() == 0) {
-      top.Fail(tasks, "tasks", "expected a list of task levels, highest priority first");
-    }
-    s.tasks = ReadList<controller::TaskParams>(top, s, "tasks", tasks,
-                                               [n](MapReader& r) { return ReadTask(r, n); });
-    top.Check([&] { controller::ValidateTaskStack(s.tasks, n); });
+    section([&] {
+      if (!top.Has("tasks"))
+        top.Fail(root, "tasks", "required key is missing" + top.LookAlike("tasks"));
+      const YAML::Node tasks = top.Raw("tasks");
+      if (!tasks.IsSequence() || tasks.size() == 0) {
+        top.Fail(tasks, "tasks", "expected a list of task levels, highest priority first");
+      }
+      s.tasks = ReadList<controller::TaskParams>(top, s, "tasks", tasks,
+                                                 [n](MapReader& r) { return ReadTask(r, n); });
+      top.Check([&] { controller::ValidateTaskStack(s.tasks, n); });
+    });
 
-    const YAML::Node pushes = top.Raw("pushes");
-    if (pushes && !pushes.IsNull() && !pushes.IsSequence())
-      top.Fail(pushes, "pushes", "expected a list of pushes");
-    s.pushes = ReadList<PushSpec>(
-        top, s, "pushes",
-        pushes && pushes.IsSequence() ? pushes : YAML::Node(YAML::NodeType::Sequence), ReadPush);
+    section([&] {
+      const YAML::Node pushes = top.Raw("pushes");
+      if (pushes && !pushes.IsNull() && !pushes.IsSequence())
+        top.Fail(pushes, "pushes", "expected a list of pushes");
+      s.pushes = ReadList<PushSpec>(
+          top, s, "pushes",
+          pushes && pushes.IsSequence() ? pushes : YAML::Node(YAML::NodeType::Sequence), ReadPush);
+    });
 
-    const YAML::Node hands = top.Raw("hands");
-    if (hands && !hands.IsNull() && !hands.IsSequence())
-      top.Fail(hands, "hands", "expected a list of hands");
-    s.hands = ReadList<HandSpec>(
-        top, s, "hands", hands && hands.IsSequence() ? hands : YAML::Node(YAML::NodeType::Sequence),
-        ReadHand);
+    section([&] {
+      const YAML::Node hands = top.Raw("hands");
+      if (hands && !hands.IsNull() && !hands.IsSequence())
+        top.Fail(hands, "hands", "expected a list of hands");
+      s.hands = ReadList<HandSpec>(
+          top, s, "hands",
+          hands && hands.IsSequence() ? hands : YAML::Node(YAML::NodeType::Sequence), ReadHand);
+    });
 
-    MapReader reps = top.Child("repetitions");
-    MapReader jitter = reps.Child("jitter");
-    ReadNumbers(jitter, {{"time_s", &s.jitter.time_s},
-                         {"amplitude_fraction", &s.jitter.amplitude_fraction},
-                         {"direction_deg", &s.jitter.direction_deg}});
-    jitter.Check([&] { s.jitter.Validate(); });
-    jitter.Finish();
-    reps.Finish();
-    top.Finish();
+    section([&] {
+      MapReader reps = top.Child("repetitions");
+      MapReader jitter = reps.Child("jitter");
+      ReadNumbers(jitter, {{"time_s", &s.jitter.time_s},
+                           {"amplitude_fraction", &s.jitter.amplitude_fraction},
+                           {"direction_deg", &s.jitter.direction_deg}});
+      jitter.Check([&] { s.jitter.Validate(); });
+      jitter.Finish();
+      reps.Finish();
+    });
+    section([&] { top.Finish(); });
+    if (first) throw *first;
   } catch (const ScenarioError& e) {
     if (unknown.empty()) throw;
     throw ScenarioError(with_unknown(e.what()));

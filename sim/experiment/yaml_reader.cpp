@@ -11,19 +11,6 @@
 namespace sim {
 namespace {
 
-int EditDistance(const std::string& a, const std::string& b) {
-  std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) prev[j] = static_cast<int>(j);
-  for (size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = static_cast<int>(i);
-    for (size_t j = 1; j <= b.size(); ++j) {
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
-    }
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
-
 template <typename T>
 const char* TypeName() {
   if constexpr (std::is_same_v<T, double>) return "a number";
@@ -61,6 +48,19 @@ bool IsIndex(const std::string& s) {
 }
 
 }  // namespace
+
+int EditDistance(const std::string& a, const std::string& b) {
+  std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = static_cast<int>(j);
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = static_cast<int>(i);
+    for (size_t j = 1; j <= b.size(); ++j) {
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
 
 std::string FlowText(const YAML::Node& node) {
   YAML::Emitter e;
@@ -158,11 +158,12 @@ YAML::Node MapReader::AtPath(const std::string& dotted) const {
   return n;
 }
 
-std::string MapReader::LookAlike(const std::string& key) const {
+std::string MapReader::LookAlike(const std::string& key) {
   if (!node_ || !node_.IsMap()) return "";
   for (const auto& kv : node_) {
     const std::string other = kv.first.as<std::string>("");
     if (other.empty() || used_.count(other) || EditDistance(key, other) >= 3) continue;
+    named_.insert(other);
     const int line = kv.first.Mark().line;  // (-1: a key a --set made)
     return "; the scenario has '" + Path(other) + "'" +
            (line >= 0 ? " (line " + std::to_string(line + 1) + ")" : "") + ": a misspelling?";
@@ -287,7 +288,7 @@ void MapReader::Finish() const {
   CheckUniqueKeys(node_, file_, path_, overrides_);
   for (const auto& kv : node_) {
     const std::string key = kv.first.as<std::string>();
-    if (used_.count(key)) continue;
+    if (used_.count(key) || named_.count(key)) continue;  // (named as a misspelling already)
     std::string best;
     int best_distance = 3;
     for (const std::string& known : used_) {

@@ -48,8 +48,8 @@ class MapReader {
     return Get<T>(key, T{});
   }
   // where `key` is missing, the map's unread key written like it ("; the scenario has 'task'
-  // (line 2): a misspelling?"), or ""
-  std::string LookAlike(const std::string& key) const;
+  // (line 2): a misspelling?"), or ""; a key so named is not named again as unknown
+  std::string LookAlike(const std::string& key);
   // a key this map may hold that this reading of it does not read (the path the scenario does not
   // take): offered among the known keys, not refused as unknown
   void AlsoKnown(const std::string& key) { used_.insert(key); }
@@ -101,6 +101,7 @@ class MapReader {
   const std::vector<std::string>* overrides_;
   std::vector<std::string>* unknown_;
   std::set<std::string> used_;
+  std::set<std::string> named_;  // keys LookAlike named as a missing one's misspelling
   std::string robot_;
 };
 
@@ -109,6 +110,10 @@ class MapReader {
 // SplitOrigin reads it; may be null).
 std::string Locate(const std::string& file, const std::string& key, int mark_line,
                    const std::vector<std::string>* overrides);
+
+// The edit distance of two words (insertions, deletions, substitutions): a misspelling's
+// "did you mean".
+int EditDistance(const std::string& a, const std::string& b);
 
 // A node as YAML text on one line ("[0, 45, 0]", "own_model", "{a: 1}").
 std::string FlowText(const YAML::Node& node);

@@ -350,6 +350,25 @@ class CommandLine(unittest.TestCase):
             self.assertEqual(done.returncode, 0, done.stderr)
             self.assertIn("figures.py RESULTS_DIR", done.stdout)
 
+    def test_run_figures_of_what_is_no_run_or_has_no_time_series_say_so(self):
+        import subprocess
+        script = os.path.join(os.path.dirname(__file__), "..", "..", "tools", "figures.py")
+        root = tempfile.mkdtemp(prefix="testbed_runs_")
+        try:
+            write_run(root, "I")
+            case, run = os.path.join(root, "case_I"), os.path.join(root, "case_I", "rep_00")
+            done = subprocess.run([sys.executable, script, "--run", case], capture_output=True, text=True)
+            self.assertEqual(done.returncode, 2, done.stderr)
+            self.assertIn(f"{case}: not a run's folder (no summary.json); give a run's folder, e.g. {run}",
+                          done.stderr)
+            os.remove(os.path.join(run, "timeseries.csv"))
+            done = subprocess.run([sys.executable, script, "--run", run], capture_output=True, text=True)
+            self.assertEqual(done.returncode, 2, done.stderr)
+            self.assertIn(f"{run}: no time series", done.stderr)
+            self.assertFalse(os.path.exists(os.path.join(run, "figures")))  # (no empty folder)
+        finally:
+            shutil.rmtree(root)
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -299,6 +299,16 @@ TEST(BadInput, ABatchsCountsAreWholeNumbersAndItsRunsBounded) {
     EXPECT_NE(o.output.find(expected), std::string::npos) << option << "\n" << o.output;
     EXPECT_FALSE(fs::exists(out)) << option;
   }
+  // a count written with a leading zero is the decimal one (CLI11 would read 010 as eight)
+  {
+    const fs::path list = testing_support::TempPath("bad_counts_ten.jobs");
+    fs::remove(list);
+    const Outcome ten = QuickBatch("case_1.yaml", "--reps 010 --emit-jobs " + list.string(), out);
+    EXPECT_EQ(ten.code, 0) << ten.output;
+    EXPECT_NE(ten.output.find("10 jobs written"), std::string::npos) << ten.output;
+    fs::remove(list);
+    fs::remove_all(out);
+  }
   // (its jobs only emitted: were the bound broken, the test would end at once all the same)
   const fs::path jobs = testing_support::TempPath("bad_counts.jobs");
   fs::remove(jobs);
@@ -314,6 +324,16 @@ TEST(BadInput, ABatchsCountsAreWholeNumbersAndItsRunsBounded) {
       << o.output;
   EXPECT_FALSE(fs::exists(jobs));
   EXPECT_FALSE(fs::exists(out));
+}
+
+// a misspelt command is named with the commands, not "a subcommand is required"
+TEST(BadInput, AMisspeltCommandIsNamedWithTheCommands) {
+  const Outcome o = Shell(std::string(testing_support::kTestbedBinary) + " reprot /tmp");
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("error: 'reprot' is not a command (did you mean 'report'?); the "
+                          "commands: run, batch, summary, report, check"),
+            std::string::npos)
+      << o.output;
 }
 
 // the repetitions summary.csv counts for case I (its `reps` column)

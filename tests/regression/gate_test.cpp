@@ -102,10 +102,16 @@ TEST(Gate, FailsOnADegradedControllerNamingTheCaseAndTheFigure) {
   // figures within the baseline, but the runs did not draw their path by the scenario's own
   // bound (case I's 2.8 um RMS against 1 um): a tracking failure fails the case
   const fs::path untracked = Fresh("gate_untracked");
-  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_1.yaml", 2, untracked,
-                        "--set simulation.max_circle_error_m=1e-6"))
-                .code,
-            0);
+  const Outcome batch = Shell(Batch(kSource + "/scenarios/case_1.yaml", 2, untracked,
+                                    "--set simulation.max_circle_error_m=1e-6"));
+  ASSERT_EQ(batch.code, 0) << batch.output;
+  // (the batch's own lines say so, not "ok" alone)
+  EXPECT_NE(batch.output.find("case_I/rep_00 ok, but tracking_failed: RMS circle error"),
+            std::string::npos)
+      << batch.output;
+  EXPECT_NE(batch.output.find("2 runs, 0 failed, 2 kept their limits but lost the path"),
+            std::string::npos)
+      << batch.output;
   check = Shell(kTestbed + " check " + untracked.string() + " --baseline " + baseline.string());
   EXPECT_EQ(check.code, 1) << check.output;
   EXPECT_NE(check.output.find("case I is worse: 2 run(s) did not track their path (rep_00: "
@@ -128,10 +134,28 @@ TEST(Gate, RefusesAMissingCaseOrAMalformedResultsDirectory) {
   Outcome check = Shell(kTestbed + " check " + out.string() + " --baseline " + kBaseline +
                         " --junit " + junit.string());
   EXPECT_EQ(check.code, 2) << check.output;
-  EXPECT_NE(check.output.find("case II of the baseline"), std::string::npos) << check.output;
+  // (every case missing named at once)
+  EXPECT_NE(check.output.find("cases II, III, IV, V, VI of the baseline"), std::string::npos)
+      << check.output;
   EXPECT_NE(Slurp(junit).find("errors=\"1\""), std::string::npos) << Slurp(junit);
-  EXPECT_NE(Slurp(junit).find("case II of the baseline"), std::string::npos) << Slurp(junit);
+  EXPECT_NE(Slurp(junit).find("cases II, III, IV, V, VI of the baseline"), std::string::npos)
+      << Slurp(junit);
   EXPECT_EQ(Slurp(junit).find("failures=\"0\""), std::string::npos);
+
+  check =
+      Shell(kTestbed + " check " + out.string() + " --baseline " + (out / "nowhere.yaml").string());
+  EXPECT_EQ(check.code, 2);
+  EXPECT_NE(check.output.find("nowhere.yaml: no such baseline file"), std::string::npos)
+      << check.output;
+  // the tables of a case's folder, or of a file: said so
+  for (const auto& [dir, said] :
+       {std::pair<fs::path, std::string>{out / "case_I", "is a case's folder"},
+        {out / "case_I" / "rep_00", "is a run's folder"},
+        {out / "summary.csv", "is a file, not a results directory"}}) {
+    const Outcome wrong = Shell(kTestbed + " summary " + dir.string());
+    EXPECT_EQ(wrong.code, 2) << wrong.output;
+    EXPECT_NE(wrong.output.find(dir.string() + ": " + said), std::string::npos) << wrong.output;
+  }
 
   std::ofstream(out / "case_I" / "rep_00" / "summary.json") << "{ not json";
   check = Shell(kTestbed + " check " + out.string() + " --baseline " + kBaseline);
@@ -598,13 +622,13 @@ TEST(Sweep, ABadValueOrKeyNamesTheSweepAndTheValue) {
       o.output.find("case_4.yaml: --sweep, its value -60 of 'tasks.1.Cd': expected numbers > 0"),
       std::string::npos)
       << o.output;
-  o = Shell(batch + " --sweep tasks.1.cd=30,60,90");
+  o = Shell(batch + " --sweep tasks.1.cd=30,60,90 --sweep tasks.1.Md=1,2");
   EXPECT_EQ(o.code, 2) << o.output;
   EXPECT_NE(o.output.find("--sweep, its value 30 of 'tasks.1.cd': unknown key"), std::string::npos)
       << o.output;
   // (said once, not once a value)
   EXPECT_EQ(o.output.find("its value 60 of"), std::string::npos) << o.output;
-  EXPECT_NE(o.output.find("(the same for its value(s) 60, 90)"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("(the same for its value(s) 60, 90)\n"), std::string::npos) << o.output;
   const fs::path file = Fresh("sweep_bad_file") / "sweep.yaml";
   fs::create_directories(file.parent_path());
   std::ofstream(file) << "tasks.1.Cd:\n  - 30\n  - -60\n";
@@ -1070,6 +1094,10 @@ TEST(Report, ThePapersFiguresStandBesideThePapersExperimentsAlone) {
             std::string::npos)
       << md;
   EXPECT_EQ(md.find("another experiment"), std::string::npos) << md;
+  // (its runs wrote no time series: the report says why it has no figures of the cases)
+  EXPECT_NE(md.find("The first repetition of case(s) III, V wrote no time series"),
+            std::string::npos)
+      << md;
 
   ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_3.yaml", 1, out,
                         quick + " --force --set tasks.1.Kd=200"))
@@ -1115,6 +1143,29 @@ TEST(Report, ThePapersFiguresStandBesideThePapersExperimentsAlone) {
                     "scenarios/case_3.yaml)"),
             std::string::npos)
       << md;
+
+  // every run is compared, not the first alone: one of another Kd among the paper's
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_3.yaml", 2, out, quick + " --force")).code, 0);
+  ASSERT_EQ(Shell(kTestbed + " run " + kSource + "/scenarios/case_3.yaml --rep 1 --no-timeseries " +
+                  "--profile " + kSource + "/scenarios/profiles/realistic.yaml:latency " +
+                  "--set tasks.1.Kd=200 --force --out " + out.string())
+                .code,
+            0);
+  ASSERT_EQ(Shell(kTestbed + " report " + out.string()).code, 0);
+  md = Slurp(out / "report.md");
+  EXPECT_NE(md.find("case III (tasks.1.Kd is 200 in 1 of its 2 runs, 100 in "
+                    "scenarios/case_3.yaml)"),
+            std::string::npos)
+      << md;
+  // a case none of whose runs recorded its scenario (each failed before it ran) is taken as
+  // named: the paper's figure stays beside it
+  fs::remove(out / "case_V" / "rep_00" / "scenario.yaml");
+  ASSERT_EQ(Shell(kTestbed + " report " + out.string()).code, 0);
+  md = Slurp(out / "report.md");
+  EXPECT_NE(md.find("| 4.61e-5 (4.48e-5 – 4.67e-5) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("with the paper's published values for case V (squares)"), std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("; case V ("), std::string::npos) << md;
 }
 
 // A report of a batch without push-free twins (--no-push-free), of another shape (the

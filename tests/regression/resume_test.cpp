@@ -148,6 +148,17 @@ TEST(Lock, ASecondBatchIntoTheSameDirectoryRefusesAndTheFirstEndsWhole) {
   EXPECT_NE(second.output.find("another batch (pid " + std::to_string(first) + ") is writing into"),
             std::string::npos)
       << second.output;
+  // (so is a job list emitted with --force: it would remove the runs the first has made)
+  const fs::path jobs = testing_support::TempPath("lock.jobs");
+  const testing_support::Outcome emitted =
+      testing_support::Shell(std::string(testing_support::kTestbedBinary) + " batch " + kScenario +
+                             " --reps 6 --force --set tasks.1.Kd=200 --out " + out.string() +
+                             " --emit-jobs " + jobs.string());
+  EXPECT_EQ(emitted.code, 2) << emitted.output;
+  EXPECT_NE(emitted.output.find("another batch (pid " + std::to_string(first) + ")"),
+            std::string::npos)
+      << emitted.output;
+  EXPECT_FALSE(fs::exists(jobs));
   int status = 0;
   ASSERT_EQ(::waitpid(first, &status, 0), first);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);

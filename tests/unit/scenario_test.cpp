@@ -139,9 +139,32 @@ TEST(Scenario, EveryUnknownKeyOfAFileIsNamedAtOnce) {
   ExpectError(Write("unknowns.yaml", text), {},
               {"unknowns.yaml:7: 'tasks.0.gain_per_sec': unknown key", "\n",
                "unknowns.yaml:9: 'simulation.sead': unknown key"});
-  // (the sections are read in turn: what comes before the error is named with it)
-  ExpectError(Write("unknowns.yaml", text), {"circle.radius_m=-1"},
-              {"'simulation.sead': unknown key", "\n", "--set 'circle.radius_m'"});
+  // (the sections after one with an error are still read for their unknown keys: those before
+  // and after it are named with it, the error last; within its section, those before it)
+  ExpectError(Write("unknowns.yaml", text + "pushs: []\n"), {"circle.radius_m=-1"},
+              {"'simulation.sead': unknown key", "'tasks.0.gain_per_sec': unknown key",
+               "'pushs': unknown key (did you mean 'pushes'?)", "\n", "--set 'circle.radius_m'"});
+  try {
+    LoadScenario(Write("unknowns.yaml", text + "pushs: []\n"), {"circle.radius_m=-1"});
+  } catch (const ScenarioError& e) {
+    const std::string said = e.what();
+    EXPECT_GT(said.find("--set 'circle.radius_m'"), said.find("'pushs': unknown key")) << said;
+    EXPECT_EQ(said.find("expected"), said.rfind("expected")) << said;  // (one error besides)
+  }
+  // a missing key's look-alike is named once, as its misspelling, not again as unknown
+  ExpectError(
+      Write("task.yaml", "case: T\nrobot:\n  urdf: " + SourcePath("models/iiwa14_pen.urdf") +
+                             "\n  start_q_deg: [0, 58.9, 0, -82.35, 0, 38.75, 0]\ntask:\n  - type: "
+                             "tip_position\n"),
+      {}, {"'tasks': required key is missing; the scenario has 'task' (line 5)"});
+  try {
+    LoadScenario(
+        Write("task.yaml", "case: T\nrobot:\n  urdf: " + SourcePath("models/iiwa14_pen.urdf") +
+                               "\n  start_q_deg: [0, 58.9, 0, -82.35, 0, 38.75, 0]\ntask: "
+                               "[]\n"));
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()).find("unknown key"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Scenario, BadInputNamesTheFileTheLineAndTheKey) {
@@ -179,4 +202,6 @@ TEST(Sweep, ValuesSplitAtTheCommasOutsideBracketsAndQuotes) {
   EXPECT_EQ(sim::ParseSweep("k=[\"a, b\", c],d").values, (Values{"[\"a, b\", c]", "d"}));
   // (a quote inside a plain scalar is a character of it)
   EXPECT_EQ(sim::ParseSweep("description=it's,fine").values, (Values{"it's", "fine"}));
+  EXPECT_EQ(sim::ParseSweep("description=a:\"b,c\"").values, (Values{"a:\"b", "c\""}));
+  EXPECT_EQ(sim::ParseSweep("k={a: \"b, c\"},d").values, (Values{"{a: \"b, c\"}", "d"}));
 }

@@ -120,6 +120,20 @@ std::string MapReader::Blamed(const controller::ParameterError& e) const {
   return e.key();
 }
 
+std::string MapReader::WithValue(const YAML::Node& value, const std::string& what) {
+  if (!value || !(value.IsScalar() || value.IsSequence())) return what;
+  for (const YAML::Node& item : value) {
+    if (!item.IsScalar()) return what;  // (a list of mappings, the tasks: the file shows it)
+  }
+  const std::string text = FlowText(value);
+  // (a long list is in the file, a line away; a message that shows it needs it no more)
+  if (text.empty() || text.size() > 80 || text.find('\n') != std::string::npos ||
+      what.find("(" + text) != std::string::npos || what.find("got ") != std::string::npos) {
+    return what;
+  }
+  return what + ", got " + text;
+}
+
 MapReader::MapReader(const std::string& file, YAML::Node node, std::string path,
                      YAML::Node resolved, std::map<std::string, int>* lines,
                      const std::vector<std::string>* overrides, std::vector<std::string>* unknown)

@@ -77,7 +77,7 @@ class MapReader {
       check();
     } catch (const controller::ParameterError& e) {
       const std::string key = Blamed(e);
-      Fail(AtPath(key), key, e.what());
+      Fail(AtPath(key), key, WithValue(AtPath(key), e.what()));
     }
   }
 
@@ -91,6 +91,8 @@ class MapReader {
   template <typename T>
   T Convert(const YAML::Node& n, const std::string& key) const;
   std::string Blamed(const controller::ParameterError& e) const;
+  // a value's error with the value it got, where the message does not already show it
+  static std::string WithValue(const YAML::Node& value, const std::string& what);
   void Note(const std::string& key);
 
   std::string file_;

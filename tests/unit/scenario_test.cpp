@@ -167,6 +167,22 @@ TEST(Scenario, EveryUnknownKeyOfAFileIsNamedAtOnce) {
   }
 }
 
+// a value out of its range is named with the value it got, where the message does not show it
+TEST(Scenario, AValueOutOfRangeIsNamedWithWhatItGot) {
+  ExpectError(Case1(), {"simulation.duration_s=-1"},
+              {"'simulation.duration_s': expected a duration in (0, 3600] s, got -1"});
+  ExpectError(SourcePath("scenarios/case_3.yaml"), {"tasks.1.Cd=0"},
+              {"'tasks.1.Cd': expected numbers > 0, got 0"});
+  ExpectError(Case1(), {"board.friction=-1"},
+              {"'board.friction': expected a friction coefficient in [0, 2], got -1"});
+  try {  // (a message that shows the value already: not twice)
+    LoadScenario(Case1(), {"simulation.physics_timestep_s=0.0007"});
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()).find(", got"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Scenario, BadInputNamesTheFileTheLineAndTheKey) {
   ExpectError(Write("unknown.yaml", Minimal("    gain_per_sec: 3\n")), {},
               {"unknown.yaml:7", "tasks.0.gain_per_sec", "did you mean 'tasks.0.gain_per_s'"});

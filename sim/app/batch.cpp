@@ -81,10 +81,15 @@ std::string Recorded(const fs::path& dir) {
   return recorded.str();
 }
 
+// a run of another scenario where the job writes its own
+bool HoldsAnotherScenario(const Job& job) {
+  return fs::exists(job.dir / "scenario.yaml") && Recorded(job.dir) != job.scenario;
+}
+
 // a run of another scenario where the batch writes one (--resume reruns it)
 std::string OtherScenario(const std::vector<Job>& jobs) {
   for (const Job& job : jobs) {
-    if (fs::exists(job.dir / "scenario.yaml") && Recorded(job.dir) != job.scenario) {
+    if (HoldsAnotherScenario(job)) {
       return job.dir.string() + " holds a run of another scenario (its scenario.yaml differs)";
     }
   }
@@ -446,25 +451,26 @@ int RunBatch(const BatchOptions& o) {
                                "(the tables will count them)");
     }
   };
-  // the sweep's grid, for the tables (written once nothing refused the batch); with --resume or
-  // --force, the runs of another scenario that the batch will replace go first, so that none is
-  // left where the tables would count it as the new one's (the batch stopped, or its jobs only
-  // emitted)
-  auto write_sweep = [&] {
+  // with --resume or --force, the runs of another scenario that the batch will replace go before
+  // anything is written, with the tables that counted them (made again once its runs are done):
+  // none is left where the tables would count it as the new one's, should the batch stop or its
+  // jobs only be emitted
+  auto drop_replaced = [&] {
+    if (!(o.resume || o.force)) return;
     bool removed = false;
-    if (o.resume || o.force) {
-      for (const Job& job : jobs) {
-        if (fs::exists(job.dir / "scenario.yaml") && Recorded(job.dir) != job.scenario) {
-          fs::remove_all(job.dir);
-          removed = true;
-        }
-      }
+    for (const Job& job : jobs) {
+      if (!HoldsAnotherScenario(job)) continue;
+      fs::remove_all(job.dir);
+      removed = true;
     }
-    if (removed) {  // (the tables that counted them: made again once the batch's runs are done)
+    if (removed) {
       std::error_code ec;
       fs::remove(out / "summary.csv", ec);
       fs::remove(out / "sweep.csv", ec);
     }
+  };
+  // the sweep's grid, for the tables (written once nothing refused the batch)
+  auto write_sweep = [&] {
     if (!is_sweep) return;
     YAML::Emitter e;
     e << sweep_record;
@@ -477,6 +483,7 @@ int RunBatch(const BatchOptions& o) {
     CreateOutputDirectory(out);
     const BatchLock lock(out);  // (not while a batch writes there)
     refuse_mixing();
+    drop_replaced();
     write_sweep();
     std::string lines;
     for (const Job& job : jobs) {
@@ -508,6 +515,7 @@ int RunBatch(const BatchOptions& o) {
       throw;
     }
   }
+  drop_replaced();
   write_sweep();
 
   // with --resume, what already finished stays

@@ -257,15 +257,14 @@ std::map<std::string, std::vector<fs::path>> FramesOf(const fs::path& dir,
   return frames;
 }
 
-// Per case of the paper's names among `cases` whose runs are not the paper's experiment, why (a
+// Per case of the paper's names among `runs` whose runs are not the paper's experiment, why (a
 // case whose runs are, or none of whose runs recorded its scenario, has no entry): the paper's
 // experiment is the repository's scenario of the case (scenarios/case_*.yaml) up to the
 // robot's set-up (set_up.h: a profile, the board's contact, the periods and the noise may differ;
 // not the robot's model, its start, the controller, the path, the pushes or the length). An iiwa
 // 7 run, a 3 s run or a lemniscate named III is not the paper's case III, and gets none of its
 // figures beside it.
-std::map<std::string, std::string> NotThePapers(const fs::path& dir,
-                                                const std::vector<std::string>& cases) {
+std::map<std::string, std::string> NotThePapers(const std::vector<RunLocation>& runs) {
   std::map<std::string, std::pair<std::string, ScenarioValues>> papers;  // file, experiment
   for (const auto& e : fs::directory_iterator(kScenariosDir)) {
     const std::string name = e.path().filename().string();
@@ -273,19 +272,20 @@ std::map<std::string, std::string> NotThePapers(const fs::path& dir,
     const Scenario s = LoadScenario(e.path().string());
     papers[s.case_name] = {"scenarios/" + name, ExperimentOf(YAML::Load(ResolvedText(s)))};
   }
+  // per case, its runs that recorded their scenario (the record of a run that failed before it
+  // ran has none: a case with no such run is taken as named)
+  std::map<std::string, std::vector<fs::path>> recorded;
+  for (const RunLocation& run : runs) {
+    if (papers.count(run.case_name) && fs::exists(run.dir / "scenario.yaml"))
+      recorded[run.case_name].push_back(run.dir / "scenario.yaml");
+  }
   std::map<std::string, std::string> why;
-  for (const std::string& name : cases) {
-    const auto paper = papers.find(name);
-    if (paper == papers.end()) continue;
-    const auto& [file, expected] = paper->second;
-    // every run that recorded its scenario (the record of a run that failed before it ran has
-    // none: a case with no such run is taken as named)
-    size_t compared = 0, differing = 0;
-    std::string reason;
-    for (const RunLocation& run : FindRuns(dir)) {
-      if (run.case_name != name || !fs::exists(run.dir / "scenario.yaml")) continue;
-      ++compared;
-      const ScenarioValues ran = ExperimentOf(YAML::LoadFile((run.dir / "scenario.yaml").string()));
+  for (const auto& [name, scenarios] : recorded) {
+    const auto& [file, expected] = papers.at(name);
+    size_t differing = 0;
+    std::string named, paper;  // the first differing run's "key is value", the paper's value
+    for (const fs::path& scenario : scenarios) {
+      const ScenarioValues ran = ExperimentOf(YAML::LoadFile(scenario.string()));
       // (a key the run lacks is not compared: an older testbed ran it)
       std::vector<std::string> differ;
       for (const auto& [key, value] : ran) {
@@ -299,15 +299,16 @@ std::map<std::string, std::string> NotThePapers(const fs::path& dir,
                             [](const std::string& k) { return k == "robot.urdf"; });
       const std::string& key = differ.front();
       const auto it = expected.find(key);
-      reason = key + " is " + ran.at(key) + " in {runs}, " +
-               (it == expected.end() ? "unset" : it->second) + " in " + file +
-               (differ.size() > 1 ? " (and " + std::to_string(differ.size() - 1) + " more)" : "");
+      named = key + " is " + ran.at(key);
+      paper = (it == expected.end() ? "unset" : it->second) + " in " + file +
+              (differ.size() > 1 ? " (and " + std::to_string(differ.size() - 1) + " more)" : "");
     }
     if (differing == 0) continue;
-    const std::string runs = differing == compared ? "its runs"
-                                                   : std::to_string(differing) + " of its " +
-                                                         std::to_string(compared) + " runs";
-    why[name] = reason.replace(reason.find("{runs}"), 6, runs);
+    const std::string in =
+        differing == scenarios.size()
+            ? "its runs"
+            : std::to_string(differing) + " of its " + std::to_string(scenarios.size()) + " runs";
+    why[name] = named + " in " + in + ", " + paper;
   }
   return why;
 }
@@ -342,10 +343,10 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
   auto drawn = [&](const std::string& name) { return fs::exists(staging / name); };
 
   // the cases of the paper's names whose runs are another experiment: none of its figures
+  const std::vector<RunLocation> runs = FindRuns(dir);
   std::set<std::string> names;
-  for (const RunLocation& run : FindRuns(dir)) names.insert(run.case_name);
-  const std::map<std::string, std::string> not_the_papers =
-      NotThePapers(dir, std::vector<std::string>(names.begin(), names.end()));
+  for (const RunLocation& run : runs) names.insert(run.case_name);
+  const std::map<std::string, std::string> not_the_papers = NotThePapers(runs);
   auto papers = [&](const std::string& name) { return !not_the_papers.count(name); };
   std::string paper_cases;  // (for Fig. 12's squares)
   for (const std::string& name : names) {

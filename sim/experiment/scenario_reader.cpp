@@ -306,6 +306,16 @@ std::vector<T> ReadList(MapReader& top, Scenario& s, const std::string& key, con
   return out;
 }
 
+// an optional list of mappings (the pushes, the hands): absent or null is none
+template <typename T, typename F>
+std::vector<T> ReadOptionalList(MapReader& top, Scenario& s, const std::string& key, F read) {
+  const YAML::Node list = top.Raw(key);
+  if (list && !list.IsNull() && !list.IsSequence())
+    top.Fail(list, key, "expected a list of " + key);
+  return ReadList<T>(top, s, key,
+                     list && list.IsSequence() ? list : YAML::Node(YAML::NodeType::Sequence), read);
+}
+
 Scenario ParseScenarioTree(const std::string& text, const std::string& path,
                            const std::vector<std::string>& overrides) {
   Scenario s;
@@ -430,23 +440,8 @@ Scenario ParseScenarioTree(const std::string& text, const std::string& path,
       top.Check([&] { controller::ValidateTaskStack(s.tasks, n); });
     });
 
-    section([&] {
-      const YAML::Node pushes = top.Raw("pushes");
-      if (pushes && !pushes.IsNull() && !pushes.IsSequence())
-        top.Fail(pushes, "pushes", "expected a list of pushes");
-      s.pushes = ReadList<PushSpec>(
-          top, s, "pushes",
-          pushes && pushes.IsSequence() ? pushes : YAML::Node(YAML::NodeType::Sequence), ReadPush);
-    });
-
-    section([&] {
-      const YAML::Node hands = top.Raw("hands");
-      if (hands && !hands.IsNull() && !hands.IsSequence())
-        top.Fail(hands, "hands", "expected a list of hands");
-      s.hands = ReadList<HandSpec>(
-          top, s, "hands",
-          hands && hands.IsSequence() ? hands : YAML::Node(YAML::NodeType::Sequence), ReadHand);
-    });
+    section([&] { s.pushes = ReadOptionalList<PushSpec>(top, s, "pushes", ReadPush); });
+    section([&] { s.hands = ReadOptionalList<HandSpec>(top, s, "hands", ReadHand); });
 
     section([&] {
       MapReader reps = top.Child("repetitions");

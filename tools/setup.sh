@@ -8,6 +8,7 @@ cd "$(dirname "$0")/.."
 packages=(cmake g++ clang libclang-rt-dev make ninja-build pkg-config
   libmujoco-dev libqhull-dev libeigen3-dev liburdfdom-dev libtinyxml-dev
   libosmesa6-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev libpng-dev
+  libdeflate-dev
   parallel python3-matplotlib clang-format ffmpeg slurm-wlm munge ccache "$@")
 missing=()
 for p in "${packages[@]}"; do

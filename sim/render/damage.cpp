@@ -100,14 +100,26 @@ class Projection {
     left_ = cam.frustum_center - half;
     right_edge_ = cam.frustum_center + half;
   }
-  // false where the point is not in front of the near plane
-  bool Pixel(const Vec& p, float* x, float* y) const {
-    const Vec d = p - pos_;
+  // the pixels' bounds of the sphere (c, r), exact: each bound is where a plane through the eye
+  // and the window's other axis touches the sphere; false where the sphere does not lie wholly in
+  // front of the near plane
+  bool SphereBounds(const Vec& c, float r, float* x0, float* x1, float* y0, float* y1) const {
+    const Vec d = c - pos_;
     const float depth = d.dot(forward_);
-    if (!(depth > near_)) return false;
-    const float xn = d.dot(right_) * near_ / depth, yn = d.dot(up_) * near_ / depth;
-    *x = (xn - left_) / (right_edge_ - left_) * width_;
-    *y = (yn - bottom_) / (top_ - bottom_) * height_;
+    if (!(depth - r > near_)) return false;
+    // the slopes u / depth of the two tangent planes, for the offset u along one window axis
+    const float q = depth * depth - r * r;
+    auto tangents = [&](float u, float* lo, float* hi) {
+      const float root = r * std::sqrt(u * u + q);
+      *lo = (u * depth - root) / q, *hi = (u * depth + root) / q;
+    };
+    float left, right, bottom, top;
+    tangents(d.dot(right_), &left, &right);
+    tangents(d.dot(up_), &bottom, &top);
+    *x0 = (left * near_ - left_) / (right_edge_ - left_) * width_;
+    *x1 = (right * near_ - left_) / (right_edge_ - left_) * width_;
+    *y0 = (bottom * near_ - bottom_) / (top_ - bottom_) * height_;
+    *y1 = (top * near_ - bottom_) / (top_ - bottom_) * height_;
     return true;
   }
 
@@ -194,18 +206,15 @@ float ShadowEnd(const Vec& c, float r, const Vec& dir, const std::vector<Catcher
 }
 
 // the window pixels of the points within `r` of [a, b] and `pixels` around them, clipped to the
-// frame; false if a point is not in front of the camera
+// frame; false if a point is not in front of the camera. (The points are the hull of the spheres
+// at a and b, so their projection's bounds are the spheres' together.)
 bool Footprint(const Projection& projection, const Vec& a, const Vec& b, float r, float pixels,
                int width, int height, PixelRect* rect) {
   float x0 = std::numeric_limits<float>::max(), y0 = x0, x1 = -x0, y1 = -x0;
   for (const Vec& end : {a, b}) {
-    for (int corner = 0; corner < 8; ++corner) {
-      const Vec p = end + r * Vec(corner & 1 ? 1.0f : -1.0f, corner & 2 ? 1.0f : -1.0f,
-                                  corner & 4 ? 1.0f : -1.0f);
-      float x, y;
-      if (!projection.Pixel(p, &x, &y)) return false;
-      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
-    }
+    float ex0, ex1, ey0, ey1;
+    if (!projection.SphereBounds(end, r, &ex0, &ex1, &ey0, &ey1)) return false;
+    x0 = std::min(x0, ex0), x1 = std::max(x1, ex1), y0 = std::min(y0, ey0), y1 = std::max(y1, ey1);
   }
   const float m = kPixelMargin + pixels;
   if (!std::isfinite(x0 + y0 + x1 + y1 + m)) return false;

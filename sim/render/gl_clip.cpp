@@ -151,10 +151,33 @@ PixelRect ShadowTexels() {
   float projection[16], view[16];
   RealGl().get_floats(GL_PROJECTION_MATRIX, projection);
   RealGl().get_floats(GL_MODELVIEW_MATRIX, view);
+  // a directional light's projection is orthographic (its last row 0 0 0 1): a sphere's texels
+  // are then its centre's, the radius times the length of the map's row around it
+  float m[16];  // projection x view
+  for (int col = 0; col < 4; ++col) {
+    for (int row = 0; row < 4; ++row) {
+      m[4 * col + row] = 0.0f;
+      for (int k = 0; k < 4; ++k) m[4 * col + row] += projection[4 * k + row] * view[4 * col + k];
+    }
+  }
+  const bool orthographic = m[3] == 0.0f && m[7] == 0.0f && m[11] == 0.0f && m[15] == 1.0f;
+  const float row_x = std::sqrt(m[0] * m[0] + m[4] * m[4] + m[8] * m[8]);
+  const float row_y = std::sqrt(m[1] * m[1] + m[5] * m[5] + m[9] * m[9]);
   PixelRect texels;
   for (const Capsule& c : *clip.casters) {
     float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
     for (const float* end : {c.a, c.b}) {
+      if (orthographic) {
+        const float qx = m[0] * end[0] + m[4] * end[1] + m[8] * end[2] + m[12];
+        const float qy = m[1] * end[0] + m[5] * end[1] + m[9] * end[2] + m[13];
+        for (const float sign : {-1.0f, 1.0f}) {
+          const float x = 1.0f + (qx + sign * c.radius * row_x + 1.0f) * 0.5f * (size - 2);
+          const float y = 1.0f + (qy + sign * c.radius * row_y + 1.0f) * 0.5f * (size - 2);
+          if (!std::isfinite(x) || !std::isfinite(y)) return whole;
+          x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+        }
+        continue;
+      }
       for (int corner = 0; corner < 8; ++corner) {
         const float p[4] = {end[0] + (corner & 1 ? c.radius : -c.radius),
                             end[1] + (corner & 2 ? c.radius : -c.radius),

@@ -1,4 +1,4 @@
-// RGB images: PNG encoding (libpng) and a few raster drawing helpers for figures.
+// RGB images: PNG encoding (deflated by libdeflate) and a few raster drawing helpers for figures.
 #pragma once
 
 #include <cstdint>
@@ -26,7 +26,8 @@ struct Image {
   void Line(double x0, double y0, double x1, double y1, double w, Rgb c, double alpha = 1.0);
 };
 
-// Writes a PNG (deterministic bytes for the same pixels). compression: zlib level 0-9.
+// Writes a PNG (deterministic bytes for the same pixels), in place whole (written beside it, then
+// renamed). compression: libdeflate's level, 0-12 (1 the fastest, 6 like zlib's default).
 void WritePng(const std::string& path, const Image& image, int compression = 6);
 void WritePng(const std::string& path, int width, int height, const uint8_t* rgb_top_down,
               int compression = 6);

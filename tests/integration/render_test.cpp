@@ -48,6 +48,7 @@ Image ReadPng(const fs::path& path) {
   for (int y = 0; y < image.height; ++y) {
     png_read_row(png, image.pixels.data() + static_cast<size_t>(y) * image.width * 3, nullptr);
   }
+  png_read_end(png, nullptr);
   png_destroy_read_struct(&png, &info, nullptr);
   std::fclose(f);
   return image;
@@ -790,6 +791,38 @@ TEST(Whiteboard, TheCasesSideBySideEachShowItsOwnInkOverTheDesiredCircle) {
     EXPECT_GE(inked, 28) << "case " << cases[c] << ": its ink on its own arc";
     EXPECT_GE(guide, 100) << "case " << cases[c] << ": the grey circle elsewhere";
   }
+}
+
+// The PNG writer (sim/render/image.h: the chunks written here, deflated by libdeflate) read back by
+// libpng, which checks every chunk's CRC: the same pixels, at every level, for sizes down to a
+// pixel; a file that cannot be written throws and leaves nothing beside it.
+TEST(Png, AnImageReadsBackByLibpngAsThePixelsItWasWrittenFrom) {
+  const fs::path dir = testing_support::TempPath("png");
+  fs::create_directories(dir);
+  uint32_t noise = 12345;
+  for (const auto& [w, h] : {std::pair{1, 1}, {7, 3}, {1280, 720}}) {
+    Image image(w, h);
+    for (size_t i = 0; i < image.pixels.size(); ++i) {
+      noise = noise * 1664525u + 1013904223u;
+      // a flat half (long matches) and a noisy one (literals)
+      image.pixels[i] = i < image.pixels.size() / 2 ? 200 : static_cast<uint8_t>(noise >> 24);
+    }
+    for (const int level : {0, 1, 6, 12}) {
+      SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h) + " at level " +
+                   std::to_string(level));
+      const fs::path path = dir / "image.png";
+      WritePng(path.string(), image, level);
+      const Image back = ReadPng(path);
+      EXPECT_EQ(back.width, w);
+      EXPECT_EQ(back.height, h);
+      EXPECT_TRUE(back.pixels == image.pixels);
+      EXPECT_FALSE(fs::exists(dir / "image.png.tmp"));
+    }
+  }
+  EXPECT_THROW(WritePng((dir / "no" / "such" / "image.png").string(), Image(2, 2), 1),
+               std::runtime_error);
+  EXPECT_FALSE(fs::exists(dir / "no"));
+  fs::remove_all(dir);
 }
 
 TEST(Whiteboard, CaseOneInkFormsTheCircle) {

@@ -81,6 +81,13 @@ struct Fixture {
     mjv_updateScene(model, data, &option, nullptr, &camera, mjCAT_ALL, &scene);
     return damage->Update(scene, context, kWidth, kHeight);
   }
+  // the damage of the ball moved from `was` to `is`
+  PixelRect Moved(SceneDamage* damage, const Eigen::Vector3d& was, const Eigen::Vector3d& is) {
+    MoveBall(was);
+    Update(damage);
+    MoveBall(is);
+    return Update(damage);
+  }
 };
 
 // window pixel (from the bottom left) of a world point
@@ -118,10 +125,7 @@ TEST(Damage, AMovedBallDamagesWhereItWasWhereItIsAndWhereItsShadowsFall) {
   Fixture f(Scene());
   SceneDamage damage;
   const Eigen::Vector3d was(0.1, 0.0, 0.3), is(0.2, -0.1, 0.35);
-  f.MoveBall(was);
-  f.Update(&damage);
-  f.MoveBall(is);
-  const PixelRect r = f.Update(&damage);
+  const PixelRect r = f.Moved(&damage, was, is);
   ASSERT_FALSE(r.empty());
   EXPECT_LT(r.area(), kWhole.area() / 4);
   for (const Eigen::Vector3d& p : {was, is}) {
@@ -135,14 +139,45 @@ TEST(Damage, AMovedBallDamagesWhereItWasWhereItIsAndWhereItsShadowsFall) {
   EXPECT_TRUE(f.Update(&damage).empty());
 }
 
+// The damage of a moved ball, its shadows off, is the bounds of its silhouettes (where it was and
+// where it is) and the margin of three pixels, to a pixel and a half: no wider. (A cube's corners
+// around each sphere, projected, bounded it three to four pixels wider on each side.)
+TEST(Damage, AMovedBallDamagesItsSilhouettesBoundsAndNoMore) {
+  Fixture f(Scene());
+  f.scene.flags[mjRND_SHADOW] = 0;
+  SceneDamage damage;
+  const Eigen::Vector3d was(0.1, 0.0, 0.3), is(0.14, -0.02, 0.32);
+  const PixelRect r = f.Moved(&damage, was, is);
+  // the silhouettes' bounds, from points on the ball's surface (radius 0.05)
+  double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+  for (const Eigen::Vector3d& c : {was, is}) {
+    for (int i = 0; i <= 200; ++i) {
+      for (int j = 0; j < 200; ++j) {
+        const double polar = M_PI * i / 200, azimuth = 2.0 * M_PI * j / 200;
+        const Eigen::Vector3d p =
+            c + 0.05 * Eigen::Vector3d(std::sin(polar) * std::cos(azimuth),
+                                       std::sin(polar) * std::sin(azimuth), std::cos(polar));
+        const Eigen::Vector2d px = Pixel(p);
+        x0 = std::min(x0, px.x()), x1 = std::max(x1, px.x());
+        y0 = std::min(y0, px.y()), y1 = std::max(y1, px.y());
+      }
+    }
+  }
+  EXPECT_LE(r.x0, x0 - 3.0);
+  EXPECT_LE(r.y0, y0 - 3.0);
+  EXPECT_GE(r.x1, x1 + 3.0);
+  EXPECT_GE(r.y1, y1 + 3.0);
+  EXPECT_GE(r.x0, x0 - 3.0 - 1.5);
+  EXPECT_GE(r.y0, y0 - 3.0 - 1.5);
+  EXPECT_LE(r.x1, x1 + 3.0 + 1.5);
+  EXPECT_LE(r.y1, y1 + 3.0 + 1.5);
+}
+
 TEST(Damage, BeyondTheTableAShadowFallsToTheFloor) {
   Fixture f(Scene());
   SceneDamage damage;
   const Eigen::Vector3d was(-0.7, 0.7, 0.3), is(-0.75, 0.7, 0.3);  // beyond the table's corner
-  f.MoveBall(was);
-  f.Update(&damage);
-  f.MoveBall(is);
-  const PixelRect r = f.Update(&damage);
+  const PixelRect r = f.Moved(&damage, was, is);
   for (const Eigen::Vector3d& p : {was, is})
     EXPECT_TRUE(Holds(r, Pixel(Shadow(p, -0.8)))) << p.transpose();
 }

@@ -114,14 +114,17 @@ CLI::Validator WholeNumber(long lo, long hi) {
 }
 CLI::Validator Number(double lo, double hi) {
   return CLI::Validator(
-      [lo, hi](const std::string& value) {
-        char* end = nullptr;
-        const double v = std::strtod(value.c_str(), &end);
-        if (value.empty() || *end != '\0' || !(v >= lo && v <= hi)) {
+      [lo, hi](std::string& value) {
+        // (a decimal number: strtod, and CLI11 after it, would read 0x10 as sixteen)
+        double v = 0.0;
+        const char* last = value.data() + value.size();
+        const auto [at, ec] = std::from_chars(value.data(), last, v, std::chars_format::general);
+        if (ec != std::errc() || at != last || !(v >= lo && v <= hi)) {
           char range[64];
           std::snprintf(range, sizeof(range), "%g to %g", lo, hi);
           return "expected a number from " + std::string(range) + ", got '" + value + "'";
         }
+        value = sim::Shortest(v);
         return std::string();
       },
       [lo, hi] {
@@ -149,7 +152,7 @@ int main(int argc, char** argv) {
   auto add_render_options = [&](CLI::App* cmd) {
     cmd->add_option("--cameras", cameras,
                     "cameras, comma-separated (default overview; also side, top, board)");
-    cmd->add_option("--fps", fps, "frames per second (default 30)")->check(Number(0.1, 1000.0));
+    cmd->add_option("--fps", fps, "frames per second (default 30)")->transform(Number(0.1, 1000.0));
     cmd->add_option("--size", size, "frame size WIDTHxHEIGHT (default 1280x720)");
     cmd->add_option("--render-dir", render_dir, "where frames go (default renders)")
         ->check(kNonEmpty);
@@ -313,7 +316,8 @@ int main(int argc, char** argv) {
   for (CLI::App* cmd : {run, batch}) {
     if (!cmd->parsed()) continue;
     const bool frames = render || render_all;
-    for (const char* option : {"--cameras", "--fps", "--size", "--mp4", "--render-whole"}) {
+    for (const char* option :
+         {"--cameras", "--fps", "--size", "--mp4", "--render-whole", "--render-dir"}) {
       if (!frames && cmd->count(option) > 0) {
         std::fprintf(stderr, "error: %s without --render%s: no frames to make\n", option,
                      cmd == batch ? " or --render-all" : "");

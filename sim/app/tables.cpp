@@ -181,6 +181,7 @@ std::string WriteBatchSummary(const std::string& out_dir) {
       tidy += "\n";
     }
     WriteFileAtomic((out / "sweep.csv").string(), tidy);
+    return path + " and " + (out / "sweep.csv").string();
   }
   return path;
 }

@@ -9,7 +9,7 @@
 namespace sim {
 
 // The tables from the runs found under out_dir (summary.csv, and sweep.csv for a sweep).
-// Returns the path of summary.csv.
+// Returns what it wrote: summary.csv's path ("<summary.csv> and <sweep.csv>" for a sweep).
 std::string WriteBatchSummary(const std::string& out_dir);
 
 }  // namespace sim

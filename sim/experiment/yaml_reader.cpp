@@ -199,11 +199,22 @@ YAML::Node MapReader::Raw(const std::string& key) {
 
 template <typename T>
 T MapReader::Convert(const YAML::Node& n, const std::string& key) const {
+  // a number or a truth value in quotes is text (YAML's tag "!": a scalar not plain), and a
+  // sweep's or a profile's value of it would be taken as one thing and written as another
+  auto refuse_quoted = [&](const YAML::Node& scalar) {
+    if (scalar.IsScalar() && scalar.Tag() == "!") {
+      Fail(scalar, key,
+           std::string("expected ") + TypeName<T>() + ", got \"" + scalar.Scalar() +
+               "\" in quotes, which YAML reads as text: write it without the quotes");
+    }
+  };
   try {
     if constexpr (std::is_same_v<T, std::vector<double>>) {
       if (!n.IsSequence()) Fail(n, key, "expected a list of numbers");
+      for (const YAML::Node& item : n) refuse_quoted(item);
     } else {
       if (!n.IsScalar()) Fail(n, key, std::string("expected ") + TypeName<T>());
+      if constexpr (!std::is_same_v<T, std::string>) refuse_quoted(n);
     }
     return n.as<T>();
   } catch (const YAML::Exception&) {

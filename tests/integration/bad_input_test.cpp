@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <tuple>
 
@@ -77,9 +79,14 @@ TEST(BadInput, EveryCommandLineOfTheCorpusGetsItsMessageAndExitCodeTwo) {
     const fs::path out = testing_support::TempPath("bad_cli");
     fs::remove_all(out);
     const bool own_out = args.find("--out") != std::string::npos;
+    // (frames, where a line asks for them, go beside the output)
+    std::istringstream words(args);
+    const bool frames =
+        std::find(std::istream_iterator<std::string>(words), std::istream_iterator<std::string>(),
+                  "--render") != std::istream_iterator<std::string>();
     const Outcome o = Shell(std::string(testing_support::kTestbedBinary) + " run " + scenario +
                             " " + args + (own_out ? "" : " --out " + out.string()) +
-                            " --render-dir " + (out / "renders").string());
+                            (frames ? " --render-dir " + (out / "renders").string() : ""));
     EXPECT_EQ(o.code, 2) << args << "\n" << o.output;
     EXPECT_NE(o.output.find(expected), std::string::npos) << args << "\n  got: " << o.output;
     EXPECT_FALSE(fs::exists(out / "case_I")) << args;

@@ -661,6 +661,13 @@ TEST(Sweep, TwoParametersGiveATidyTableOneRowPerPointAndRepetition) {
       Shell(Batch(kSource + "/scenarios/case_4.yaml", 1, out,
                   "--sweep tasks.1.Cd=30,60 --sweep 'pushes.0.force_n=[0, -50, 0],[0, -100, 0]'"));
   ASSERT_EQ(run.code, 0) << run.output;
+  // the batch and `summary` name both tables they wrote
+  const std::string both = (out / "summary.csv").string() + " and " + (out / "sweep.csv").string();
+  EXPECT_NE(run.output.find("summary: " + both), std::string::npos) << run.output;
+  const Outcome summary =
+      Shell(std::string(testing_support::kTestbedBinary) + " summary " + out.string());
+  EXPECT_EQ(summary.code, 0) << summary.output;
+  EXPECT_NE(summary.output.find(both), std::string::npos) << summary.output;
   const std::string tidy = Slurp(out / "sweep.csv");
   std::istringstream lines(tidy);
   std::string header, line;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sim/app/set_up.h"
+#include "sim/app/tables.h"
 #include "sim/experiment/figures.h"
 #include "sim/experiment/results.h"
 #include "sim/experiment/run_summary.h"
@@ -88,7 +89,11 @@ using CaseRuns = std::map<std::string, std::vector<RunSummary>>;
 using CaseSetUps = std::map<std::string, std::vector<SetUp>>;  // in the order of the runs
 
 CaseRuns ReadResults(const std::string& dir, CaseSetUps* setups) {
-  if (!fs::is_directory(dir)) throw GateError(dir + ": no such results directory");
+  try {
+    CheckResultsFolder(dir);
+  } catch (const std::runtime_error& e) {
+    throw GateError(e.what());
+  }
   CaseRuns cases;
   for (const RunLocation& run : FindRuns(dir)) {
     try {
@@ -517,8 +522,17 @@ int CheckRegression(const GateOptions& o, std::string* report) {
   } catch (const GateError& e) {
     // a gate that cannot judge says so in its JUnit too: the last one (a pass, maybe) must not
     // stand for this check
+    // (its default place, in the results folder, only where that holds runs or a JUnit: not
+    // into a folder given by mistake)
     const fs::path junit = JunitPath(o);
-    if (!o.update && fs::is_directory(junit.parent_path().empty() ? "." : junit.parent_path())) {
+    bool runs_here = false;
+    try {
+      runs_here = fs::is_directory(o.results_dir) && !FindRuns(o.results_dir).empty();
+    } catch (const std::exception&) {
+    }
+    const bool in_place = !o.junit.empty() || fs::exists(junit) || runs_here;
+    if (!o.update && in_place &&
+        fs::is_directory(junit.parent_path().empty() ? "." : junit.parent_path())) {
       try {
         WriteFileAtomic(junit.string(),
                         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n  <testsuite "

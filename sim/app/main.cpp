@@ -144,6 +144,7 @@ int main(int argc, char** argv) {
   std::string scenario_path, out_dir = "results", scene_out, emit_jobs, sweep_file, baseline, junit;
   std::vector<std::string> overrides, scenarios, sweeps;
   std::string profile;
+  std::vector<std::string> profiles;  // (as given: once at most)
   bool update = false, new_setup = false, resume = false;
   // rendering
   bool render = false, render_all = false, mp4 = false, render_whole = false;
@@ -180,10 +181,11 @@ int main(int argc, char** argv) {
   run->add_option("--rep", rep, "repetition number (seed offset, jittered pushes)")
       ->transform(WholeNumber(0, 9999));
   run->add_option("--set", overrides, "override a scenario value: key.path=value");
-  run->add_option("--profile", profile,
+  run->add_option("--profile", profiles,
                   "apply a profile's settings first: FILE or FILE:group,group (README, 'Robot "
                   "interface profiles')")
-      ->check(kNonEmpty);
+      ->check(kNonEmpty)
+      ->allow_extra_args(false);
   run->add_flag("--quiet", quiet, "print nothing on success");
   run->add_flag("--no-jitter", no_jitter,
                 "the pushes' start, size and direction as the file writes them, in every "
@@ -213,9 +215,10 @@ int main(int argc, char** argv) {
                   "repetitions than --reps (they would be mixed into the tables)");
   batch->add_option("--set", overrides, "override a scenario value in every run: key.path=value");
   batch
-      ->add_option("--profile", profile,
+      ->add_option("--profile", profiles,
                    "apply a profile's settings to every run first: FILE or FILE:group,group")
-      ->check(kNonEmpty);
+      ->check(kNonEmpty)
+      ->allow_extra_args(false);
   batch->add_option("--sweep", sweeps,
                     "sweep a value over a grid: key.path=v1,v2,... (repeatable)");
   batch->add_option("--sweep-file", sweep_file, "sweep file: YAML key.path: [values]")
@@ -269,7 +272,9 @@ int main(int argc, char** argv) {
   scene->add_option("-o,--output", scene_out, "output file (default: standard output)")
       ->check(kNonEmpty);
   scene->add_option("--set", overrides, "override a scenario value: key.path=value");
-  scene->add_option("--profile", profile, "apply a profile's settings first")->check(kNonEmpty);
+  scene->add_option("--profile", profiles, "apply a profile's settings first")
+      ->check(kNonEmpty)
+      ->allow_extra_args(false);
 
   CLI::App* resolved = app.add_subcommand(
       "scenario",
@@ -278,7 +283,9 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   resolved->add_option("--set", overrides, "override a scenario value: key.path=value");
-  resolved->add_option("--profile", profile, "apply a profile's settings first")->check(kNonEmpty);
+  resolved->add_option("--profile", profiles, "apply a profile's settings first")
+      ->check(kNonEmpty)
+      ->allow_extra_args(false);
   resolved->add_flag("--no-jitter", no_jitter, "the pushes as the file writes them (not jittered)");
 
   CLI::App* keys = app.add_subcommand(
@@ -310,6 +317,15 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+
+  if (profiles.size() > 1) {
+    std::fprintf(stderr,
+                 "error: --profile given %zu times: give one, its groups joined by commas "
+                 "(--profile FILE:latency,servo)\n",
+                 profiles.size());
+    return 2;
+  }
+  if (!profiles.empty()) profile = profiles.front();
 
   // the frames' options: checked where they are given, and only with frames asked for
   sim::RenderOptions render_options;

@@ -54,7 +54,7 @@ std::string Cell(const std::string& s) {
 
 }  // namespace
 
-std::string WriteBatchSummary(const std::string& out_dir) {
+void CheckResultsFolder(const std::string& out_dir) {
   if (fs::exists(out_dir) && !fs::is_directory(out_dir))
     throw std::runtime_error(out_dir + ": is a file, not a results directory");
   if (!fs::is_directory(out_dir)) throw std::runtime_error(out_dir + ": no such results directory");
@@ -71,6 +71,11 @@ std::string WriteBatchSummary(const std::string& out_dir) {
                              ": is a run's folder; give the results folder that holds it, " +
                              up.parent_path().string());
   }
+}
+
+std::string WriteBatchSummary(const std::string& out_dir) {
+  CheckResultsFolder(out_dir);
+  const fs::path out(out_dir);
 
   // the runs, per sweep point if this is a sweep
   std::vector<std::pair<std::string, YAML::Node>> points;  // name, parameters

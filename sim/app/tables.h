@@ -8,6 +8,10 @@
 
 namespace sim {
 
+// Throws, naming what it is instead, where out_dir is not a results folder that may hold runs: a
+// file, no folder, or a case's or a run's folder (named with the results folder that holds it).
+void CheckResultsFolder(const std::string& out_dir);
+
 // The tables from the runs found under out_dir (summary.csv, and sweep.csv for a sweep).
 // Returns what it wrote: summary.csv's path ("<summary.csv> and <sweep.csv>" for a sweep).
 std::string WriteBatchSummary(const std::string& out_dir);

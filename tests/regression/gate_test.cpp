@@ -155,7 +155,19 @@ TEST(Gate, RefusesAMissingCaseOrAMalformedResultsDirectory) {
     const Outcome wrong = Shell(kTestbed + " summary " + dir.string());
     EXPECT_EQ(wrong.code, 2) << wrong.output;
     EXPECT_NE(wrong.output.find(dir.string() + ": " + said), std::string::npos) << wrong.output;
+    // the gate too, and it leaves no JUnit of its own in a folder given by mistake
+    const Outcome gate = Shell(kTestbed + " check " + dir.string() + " --baseline " + one);
+    EXPECT_EQ(gate.code, 2) << gate.output;
+    EXPECT_NE(gate.output.find(dir.string() + ": " + said), std::string::npos) << gate.output;
+    if (fs::is_directory(dir)) EXPECT_FALSE(fs::exists(dir / "junit.xml")) << dir;
   }
+  // ... unless one stands there: a folder without runs, with a JUnit that passed
+  const fs::path emptied = Fresh("gate_emptied");
+  fs::create_directories(emptied);
+  std::ofstream(emptied / "junit.xml") << "<testsuites tests=\"1\" failures=\"0\"/>\n";
+  EXPECT_EQ(Shell(kTestbed + " check " + emptied.string() + " --baseline " + one).code, 2);
+  EXPECT_NE(Slurp(emptied / "junit.xml").find("errors=\"1\""), std::string::npos)
+      << Slurp(emptied / "junit.xml");
 
   std::ofstream(out / "case_I" / "rep_00" / "summary.json") << "{ not json";
   check = Shell(kTestbed + " check " + out.string() + " --baseline " + kBaseline);

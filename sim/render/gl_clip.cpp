@@ -399,6 +399,14 @@ bool Backdrop::Restore(unsigned frame_buffer) const {
   return true;
 }
 
+bool Backdrop::RestoreWithin(const PixelRect& part, unsigned frame_buffer) const {
+  if (!valid_ || saved_.size() != 1 || part.empty() || !(part.Intersected(saved_[0]) == part))
+    return false;
+  Blit(frame_buffer_, frame_buffer, part);
+  RealGl().bind_framebuffer(GL_FRAMEBUFFER, frame_buffer);
+  return true;
+}
+
 bool Intercepting() { return intercepting.load(); }
 
 }  // namespace sim

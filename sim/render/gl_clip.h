@@ -74,6 +74,8 @@ class Backdrop {
   bool Restore(const PixelRect& rect, unsigned frame_buffer) const {
     return Holds(rect) && Restore(frame_buffer);
   }
+  // puts back `part` of what Save copied, where it lies within it; false otherwise
+  bool RestoreWithin(const PixelRect& part, unsigned frame_buffer) const;
   // whether Restore would put `rect` back
   bool Holds(const PixelRect& rect) const {
     return valid_ && saved_.size() == 1 && rect == saved_.front();

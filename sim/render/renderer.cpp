@@ -39,10 +39,11 @@ void AddPolyline(mjvScene& scn, const std::vector<Eigen::Vector3d>& points, doub
 // a bound of the rectangle mjr_overlay covers at the top left with two columns of lines (its
 // text and the dark box behind it), in window pixels from the bottom left: MuJoCo 2.2 draws each
 // column in a box 5 + its widest line + 8 pixels wide, 5 + its lines' heights and 5 between them
-// high, 5 pixels from the frame's top and left edges, the second column 2 pixels into the first's
+// high, 5 pixels from the frame's top and left edges, the second column 2 pixels into the first's;
+// and the rows of its last two lines in the second column (`last_lines`)
+constexpr int kOverlayPad = 5, kOverlayMargin = 4;
 PixelRect OverlayBound(const std::string& labels, const std::string& values, const mjrContext& con,
-                       int width, int height) {
-  constexpr int kPad = 5, kMargin = 4;
+                       int width, int height, PixelRect* last_lines = nullptr) {
   auto box = [&con](const std::string& text, int* h) {
     int w = 0, line = 0, lines = 1;
     for (const char ch : text) {
@@ -54,13 +55,29 @@ PixelRect OverlayBound(const std::string& labels, const std::string& values, con
       line += c < 127 ? con.charWidth[c] : con.charHeight;
       w = std::max(w, line);
     }
-    *h = kPad + lines * con.charHeight + (lines - 1) * kPad;
-    return kPad + w + 8;
+    *h = kOverlayPad + lines * con.charHeight + (lines - 1) * kOverlayPad;
+    return kOverlayPad + w + 8;
   };
   int h_labels = 0, h_values = 0;
-  const int w = kPad + box(labels, &h_labels) - 2 + box(values, &h_values) + kMargin;
-  const int h = kPad + 1 + std::max(h_labels, h_values) + kMargin;
-  return PixelRect{0, height - h, w, height}.Intersected({0, 0, width, height});
+  const int values_x = kOverlayPad + box(labels, &h_labels) - 2;
+  const int w = values_x + box(values, &h_values) + kOverlayMargin;
+  const int h = kOverlayPad + 1 + std::max(h_labels, h_values) + kOverlayMargin;
+  const PixelRect frame{0, 0, width, height};
+  const PixelRect bound = PixelRect{0, height - h, w, height}.Intersected(frame);
+  if (last_lines != nullptr) {
+    // (two pixels more on each side than the lines' own boxes)
+    const int rows = kOverlayMargin + 2 * con.charHeight + 2 * kOverlayPad + 2;
+    *last_lines = PixelRect{values_x - 2, bound.y0, bound.x1, bound.y0 + rows}.Intersected(bound);
+  }
+  return bound;
+}
+
+// the text before its last two lines
+std::string WithoutLastTwoLines(const std::string& text) {
+  const size_t last = text.rfind('\n');
+  if (last == std::string::npos || last == 0) return "";
+  const size_t before = text.rfind('\n', last - 1);
+  return before == std::string::npos ? "" : text.substr(0, before);
 }
 
 }  // namespace
@@ -225,11 +242,26 @@ void FrameRenderer::Draw(const mjData* d, int camera, const std::vector<PushArro
   // the scene where it changed since the last frame (all of it, but for a sequence of one
   // camera), the text over it, the pixels
   const mjrRect viewport{0, 0, options_.width, options_.height};
-  const PixelRect text =
-      overlay ? OverlayBound(labels, values, gl_->render, options_.width, options_.height)
-              : PixelRect{};
-  const std::vector<PixelRect> changed = RenderScene(&scn, text, in_part);
-  if (overlay) {
+  PixelRect last_lines;
+  const PixelRect text = overlay ? OverlayBound(labels, values, gl_->render, options_.width,
+                                                options_.height, &last_lines)
+                                 : PixelRect{};
+  // where the text differs from the last frame's in its last two lines alone (the time and the
+  // error), only they need be drawn again, over the scene put back under them
+  const std::string fixed = labels + '\0' + WithoutLastTwoLines(values);
+  if (fixed != last_fixed_text_) last_lines = PixelRect{};
+  last_fixed_text_ = fixed;
+  PixelRect text_drawn;  // where the text is to be drawn (empty: all of it)
+  const std::vector<PixelRect> changed = RenderScene(&scn, text, last_lines, in_part, &text_drawn);
+  if (overlay && !text_drawn.empty()) {
+    const mjrContext& con = gl_->render;
+    const FrameBuffers buffers{con.offFBO,      con.offColor,  options_.width,
+                               options_.height, con.shadowFBO, con.shadowSize};
+    const std::vector<Capsule> none;
+    const RedrawOnly only(text_drawn, buffers, none, &gl_->edges);
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels.c_str(), values.c_str(),
+                &gl_->render);
+  } else if (overlay) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels.c_str(), values.c_str(),
                 &gl_->render);
   }
@@ -256,7 +288,9 @@ void FrameRenderer::Draw(const mjData* d, int camera, const std::vector<PushArro
 }
 
 std::vector<PixelRect> FrameRenderer::RenderScene(mjvScene* scn, const PixelRect& text,
-                                                  bool in_part) {
+                                                  const PixelRect& text_changed, bool in_part,
+                                                  PixelRect* text_drawn) {
+  *text_drawn = PixelRect{};
   const mjrRect viewport{0, 0, options_.width, options_.height};
   const PixelRect whole{0, 0, options_.width, options_.height};
   mjrContext& con = gl_->render;
@@ -297,7 +331,12 @@ std::vector<PixelRect> FrameRenderer::RenderScene(mjvScene* scn, const PixelRect
       if (!changed.empty()) redraw(changed);
       redrawn_pixels_ += changed.area() + rest.area() - rest.Intersected(changed).area();
       std::vector<PixelRect> out{changed};
-      if (restore) {
+      if (restore && !text_changed.empty() &&
+          gl_->backdrop.RestoreWithin(text_changed, con.offFBO)) {
+        // the text's fixed lines kept from the last frame, the scene put back under the others
+        *text_drawn = text_changed;
+        out.push_back(text_changed);
+      } else if (restore) {
         gl_->backdrop.Restore(text, con.offFBO);
         out.push_back(text);
       } else if (!rest.empty()) {

@@ -106,9 +106,12 @@ class FrameRenderer {
   // in_part: the frame follows one of the same camera, and only what changed need be redrawn
   void Draw(const mjData* d, int camera, const std::vector<PushArrow>& pushes, const InkTrail& ink,
             double circle_error, bool overlay, bool in_part);
-  // renders the scene (whole, or where it changed and under the text `text`); the rectangles of
-  // the frame that changed
-  std::vector<PixelRect> RenderScene(mjvScene* scn, const PixelRect& text, bool in_part);
+  // renders the scene (whole, or where it changed and under the text `text`, or only under
+  // `text_changed` where the rest of the text is the last frame's: then `text_drawn` is where
+  // the text must be drawn); the rectangles of the frame that changed
+  std::vector<PixelRect> RenderScene(mjvScene* scn, const PixelRect& text,
+                                     const PixelRect& text_changed, bool in_part,
+                                     PixelRect* text_drawn);
   void Writer();
   int CameraId(const std::string& name) const;
   std::filesystem::path Staging(const std::string& camera) const;       // its frames until Finish
@@ -126,7 +129,8 @@ class FrameRenderer {
   std::vector<mjvGeom> kept_;  // the geoms a redraw draws
   int frame_ = 0;
   long redrawn_pixels_ = 0, drawn_pixels_ = 0;
-  PixelRect last_text_;  // the last frame's text
+  PixelRect last_text_;          // the last frame's text
+  std::string last_fixed_text_;  // its labels and its values but the last two lines
   bool finished_ = false;
   std::string run_dir_;
   uint64_t seed_ = 0;

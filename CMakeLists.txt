@@ -46,7 +46,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
-find_package(PNG REQUIRED)  # (the tests read the PNGs back with libpng)
+find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(mujoco 2.2 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -111,7 +111,7 @@ testbed_layer(files SOURCES sim/files/atomic.cpp sim/files/digest.cpp)
 testbed_layer(render
   SOURCES sim/render/damage.cpp sim/render/gl_clip.cpp sim/render/image.cpp sim/render/ink.cpp
     sim/render/offscreen.cpp sim/render/renderer.cpp sim/render/video.cpp sim/render/whiteboard.cpp
-  LINKS PUBLIC plant PRIVATE files nlohmann_json::nlohmann_json PkgConfig::LIBDEFLATE
+  LINKS PUBLIC plant PRIVATE files nlohmann_json::nlohmann_json PNG::PNG PkgConfig::LIBDEFLATE
     Threads::Threads
     ${CMAKE_DL_LIBS})
 target_include_directories(render PRIVATE ${OSMESA_INCLUDE_DIRS})

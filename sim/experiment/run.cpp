@@ -289,10 +289,8 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
       view.center = center.head<2>();
       const std::vector<Eigen::Vector3d> desired =
           DesiredPath(run.trace.p_desired.topRows(run.trace.size));
-      // (at the frames' zlib level: a quarter of level 6's time, for a file a few kB larger)
       WritePng(staging + "/whiteboard.png",
-               DrawWhiteboard(view, desired, {{&ink, InkColour(s.case_name)}}),
-               kFramePngCompression);
+               DrawWhiteboard(view, desired, {{&ink, InkColour(s.case_name)}}), kRunPngCompression);
       WriteFileAtomic(staging + "/scenario.yaml", ResolvedText(s));
       WriteFileAtomic(staging + "/summary.json", SummaryJson(summary));
       CommitAtomicDirectory(staging, result.directory);

@@ -1,6 +1,7 @@
 #include "sim/render/image.h"
 
 #include <libdeflate.h>
+#include <png.h>
 
 #include <algorithm>
 #include <cmath>
@@ -60,49 +61,80 @@ void WritePng(const std::string& path, const Image& image, int compression) {
   WritePng(path, image.width, image.height, image.pixels.data(), compression);
 }
 
+void WritePng(const std::string& path, int width, int height, const uint8_t* rgb, int compression) {
+  const std::string tmp = path + ".tmp";
+  FILE* file = std::fopen(tmp.c_str(), "wb");
+  if (file == nullptr) throw std::runtime_error(path + ": cannot write");
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    std::fclose(file);
+    throw std::runtime_error(path + ": PNG encoding failed");
+  }
+  png_init_io(png, file);
+  png_set_compression_level(png, compression);
+  // no filter: on the rendered frames and the drawn boards, deflate alone is the fastest and the
+  // smallest (a 1280 x 720 frame at level 3: 7.1 ms and 122 kB, against 9.4 ms and 123 kB with
+  // the Sub filter on every row; a run's board: 1.8 ms and 17 kB against 2.6 ms and 21 kB; the
+  // report's boards at level 6: 38 ms and 75 kB against 44 ms and 100 kB), and libpng's default
+  // (trying all five filters on each row) took longer still
+  png_set_filter(png, 0, PNG_FILTER_NONE);
+  png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < height; ++y) {
+    png_write_row(png, const_cast<png_bytep>(rgb + static_cast<size_t>(y) * width * 3));
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  std::fclose(file);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw std::runtime_error(path + ": cannot move into place");
+}
+
 namespace {
 
 void Put32(uint8_t* out, uint32_t v) {
   for (int i = 0; i < 4; ++i) out[i] = static_cast<uint8_t>(v >> (24 - 8 * i));
 }
 
-// what a thread encodes with, kept from one image to the next: a run's frames are a few MB each,
-// and buffers allocated for each would cost more in the kernel (pages mapped and cleared) than
-// their deflating saves
-struct Encoder {
-  std::vector<std::unique_ptr<libdeflate_compressor, void (*)(libdeflate_compressor*)>> levels;
-  std::vector<uint8_t> filtered, deflated;
-  libdeflate_compressor* At(int level) {
-    while (static_cast<int>(levels.size()) <= level)
-      levels.emplace_back(nullptr, libdeflate_free_compressor);
-    if (!levels[level]) levels[level].reset(libdeflate_alloc_compressor(level));
-    return levels[level].get();
+// a buffer kept from one image to the next, not cleared when made (a bound of the compressed size
+// is mostly never filled)
+struct Buffer {
+  std::unique_ptr<uint8_t[]> bytes;
+  size_t capacity = 0;
+  uint8_t* Of(size_t size) {
+    if (size > capacity) bytes.reset(new uint8_t[size]), capacity = size;
+    return bytes.get();
   }
 };
-
 }  // namespace
 
-void WritePng(const std::string& path, int width, int height, const uint8_t* rgb, int compression) {
-  thread_local Encoder encoder;
-  // the rows, each after its filter type (0: none; on the rendered frames and the drawn boards
-  // deflate alone is the fastest and the smallest: a 1280 x 720 frame at zlib's level 3 took
-  // 7.1 ms for 122 kB, against 9.4 ms and 123 kB with the Sub filter on every row, and libpng's
-  // default, trying all five filters on each row, longer still)
-  const size_t row = static_cast<size_t>(width) * 3;
-  std::vector<uint8_t>& filtered = encoder.filtered;
-  filtered.resize((row + 1) * height);
+struct PngSequenceWriter::Buffers {
+  Buffer filtered, deflated;
+};
+
+PngSequenceWriter::PngSequenceWriter(int level)
+    : compressor_(libdeflate_alloc_compressor(std::clamp(level, 0, 12))),
+      buffers_(std::make_unique<Buffers>()) {
+  if (compressor_ == nullptr) throw std::runtime_error("PNG encoding: no memory for libdeflate");
+}
+
+PngSequenceWriter::~PngSequenceWriter() { libdeflate_free_compressor(compressor_); }
+
+void PngSequenceWriter::Write(const std::string& path, int width, int height, const uint8_t* rgb) {
+  // the rows, each after its filter type (0: none, as WritePng's)
+  const size_t row = static_cast<size_t>(width) * 3, filtered_size = (row + 1) * height;
+  uint8_t* filtered = buffers_->filtered.Of(filtered_size);
   for (int y = 0; y < height; ++y) {
     filtered[y * (row + 1)] = 0;
-    std::copy_n(rgb + y * row, row, filtered.data() + y * (row + 1) + 1);
+    std::copy_n(rgb + y * row, row, filtered + y * (row + 1) + 1);
   }
-  // libdeflate: the same stream format as zlib's, a third less time for smaller files (a frame at
-  // its level 1: 3.9 ms and 102 kB, against zlib's level 3: 5.5 ms and 114 kB)
-  libdeflate_compressor* compressor = encoder.At(std::clamp(compression, 0, 12));
-  if (compressor == nullptr) throw std::runtime_error(path + ": PNG encoding failed (no memory)");
-  std::vector<uint8_t>& deflated = encoder.deflated;
-  deflated.resize(libdeflate_zlib_compress_bound(compressor, filtered.size()));
-  const size_t size = libdeflate_zlib_compress(compressor, filtered.data(), filtered.size(),
-                                               deflated.data(), deflated.size());
+  const size_t bound = libdeflate_zlib_compress_bound(compressor_, filtered_size);
+  uint8_t* deflated = buffers_->deflated.Of(bound);
+  const size_t size =
+      libdeflate_zlib_compress(compressor_, filtered, filtered_size, deflated, bound);
   if (size == 0) throw std::runtime_error(path + ": PNG encoding failed");
 
   // the signature; the header (8-bit RGB, deflate, PNG's filtering, not interlaced); the image
@@ -119,14 +151,14 @@ void WritePng(const std::string& path, int width, int height, const uint8_t* rgb
   Put32(ihdr + 25, static_cast<uint32_t>(size));
   std::copy_n("IDAT", 4, ihdr + 29);
   uint8_t tail[4 + 12] = {0, 0, 0, 0, 0, 0, 0, 0, 'I', 'E', 'N', 'D'};
-  Put32(tail, libdeflate_crc32(libdeflate_crc32(0, "IDAT", 4), deflated.data(), size));
+  Put32(tail, libdeflate_crc32(libdeflate_crc32(0, "IDAT", 4), deflated, size));
   Put32(tail + 16 - 4, libdeflate_crc32(0, "IEND", 4));
 
   const std::string tmp = path + ".tmp";
   FILE* file = std::fopen(tmp.c_str(), "wb");
   if (file == nullptr) throw std::runtime_error(path + ": cannot write");
   const bool written = std::fwrite(head, 1, sizeof(head), file) == sizeof(head) &&
-                       std::fwrite(deflated.data(), 1, size, file) == size &&
+                       std::fwrite(deflated, 1, size, file) == size &&
                        std::fwrite(tail, 1, sizeof(tail), file) == sizeof(tail);
   if (std::fclose(file) != 0 || !written) {
     std::remove(tmp.c_str());

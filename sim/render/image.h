@@ -1,9 +1,13 @@
-// RGB images: PNG encoding (deflated by libdeflate) and a few raster drawing helpers for figures.
+// RGB images: PNG encoding (libpng; libdeflate for sequences) and a few raster drawing helpers
+// for figures.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
+
+struct libdeflate_compressor;  // (libdeflate.h)
 
 namespace sim {
 
@@ -27,9 +31,28 @@ struct Image {
 };
 
 // Writes a PNG (deterministic bytes for the same pixels), in place whole (written beside it, then
-// renamed). compression: libdeflate's level, 0-12 (1 the fastest, 6 like zlib's default).
+// renamed). compression: zlib's level 0-9 (libpng's writer: little to set up, for single images).
 void WritePng(const std::string& path, const Image& image, int compression = 6);
 void WritePng(const std::string& path, int width, int height, const uint8_t* rgb_top_down,
               int compression = 6);
+
+// Writes PNGs one after another (a run's frames), each as WritePng would write its pixels, deflated
+// by libdeflate: a third less time than zlib for each frame (at level 1: 3.9 ms and 102 kB for a
+// 1280 x 720 frame, against zlib's level 3: 5.5 ms and 114 kB), but its compressor and buffers
+// take longer to make than a single small image takes to deflate with zlib (a run's whiteboard).
+// One writer for one thread.
+class PngSequenceWriter {
+ public:
+  explicit PngSequenceWriter(int level);  // libdeflate's level, 0-12
+  ~PngSequenceWriter();
+  PngSequenceWriter(const PngSequenceWriter&) = delete;
+  PngSequenceWriter& operator=(const PngSequenceWriter&) = delete;
+  void Write(const std::string& path, int width, int height, const uint8_t* rgb_top_down);
+
+ private:
+  ::libdeflate_compressor* compressor_;
+  struct Buffers;
+  std::unique_ptr<Buffers> buffers_;
+};
 
 }  // namespace sim

@@ -378,6 +378,7 @@ void FrameRenderer::Render(const mjData* d, double circle_error,
 }
 
 void FrameRenderer::Writer() {
+  PngSequenceWriter png(kFramePngCompression);
   while (true) {
     Job job;
     {
@@ -389,7 +390,7 @@ void FrameRenderer::Writer() {
     }
     cv_.notify_all();
     try {
-      WritePng(job.path, options_.width, options_.height, job.rgb.data(), kFramePngCompression);
+      png.Write(job.path, options_.width, options_.height, job.rgb.data());
       // (a video whose ffmpeg stopped takes no more frames, and fails at Finish)
       if (job.camera < videos_.size()) videos_[job.camera]->Write(job.rgb.data());
     } catch (const std::exception& e) {

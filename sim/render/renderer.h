@@ -31,8 +31,11 @@
 namespace sim {
 
 // the frames' deflate level (libdeflate's fastest: on a frame 3.9 ms and 102 kB, its level 6
-// 5.7 ms and 87 kB)
+// 5.7 ms and 87 kB; sim/render/image.h)
 constexpr int kFramePngCompression = 1;
+// a run's single images' zlib level (its whiteboard): a quarter of level 6's time, for files a
+// few per cent larger
+constexpr int kRunPngCompression = 3;
 
 // the overlay's font (MuJoCo's mjtFontScale) for frames `height` pixels high: 150 % at 720, in
 // proportion elsewhere, rounded down to MuJoCo's sizes (50 % to 300 %): the text keeps its share

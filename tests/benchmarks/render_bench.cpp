@@ -175,7 +175,8 @@ void BM_PngEncode(benchmark::State& state) {
   const sim::Image image = r.Capture(s.data.get(), "overview", s.pushes, s.ink);
   r.Finish();
   const std::string path = (dir / "frame.png").string();
-  for (auto _ : state) sim::WritePng(path, image, sim::kFramePngCompression);
+  sim::PngSequenceWriter png(sim::kFramePngCompression);
+  for (auto _ : state) png.Write(path, image.width, image.height, image.pixels.data());
 }
 BENCHMARK(BM_PngEncode)->Apply(SizeArgs);
 

@@ -793,25 +793,27 @@ TEST(Whiteboard, TheCasesSideBySideEachShowItsOwnInkOverTheDesiredCircle) {
   }
 }
 
-// The PNG writer (sim/render/image.h: the chunks written here, deflated by libdeflate) read back by
-// libpng, which checks every chunk's CRC: the same pixels, at every level, for sizes down to a
-// pixel; a file that cannot be written throws and leaves nothing beside it.
-TEST(Png, AnImageReadsBackByLibpngAsThePixelsItWasWrittenFrom) {
+// The frames' PNG writer (sim/render/image.h: the chunks written there, deflated by libdeflate)
+// read back by libpng, which checks every chunk's CRC: the same pixels, at every level, for sizes
+// down to a pixel, one image after another (its buffers kept, of another size before); a file
+// that cannot be written throws and leaves nothing beside it.
+TEST(Png, ASequencesImagesReadBackByLibpngAsThePixelsTheyWereWrittenFrom) {
   const fs::path dir = testing_support::TempPath("png");
   fs::create_directories(dir);
   uint32_t noise = 12345;
-  for (const auto& [w, h] : {std::pair{1, 1}, {7, 3}, {1280, 720}}) {
-    Image image(w, h);
-    for (size_t i = 0; i < image.pixels.size(); ++i) {
-      noise = noise * 1664525u + 1013904223u;
-      // a flat half (long matches) and a noisy one (literals)
-      image.pixels[i] = i < image.pixels.size() / 2 ? 200 : static_cast<uint8_t>(noise >> 24);
-    }
-    for (const int level : {0, 1, 6, 12}) {
+  for (const int level : {0, 1, 6, 12}) {
+    PngSequenceWriter png(level);
+    for (const auto& [w, h] : {std::pair{1280, 720}, {1, 1}, {7, 3}, {1280, 720}}) {
       SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h) + " at level " +
                    std::to_string(level));
+      Image image(w, h);
+      for (size_t i = 0; i < image.pixels.size(); ++i) {
+        noise = noise * 1664525u + 1013904223u;
+        // a flat half (long matches) and a noisy one (literals)
+        image.pixels[i] = i < image.pixels.size() / 2 ? 200 : static_cast<uint8_t>(noise >> 24);
+      }
       const fs::path path = dir / "image.png";
-      WritePng(path.string(), image, level);
+      png.Write(path.string(), w, h, image.pixels.data());
       const Image back = ReadPng(path);
       EXPECT_EQ(back.width, w);
       EXPECT_EQ(back.height, h);
@@ -819,7 +821,9 @@ TEST(Png, AnImageReadsBackByLibpngAsThePixelsItWasWrittenFrom) {
       EXPECT_FALSE(fs::exists(dir / "image.png.tmp"));
     }
   }
-  EXPECT_THROW(WritePng((dir / "no" / "such" / "image.png").string(), Image(2, 2), 1),
+  PngSequenceWriter png(1);
+  const Image two(2, 2);
+  EXPECT_THROW(png.Write((dir / "no" / "such" / "image.png").string(), 2, 2, two.pixels.data()),
                std::runtime_error);
   EXPECT_FALSE(fs::exists(dir / "no"));
   fs::remove_all(dir);

@@ -180,7 +180,10 @@ int main(int argc, char** argv) {
   CLI::Option* seed_opt = run->add_option("--seed", seed, "override the scenario's seed");
   run->add_option("--rep", rep, "repetition number (seed offset, jittered pushes)")
       ->transform(WholeNumber(0, 9999));
-  run->add_option("--set", overrides, "override a scenario value: key.path=value");
+  // (each --set, --sweep and --profile takes one value: a list option would also take the scenario
+  // after it, and say that the scenario is missing)
+  run->add_option("--set", overrides, "override a scenario value: key.path=value")
+      ->allow_extra_args(false);
   run->add_option("--profile", profiles,
                   "apply a profile's settings first: FILE or FILE:group,group (README, 'Robot "
                   "interface profiles')")
@@ -213,14 +216,15 @@ int main(int argc, char** argv) {
   batch->add_flag("--force", force,
                   "run into --out even where it holds runs of another scenario or more "
                   "repetitions than --reps (they would be mixed into the tables)");
-  batch->add_option("--set", overrides, "override a scenario value in every run: key.path=value");
+  batch->add_option("--set", overrides, "override a scenario value in every run: key.path=value")
+      ->allow_extra_args(false);
   batch
       ->add_option("--profile", profiles,
                    "apply a profile's settings to every run first: FILE or FILE:group,group")
       ->check(kNonEmpty)
       ->allow_extra_args(false);
-  batch->add_option("--sweep", sweeps,
-                    "sweep a value over a grid: key.path=v1,v2,... (repeatable)");
+  batch->add_option("--sweep", sweeps, "sweep a value over a grid: key.path=v1,v2,... (repeatable)")
+      ->allow_extra_args(false);
   batch->add_option("--sweep-file", sweep_file, "sweep file: YAML key.path: [values]")
       ->check(CLI::ExistingFile);
   batch
@@ -271,7 +275,8 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   scene->add_option("-o,--output", scene_out, "output file (default: standard output)")
       ->check(kNonEmpty);
-  scene->add_option("--set", overrides, "override a scenario value: key.path=value");
+  scene->add_option("--set", overrides, "override a scenario value: key.path=value")
+      ->allow_extra_args(false);
   scene->add_option("--profile", profiles, "apply a profile's settings first")
       ->check(kNonEmpty)
       ->allow_extra_args(false);
@@ -282,7 +287,8 @@ int main(int argc, char** argv) {
   resolved->add_option("scenario", scenario_path, "scenario YAML file")
       ->required()
       ->check(CLI::ExistingFile);
-  resolved->add_option("--set", overrides, "override a scenario value: key.path=value");
+  resolved->add_option("--set", overrides, "override a scenario value: key.path=value")
+      ->allow_extra_args(false);
   resolved->add_option("--profile", profiles, "apply a profile's settings first")
       ->check(kNonEmpty)
       ->allow_extra_args(false);

@@ -128,6 +128,29 @@ TEST(BadInput, ABatchNamesEveryBadScenarioAtOnce) {
   fs::remove_all(copies);
 }
 
+// --set, --sweep and --profile take one value each, given before the scenario too: the scenario
+// after one stays the scenario (a list option took it as a second value, and the command said that
+// no scenario was given)
+TEST(BadInput, TheScenarioAfterAListOptionIsTheScenario) {
+  const std::string scenario = std::string(testing_support::kSourceDir) + "/scenarios/case_1.yaml";
+  const std::string profile =
+      std::string(testing_support::kSourceDir) + "/scenarios/profiles/realistic.yaml:latency";
+  const fs::path out = testing_support::TempPath("option_order");
+  for (const std::string& command :
+       {std::string(" run --set simulation.duration_s=0.1 ") + scenario,
+        " run --profile " + profile + " " + scenario + " --set simulation.duration_s=0.1",
+        " batch --set simulation.duration_s=0.1 " + scenario + " --reps 1",
+        " batch --sweep tasks.0.gain_per_s=20,50 " + scenario +
+            " --reps 1 --set simulation.duration_s=0.1"}) {
+    fs::remove_all(out);
+    const Outcome o =
+        Shell(std::string(testing_support::kTestbedBinary) + command + " --out " + out.string());
+    EXPECT_EQ(o.code, 0) << command << "\n" << o.output;
+    EXPECT_TRUE(fs::exists(out)) << command;
+  }
+  fs::remove_all(out);
+}
+
 // a batch checks its frames' options before any run starts, as a run does: a camera the scene
 // lacks and a render folder it cannot make stop it with exit 2, nothing written (they were each
 // run's failure, recorded in its summary, and the batch's exit 3)

@@ -59,9 +59,12 @@ void CheckResultsFolder(const std::string& out_dir) {
     throw std::runtime_error(out_dir + ": is a file, not a results directory");
   if (!fs::is_directory(out_dir)) throw std::runtime_error(out_dir + ": no such results directory");
   const fs::path out(out_dir);
-  // (one level too deep: a case's or a run's folder, not the results that hold it)
-  const std::string name = fs::path(out_dir).lexically_normal().filename().string();
-  const fs::path up = fs::path(out_dir).lexically_normal().parent_path();
+  // (one level too deep: a case's or a run's folder, not the results that hold it; its name
+  // without a trailing slash)
+  fs::path normal = fs::path(out_dir).lexically_normal();
+  if (normal.filename().empty()) normal = normal.parent_path();
+  const std::string name = normal.filename().string();
+  const fs::path up = normal.parent_path();
   if (name.rfind("case_", 0) == 0 && FindRuns(out).empty() && !FindRuns(up).empty()) {
     throw std::runtime_error(
         out_dir + ": is a case's folder; give the results folder that holds it, " + up.string());

@@ -199,8 +199,9 @@ YAML::Node MapReader::Raw(const std::string& key) {
 
 template <typename T>
 T MapReader::Convert(const YAML::Node& n, const std::string& key) const {
-  // a number or a truth value in quotes is text (YAML's tag "!": a scalar not plain), and a
-  // sweep's or a profile's value of it would be taken as one thing and written as another
+  // a number or a truth value in quotes is text (YAML's tag "!": a scalar not plain), in a
+  // scenario file or a --set value (a profile's and a sweep file's values come here written
+  // again by yaml-cpp's emitter, which drops the quotes)
   auto refuse_quoted = [&](const YAML::Node& scalar) {
     if (scalar.IsScalar() && scalar.Tag() == "!") {
       Fail(scalar, key,

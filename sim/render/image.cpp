@@ -89,8 +89,10 @@ void WritePng(const std::string& path, int width, int height, const uint8_t* rgb
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   std::fclose(file);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
     throw std::runtime_error(path + ": cannot move into place");
+  }
 }
 
 namespace {
@@ -164,8 +166,10 @@ void PngSequenceWriter::Write(const std::string& path, int width, int height, co
     std::remove(tmp.c_str());
     throw std::runtime_error(path + ": cannot write");
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
     throw std::runtime_error(path + ": cannot move into place");
+  }
 }
 
 }  // namespace sim

@@ -248,8 +248,11 @@ void FrameRenderer::Draw(const mjData* d, int camera, const std::vector<PushArro
                                  : PixelRect{};
   // where the text differs from the last frame's in its last two lines alone (the time and the
   // error), only they need be drawn again, over the scene put back under them
+  // (and where both columns have as many lines: their last two then lie at the box's bottom)
   const std::string fixed = labels + '\0' + WithoutLastTwoLines(values);
-  if (fixed != last_fixed_text_) last_lines = PixelRect{};
+  if (fixed != last_fixed_text_ || std::count(labels.begin(), labels.end(), '\n') !=
+                                       std::count(values.begin(), values.end(), '\n'))
+    last_lines = PixelRect{};
   last_fixed_text_ = fixed;
   PixelRect text_drawn;  // where the text is to be drawn (empty: all of it)
   const std::vector<PixelRect> changed = RenderScene(&scn, text, last_lines, in_part, &text_drawn);
@@ -378,7 +381,7 @@ void FrameRenderer::Render(const mjData* d, double circle_error,
 }
 
 void FrameRenderer::Writer() {
-  PngSequenceWriter png(kFramePngCompression);
+  std::unique_ptr<PngSequenceWriter> png;  // (made with the first frame: a failure is its error)
   while (true) {
     Job job;
     {
@@ -390,7 +393,8 @@ void FrameRenderer::Writer() {
     }
     cv_.notify_all();
     try {
-      png.Write(job.path, options_.width, options_.height, job.rgb.data());
+      if (!png) png = std::make_unique<PngSequenceWriter>(kFramePngCompression);
+      png->Write(job.path, options_.width, options_.height, job.rgb.data());
       // (a video whose ffmpeg stopped takes no more frames, and fails at Finish)
       if (job.camera < videos_.size()) videos_[job.camera]->Write(job.rgb.data());
     } catch (const std::exception& e) {

@@ -826,6 +826,11 @@ TEST(Png, ASequencesImagesReadBackByLibpngAsThePixelsTheyWereWrittenFrom) {
   EXPECT_THROW(png.Write((dir / "no" / "such" / "image.png").string(), 2, 2, two.pixels.data()),
                std::runtime_error);
   EXPECT_FALSE(fs::exists(dir / "no"));
+  // a place it cannot take (a folder there): nothing left beside it
+  fs::create_directories(dir / "taken.png");
+  EXPECT_THROW(png.Write((dir / "taken.png").string(), 2, 2, two.pixels.data()),
+               std::runtime_error);
+  EXPECT_FALSE(fs::exists(dir / "taken.png.tmp"));
   fs::remove_all(dir);
 }
 

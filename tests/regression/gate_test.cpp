@@ -150,6 +150,7 @@ TEST(Gate, RefusesAMissingCaseOrAMalformedResultsDirectory) {
   // the tables of a case's folder, or of a file: said so
   for (const auto& [dir, said] :
        {std::pair<fs::path, std::string>{out / "case_I", "is a case's folder"},
+        {out / "case_I" / "", "is a case's folder"},  // (with a trailing slash)
         {out / "case_I" / "rep_00", "is a run's folder"},
         {out / "summary.csv", "is a file, not a results directory"}}) {
     const Outcome wrong = Shell(kTestbed + " summary " + dir.string());

@@ -9,6 +9,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "sim/files/atomic.h"
+
 namespace sim {
 
 Image::Image(int w, int h, Rgb fill) : width(w), height(h), pixels(static_cast<size_t>(w) * h * 3) {
@@ -156,20 +158,11 @@ void PngSequenceWriter::Write(const std::string& path, int width, int height, co
   Put32(tail, libdeflate_crc32(libdeflate_crc32(0, "IDAT", 4), deflated, size));
   Put32(tail + 16 - 4, libdeflate_crc32(0, "IEND", 4));
 
-  const std::string tmp = path + ".tmp";
-  FILE* file = std::fopen(tmp.c_str(), "wb");
-  if (file == nullptr) throw std::runtime_error(path + ": cannot write");
-  const bool written = std::fwrite(head, 1, sizeof(head), file) == sizeof(head) &&
-                       std::fwrite(deflated, 1, size, file) == size &&
-                       std::fwrite(tail, 1, sizeof(tail), file) == sizeof(tail);
-  if (std::fclose(file) != 0 || !written) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot write");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot move into place");
-  }
+  WriteFileAtomic(path, [&](std::ostream& out) {
+    out.write(reinterpret_cast<const char*>(head), sizeof(head));
+    out.write(reinterpret_cast<const char*>(deflated), static_cast<std::streamsize>(size));
+    out.write(reinterpret_cast<const char*>(tail), sizeof(tail));
+  });
 }
 
 }  // namespace sim

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 
 #include "sim/files/atomic.h"
@@ -196,6 +197,11 @@ fs::path FrameRenderer::VideoStaging(const std::string& camera) const {
   return StagingPath(fs::path(out_dir_) / (camera + ".mp4"));
 }
 
+FrameBuffers FrameRenderer::Buffers() const {
+  const mjrContext& con = gl_->render;
+  return {con.offFBO, con.offColor, options_.width, options_.height, con.shadowFBO, con.shadowSize};
+}
+
 int FrameRenderer::CameraId(const std::string& name) const {
   return mj_name2id(model_, mjOBJ_CAMERA, name.c_str());
 }
@@ -256,15 +262,10 @@ void FrameRenderer::Draw(const mjData* d, int camera, const std::vector<PushArro
   last_fixed_text_ = fixed;
   PixelRect text_drawn;  // where the text is to be drawn (empty: all of it)
   const std::vector<PixelRect> changed = RenderScene(&scn, text, last_lines, in_part, &text_drawn);
-  if (overlay && !text_drawn.empty()) {
-    const mjrContext& con = gl_->render;
-    const FrameBuffers buffers{con.offFBO,      con.offColor,  options_.width,
-                               options_.height, con.shadowFBO, con.shadowSize};
+  if (overlay) {
     const std::vector<Capsule> none;
-    const RedrawOnly only(text_drawn, buffers, none, &gl_->edges);
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels.c_str(), values.c_str(),
-                &gl_->render);
-  } else if (overlay) {
+    std::optional<RedrawOnly> only;  // (the text's part, where that is all to draw)
+    if (!text_drawn.empty()) only.emplace(text_drawn, Buffers(), none, &gl_->edges);
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels.c_str(), values.c_str(),
                 &gl_->render);
   }
@@ -310,8 +311,7 @@ std::vector<PixelRect> FrameRenderer::RenderScene(mjvScene* scn, const PixelRect
     if (!(changed == whole)) {
       // the scene without the lines that cannot draw in `rect` (each line is a draw of its own,
       // in two passes: most of what a small redraw costs)
-      const FrameBuffers buffers{con.offFBO,      con.offColor,  options_.width,
-                                 options_.height, con.shadowFBO, con.shadowSize};
+      const FrameBuffers buffers = Buffers();
       auto redraw = [&](const PixelRect& rect) {
         const RedrawOnly only(rect, buffers, damage.moved(), &gl_->edges);
         damage.KeptFor(rect, *scn, &kept_);

@@ -117,6 +117,7 @@ class FrameRenderer {
                                      PixelRect* text_drawn);
   void Writer();
   int CameraId(const std::string& name) const;
+  FrameBuffers Buffers() const;  // the buffers MuJoCo draws the frames into
   std::filesystem::path Staging(const std::string& camera) const;       // its frames until Finish
   std::filesystem::path VideoStaging(const std::string& camera) const;  // its video until Finish
 

@@ -799,6 +799,7 @@ TEST(Whiteboard, TheCasesSideBySideEachShowItsOwnInkOverTheDesiredCircle) {
 // that cannot be written throws and leaves nothing beside it.
 TEST(Png, ASequencesImagesReadBackByLibpngAsThePixelsTheyWereWrittenFrom) {
   const fs::path dir = testing_support::TempPath("png");
+  fs::remove_all(dir);
   fs::create_directories(dir);
   uint32_t noise = 12345;
   for (const int level : {0, 1, 6, 12}) {
@@ -818,7 +819,8 @@ TEST(Png, ASequencesImagesReadBackByLibpngAsThePixelsTheyWereWrittenFrom) {
       EXPECT_EQ(back.width, w);
       EXPECT_EQ(back.height, h);
       EXPECT_TRUE(back.pixels == image.pixels);
-      EXPECT_FALSE(fs::exists(dir / "image.png.tmp"));
+      // (nothing beside it)
+      EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
     }
   }
   PngSequenceWriter png(1);
@@ -830,7 +832,8 @@ TEST(Png, ASequencesImagesReadBackByLibpngAsThePixelsTheyWereWrittenFrom) {
   fs::create_directories(dir / "taken.png");
   EXPECT_THROW(png.Write((dir / "taken.png").string(), 2, 2, two.pixels.data()),
                std::runtime_error);
-  EXPECT_FALSE(fs::exists(dir / "taken.png.tmp"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2)
+      << "a staging file left beside the folder taken.png";
   fs::remove_all(dir);
 }
 

@@ -50,6 +50,15 @@ struct Job {
   mutable std::optional<fs::file_time_type> summary_before;
 };
 
+// whether the first 64 kB of `path` (a time series' header) hold `text`
+bool HoldsText(const fs::path& path, const std::string& text) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(64 * 1024, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  return head.find(text) != std::string::npos;
+}
+
 volatile std::sig_atomic_t g_interrupted = 0;
 void OnInterrupt(int) { g_interrupted = 1; }
 
@@ -65,6 +74,11 @@ bool Finished(const Job& job) {
   if (!job.push_free) return true;
   try {
     const RunSummary s = ReadRunSummary((job.dir / "summary.json").string());
+    // (a run with hands writes its twin's reference in its time series: q_ref columns)
+    if (job.timeseries && !s.contacts.empty() &&
+        !HoldsText(job.dir / TimeseriesFile(job.format), "q_ref")) {
+      return false;
+    }
     // (a push that ended has its figures against the twin where the twin ran; one the run's end
     // cut off has none either way)
     return std::none_of(s.pushes.begin(), s.pushes.end(),
@@ -96,15 +110,9 @@ std::string OtherScenario(const std::vector<Job>& jobs) {
   return "";
 }
 
-// runs the batch's tables would count and it does not make: repetitions beyond its own, cases it
-// does not run, a sweep's points where it writes a plain batch or the other way round
-std::string Strangers(const std::vector<Job>& jobs, const fs::path& out, bool is_sweep) {
-  std::set<fs::path> mine, cases, tables;
-  for (const Job& job : jobs) {
-    mine.insert(job.dir);
-    cases.insert(job.dir.parent_path());
-    tables.insert(job.dir.parent_path().parent_path());
-  }
+// a sweep's points where the batch writes a plain batch or the other way round: one folder's
+// tables cannot hold both (refused even with --force)
+std::string OtherKind(const fs::path& out, bool is_sweep) {
   if (!fs::is_directory(out)) return "";
   for (const auto& e : fs::directory_iterator(out)) {
     const std::string name = e.path().filename().string();
@@ -115,6 +123,19 @@ std::string Strangers(const std::vector<Job>& jobs, const fs::path& out, bool is
       return e.path().string() + " is a sweep's, where this batch writes a plain one";
     }
   }
+  return "";
+}
+
+// runs the batch's tables would count and it does not make: repetitions beyond its own, cases it
+// does not run, a sweep's points beyond its grid
+std::string Strangers(const std::vector<Job>& jobs, const fs::path& out, bool is_sweep) {
+  std::set<fs::path> mine, cases, tables;
+  for (const Job& job : jobs) {
+    mine.insert(job.dir);
+    cases.insert(job.dir.parent_path());
+    tables.insert(job.dir.parent_path().parent_path());
+  }
+  if (!fs::is_directory(out)) return "";
   // the entries named `prefix`* in `dirs` that `known` does not hold
   auto stranger = [](const std::set<fs::path>& dirs, const char* prefix,
                      const std::set<fs::path>& known) -> std::string {
@@ -173,6 +194,12 @@ void RecordCrash(const Job& job, int status, const std::string& said) {
           : "error: " +
                 (reason.empty() ? "exit code " + std::to_string(WEXITSTATUS(status)) : reason);
   record.rep = job.rep;
+  record.case_name = job.case_name;
+  try {  // (the seed it ran with, as a run records its own)
+    record.seed = YAML::Load(job.scenario)["simulation"]["seed"].as<uint64_t>() +
+                  static_cast<uint64_t>(job.rep);
+  } catch (const YAML::Exception&) {
+  }
   // in place of the whole directory: nothing of an earlier run stays beside the record
   const std::string staging = BeginAtomicDirectory(job.dir.string());
   try {
@@ -438,6 +465,11 @@ int RunBatch(const BatchOptions& o) {
   }
   // never mixed into what is there (--resume reruns what differs, --force runs regardless)
   auto refuse_mixing = [&] {
+    if (const std::string other = OtherKind(out, is_sweep); !other.empty()) {
+      throw std::runtime_error(other +
+                               ": one folder's tables cannot count both; choose another "
+                               "--out (--force does not mix them)");
+    }
     if (o.force) return;
     // (--resume is offered where it helps: it reruns another scenario's runs, never strangers)
     if (const std::string other = o.resume ? "" : OtherScenario(jobs); !other.empty()) {
@@ -477,36 +509,10 @@ int RunBatch(const BatchOptions& o) {
     WriteFileAtomic((out / "sweep.yaml").string(), std::string(e.c_str()) + "\n");
   };
 
-  // emitted: one command per line, for another engine
-  if (!o.emit_jobs.empty()) {
-    CheckJobListPath(o.emit_jobs);  // (before anything is written)
-    CreateOutputDirectory(out);
-    const BatchLock lock(out);  // (not while a batch writes there)
-    refuse_mixing();
-    drop_replaced();
-    write_sweep();
-    std::string lines;
-    for (const Job& job : jobs) {
-      for (size_t i = 0; i < job.args.size(); ++i) {
-        if (i > 0) lines += ' ';
-        lines += ShellQuote(job.args[i]);
-      }
-      lines += "\n";
-    }
-    WriteFileAtomic(o.emit_jobs, lines);
-    std::fprintf(stderr, "%zu jobs written to %s; then: %s summary %s\n", jobs.size(),
-                 o.emit_jobs.c_str(), o.executable.c_str(), out.string().c_str());
-    return 0;
-  }
-
-  // one batch at a time in a results directory: the second refuses, never interleaves its tables;
-  // the frames' folder is made once nothing else refuses, and where it cannot be, the results
-  // folder this batch made goes again
-  const bool out_existed = fs::exists(out);
-  CreateOutputDirectory(out);
-  const BatchLock lock(out);
-  refuse_mixing();
-  if (!o.render_dir.empty()) {
+  // the frames' folder, made once nothing else refuses; where it cannot be, the results folder
+  // this batch made goes again
+  auto make_render_dir = [&](bool out_existed) {
+    if (o.render_dir.empty()) return;
     try {
       CreateOutputDirectory(o.render_dir);
     } catch (const std::exception&) {
@@ -514,7 +520,46 @@ int RunBatch(const BatchOptions& o) {
       if (!out_existed) fs::remove_all(out, ec);
       throw;
     }
+  };
+
+  // emitted: one command per line, for another engine
+  if (!o.emit_jobs.empty()) {
+    CheckJobListPath(o.emit_jobs);  // (before anything is written)
+    const bool out_existed = fs::exists(out);
+    CreateOutputDirectory(out);
+    const BatchLock lock(out);  // (not while a batch writes there)
+    refuse_mixing();
+    make_render_dir(out_existed);  // (the jobs' frames go there: checked as for a run here)
+    drop_replaced();
+    write_sweep();
+    // with --resume, the runs that have not finished alone
+    std::string lines;
+    size_t emitted = 0;
+    for (const Job& job : jobs) {
+      if (o.resume && Finished(job)) continue;
+      for (size_t i = 0; i < job.args.size(); ++i) {
+        if (i > 0) lines += ' ';
+        lines += ShellQuote(job.args[i]);
+      }
+      lines += "\n";
+      ++emitted;
+    }
+    WriteFileAtomic(o.emit_jobs, lines);
+    if (o.resume) {
+      std::fprintf(stderr, "resuming: %zu of %zu runs finished\n", jobs.size() - emitted,
+                   jobs.size());
+    }
+    std::fprintf(stderr, "%zu jobs written to %s; then: %s summary %s\n", emitted,
+                 o.emit_jobs.c_str(), o.executable.c_str(), out.string().c_str());
+    return 0;
   }
+
+  // one batch at a time in a results directory: the second refuses, never interleaves its tables
+  const bool out_existed = fs::exists(out);
+  CreateOutputDirectory(out);
+  const BatchLock lock(out);
+  refuse_mixing();
+  make_render_dir(out_existed);
   drop_replaced();
   write_sweep();
 
@@ -524,9 +569,21 @@ int RunBatch(const BatchOptions& o) {
   for (const Job& job : jobs) {
     if (!(o.resume && Finished(job))) todo.push_back(&job);
   }
+  // (the runs kept that failed: the batch's exit says them as its own)
+  size_t kept_failed = 0;
   if (o.resume) {
-    std::fprintf(stderr, "resuming: %zu of %zu runs finished, %zu to run\n",
-                 jobs.size() - todo.size(), jobs.size(), todo.size());
+    for (const Job& job : jobs) {
+      if (std::find(todo.begin(), todo.end(), &job) != todo.end()) continue;
+      try {
+        if (ReadRunSummary((job.dir / "summary.json").string()).status != "ok") ++kept_failed;
+      } catch (const std::exception&) {
+        ++kept_failed;
+      }
+    }
+    const std::string of_them =
+        kept_failed == 0 ? "" : " (" + std::to_string(kept_failed) + " of them failed)";
+    std::fprintf(stderr, "resuming: %zu of %zu runs finished%s, %zu to run\n",
+                 jobs.size() - todo.size(), jobs.size(), of_them.c_str(), todo.size());
   }
 
   // run them, --jobs at a time; SIGINT stops the batch cleanly
@@ -615,14 +672,17 @@ int RunBatch(const BatchOptions& o) {
                  done, todo.size() - done, summary.c_str());
     return 130;
   }
-  std::fprintf(stderr, "%zu runs, %zu failed%s; summary: %s\n", todo.size(), failed,
+  std::fprintf(stderr, "%zu runs, %zu failed%s%s; summary: %s\n", todo.size(), failed,
+               kept_failed == 0
+                   ? ""
+                   : (", and " + std::to_string(kept_failed) + " failed runs kept").c_str(),
                untracked == 0 ? ""
                               : (", " + std::to_string(untracked) +
                                  " kept their limits but lost the path (tracking_failed in the "
                                  "tables)")
                                     .c_str(),
                summary.c_str());
-  return failed == 0 ? 0 : 3;
+  return failed + kept_failed == 0 ? 0 : 3;
 }
 
 }  // namespace sim

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -86,7 +87,9 @@ std::string Difference(const SetUp& runs, const SetUp& baseline,
 }
 
 using CaseRuns = std::map<std::string, std::vector<RunSummary>>;
-using CaseSetUps = std::map<std::string, std::vector<SetUp>>;  // in the order of the runs
+// in the order of the runs (none for a run that stopped before it wrote its scenario: a crash's
+// record, which fails its case)
+using CaseSetUps = std::map<std::string, std::vector<std::optional<SetUp>>>;
 
 CaseRuns ReadResults(const std::string& dir, CaseSetUps* setups) {
   try {
@@ -102,6 +105,10 @@ CaseRuns ReadResults(const std::string& dir, CaseSetUps* setups) {
       throw GateError(e.what());
     }
     const fs::path scenario = run.dir / "scenario.yaml";
+    if (!fs::exists(scenario) && !cases[run.case_name].back().ok()) {
+      (*setups)[run.case_name].push_back(std::nullopt);
+      continue;
+    }
     if (!fs::exists(scenario)) throw GateError(run.dir.string() + ": no scenario.yaml");
     try {
       (*setups)[run.case_name].push_back(SetUpOf(YAML::LoadFile(scenario.string())));
@@ -242,10 +249,11 @@ void RefuseToUpdateFrom(const GateOptions& o, const CaseRuns& cases, const CaseS
   const std::string kept = "; " + o.baseline + " is left as it was";
   // (the baseline records one set-up a case: its runs must share it)
   for (const auto& [name, runs] : cases) {
-    const std::vector<SetUp>& each = setups.at(name);
+    const std::vector<std::optional<SetUp>>& each = setups.at(name);
     for (std::size_t i = 1; i < each.size(); ++i) {
+      if (!each[i] || !each.front()) continue;  // (a crash: refused below)
       const std::string difference =
-          Difference(each[i], each.front(), RepDirectoryName(runs.front().rep));
+          Difference(*each[i], *each.front(), RepDirectoryName(runs.front().rep));
       if (difference.empty()) continue;
       throw GateError(o.results_dir + ": " + CaseDirectoryName(name) + "/" +
                       RepDirectoryName(runs[i].rep) + " ran on another set-up than " +
@@ -283,7 +291,7 @@ void RefuseToUpdateFrom(const GateOptions& o, const CaseRuns& cases, const CaseS
   if (o.new_setup) return;
   for (const auto& [name, recorded] : last.setup) {
     if (!setups.count(name)) continue;
-    const std::string difference = Difference(setups.at(name).front(), recorded);
+    const std::string difference = Difference(*setups.at(name).front(), recorded);
     if (difference.empty()) continue;
     throw GateError(o.results_dir + ": " + CaseDirectoryName(name) + "/" +
                     RepDirectoryName(cases.at(name).front().rep) +
@@ -344,7 +352,7 @@ int Update(const GateOptions& o, const CaseRuns& cases, const CaseSetUps& setups
   e << YAML::Key << "measured" << YAML::Value << YAML::BeginMap;
   std::map<SetUp, std::string> written;  // a set-up written once, its anchor named by the case
   for (const auto& [name, runs] : cases) {
-    const SetUp& setup = setups.at(name).front();
+    const SetUp& setup = *setups.at(name).front();
     e << YAML::Key << name << YAML::Value << YAML::BeginMap << YAML::Key << "duration_s"
       << YAML::Value << runs.front().duration_s << YAML::Key << "setup" << YAML::Value;
     if (const auto same = written.find(setup); same != written.end()) {
@@ -422,7 +430,8 @@ int Check(const GateOptions& o, std::string* report) {
     }
     if (const auto recorded = baseline.setup.find(name); recorded != baseline.setup.end()) {
       for (std::size_t i = 0; i < runs.size(); ++i) {
-        const std::string difference = Difference(setups.at(name)[i], recorded->second);
+        if (!setups.at(name)[i]) continue;  // (a crash: its case fails below)
+        const std::string difference = Difference(*setups.at(name)[i], recorded->second);
         if (difference.empty()) continue;
         throw GateError(o.results_dir + ": " + CaseDirectoryName(name) + "/" +
                         RepDirectoryName(runs[i].rep) + " ran on another set-up than the " +

@@ -24,6 +24,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "controller/robot_model.h"
@@ -97,10 +98,12 @@ const CLI::Validator kNonEmpty(
 // is not a number, not "out of range")
 // (the number as read here is the one the option gets: written out again in decimal, since
 // CLI11 would read 010 as octal)
-CLI::Validator WholeNumber(long lo, long hi) {
+// (a seed: from 0 to 2^64 - 1, as simulation.seed takes it; CLI11 would take -1 as 2^64 - 1)
+template <typename Int = long>
+CLI::Validator WholeNumber(Int lo, Int hi) {
   return CLI::Validator(
       [lo, hi](std::string& value) {
-        long v = 0;
+        Int v = 0;
         const char* end = value.data() + value.size();
         const auto [at, ec] = std::from_chars(value.data(), end, v);
         if (ec != std::errc() || at != end || v < lo || v > hi) {
@@ -177,7 +180,9 @@ int main(int argc, char** argv) {
       ->check(kNonEmpty);
   run->add_flag("--force", force,
                 "write into --out even where it holds a run of another scenario (replacing it)");
-  CLI::Option* seed_opt = run->add_option("--seed", seed, "override the scenario's seed");
+  CLI::Option* seed_opt =
+      run->add_option("--seed", seed, "override the scenario's seed")
+          ->transform(WholeNumber<uint64_t>(0, std::numeric_limits<uint64_t>::max()));
   run->add_option("--rep", rep, "repetition number (seed offset, jittered pushes)")
       ->transform(WholeNumber(0, 9999));
   // (each --set, --sweep and --profile takes one value: a list option would also take the scenario

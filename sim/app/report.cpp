@@ -401,7 +401,9 @@ std::string WriteReport(const std::string& results_dir, const std::string& rende
     const std::string obs =
         r.count("max_observer_rms_error_fraction_max") &&
                 std::strtod(r.at("max_observer_rms_error_fraction_max").c_str(), nullptr) > 0
-            ? get("max_observer_rms_error_fraction_max")
+            ? Sci(100.0 *
+                  std::strtod(r.at("max_observer_rms_error_fraction_max").c_str(), nullptr)) +
+                  " %"
             : "—";
     table << "| " << name << " | " << (levels.empty() ? "—" : levels) << " | "
           << get("circle_error_rms_m_mean") << " (" << get("circle_error_rms_m_min") << " – "

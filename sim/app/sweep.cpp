@@ -99,9 +99,7 @@ std::vector<SweepParameter> ParseSweepFile(const std::string& text, const std::s
                           "': expected a list of values");
     }
     for (const auto& v : kv.second) {
-      YAML::Emitter e;
-      e << YAML::Flow << v;
-      p.values.push_back(e.c_str());
+      p.values.push_back(SourceText(v));
       p.origins.push_back("sweep file " + path + ":" + std::to_string(v.Mark().line + 1));
     }
     sweep.push_back(p);

@@ -99,7 +99,9 @@ const std::vector<KeyInfo> kTimeseriesColumns = {
     {"q_cmd<j>", "rad", "commanded joint position"},
     {"qd_cmd<j>", "rad/s", "commanded joint speed"},
     {"tau<j>", "N m", "measured joint torque"},
-    {"tau_ext_true<j>", "N m", "true external torque J^T F of the pushes and hands"},
+    {"tau_ext_true<j>", "N m",
+     "true external torque J^T F of the pushes and hands (and with board.contact, of the board "
+     "on the pen)"},
     {"tau_ext_hat<j>", "N m", "the momentum observer's estimate"},
     {"q_true<j>", "rad", "true (link) joint position"},
     {"p_desired_x", "m", "the reference path: x, then y, z"},
@@ -111,15 +113,18 @@ const std::vector<KeyInfo> kTimeseriesColumns = {
     {"p_true_x", "m", "the simulated tip at the same instant as q_true: x, y, z"},
     {"p_true_y", "m", ""},
     {"p_true_z", "m", ""},
-    {"push_force_x", "N", "the force of the pushes and hands on the arm (world frame): x, y, z"},
+    {"push_force_x", "N",
+     "the force of the pushes and hands (and with board.contact, of the board) on the arm (world "
+     "frame): x, y, z"},
     {"push_force_y", "N", ""},
     {"push_force_z", "N", ""},
     {"error", "m", "circle error |p_tip - p_desired|"},
     {"scale<l>", "1",
      "task level l's scale factor (1: not scaled; l from 1, the first task, where --set counts "
      "tasks.0)"},
-    {"sigma_min<l>", "1",
-     "smallest singular value of level l's projected Jacobian (0 for the compliance law's "
+    {"sigma_min<l>", "m/rad or 1",
+     "smallest singular value of level l's projected Jacobian (m/rad for a tip position level, "
+     "1 for a joint level; 0 for the compliance law's "
      "level: its Jacobian is the identity over every joint, of which the null space above "
      "leaves fewer directions)"},
     {"law_dq<j>", "rad", "the compliance law's displacement state dq (0 without a law)"},

@@ -75,9 +75,7 @@ Profile ReadProfile(const std::string& spec) {
                             key + "': set twice in the profile");
       }
       if (!use) continue;
-      YAML::Emitter value;
-      value << YAML::Flow << setting.second;
-      profile.assignments.push_back(key + "=" + value.c_str());
+      profile.assignments.push_back(key + "=" + SourceText(setting.second));
       profile.origins.push_back(file + ":" + std::to_string(setting.first.Mark().line + 1) +
                                 ", group '" + name + "'");
     }

@@ -187,17 +187,23 @@ void TraceSink::OnStep(const StepView& step) {
     projected_.noalias() = step.controller.compliance_projector() * j;
     kappa_[h] = j.dot(projected_);
   }
+  // each push's projector at its own end (one that starts later may end sooner)
   const std::vector<PushSpec>& pushes = step.plant.pushes();
-  while (next_push_end_ < pushes.size() &&
-         step.measurement.t >= pushes[next_push_end_].start_s + pushes[next_push_end_].duration_s) {
-    push_projectors.push_back(step.controller.compliance_projector());
-    ++next_push_end_;
+  push_projectors.resize(pushes.size());
+  push_ended_.resize(pushes.size(), false);
+  for (size_t p = 0; p < pushes.size(); ++p) {
+    if (!push_ended_[p] && step.measurement.t >= pushes[p].start_s + pushes[p].duration_s) {
+      push_projectors[p] = step.controller.compliance_projector();
+      push_ended_[p] = true;
+    }
   }
 }
 
 void TraceSink::OnEnd(const controller::Controller& controller, const SimulatedRobot& plant) {
-  while (push_projectors.size() < plant.pushes().size())
-    push_projectors.push_back(controller.compliance_projector());
+  push_projectors.resize(plant.pushes().size());
+  push_ended_.resize(plant.pushes().size(), false);
+  for (size_t p = 0; p < push_projectors.size(); ++p)
+    if (!push_ended_[p]) push_projectors[p] = controller.compliance_projector();
   monitor = plant.monitor();
   contacts = plant.hands().Records();
   for (size_t h = 0; h < contacts.size() && h < kappa_.size(); ++h) {

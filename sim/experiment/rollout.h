@@ -121,8 +121,8 @@ class TraceSink : public RolloutSink {
  private:
   Eigen::VectorXd law_prev_, law_change_, law_step_;  // (law_step_ = P law_change_: no allocation)
   Eigen::VectorXd direction_,
-      projected_;  // a hand's joint-space direction as it starts, P times it
-  size_t next_push_end_ = 0;
+      projected_;                 // a hand's joint-space direction as it starts, P times it
+  std::vector<bool> push_ended_;  // whose projector push_projectors holds
   std::optional<controller::ComplianceParams> compliance_;
   double observer_gain_per_s_ = 0.0, duration_s_ = 0.0;
   std::vector<double> kappa_;  // per hand, once it has started (NaN before)

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -75,6 +76,9 @@ std::vector<PushSpec> JitteredPushes(const Scenario& s, uint64_t seed) {
     p.force_n = gain * (Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()) * p.force_n);
     out.push_back(p);
   }
+  // in time order, as they act (a push's figures end at the next one's start)
+  std::stable_sort(out.begin(), out.end(),
+                   [](const PushSpec& a, const PushSpec& b) { return a.start_s < b.start_s; });
   return out;
 }
 
@@ -190,7 +194,10 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options) {
   // the run; for pushes or hands also the same run without them (same seed, same noise), which
   // is the run itself until the first of them acts: forked from it there
   Rollout rollout(s, robot, plant, pushes, s.hands, seed);
-  const bool twinned = (!pushes.empty() || !s.hands.empty()) && options.push_free;
+  // (the hands' twin gives the time series its q_ref columns alone: none without a time series)
+  const bool twinned =
+      (!pushes.empty() || (!s.hands.empty() && options.write && options.write_timeseries)) &&
+      options.push_free;
   rollout.RunTo(twinned ? FirstActingPeriod(s, pushes, s.hands) : rollout.periods(), sinks);
   std::optional<Rollout> twin;
   std::unique_ptr<TraceSink> push_free;

@@ -259,6 +259,10 @@ std::string SummaryJson(const RunSummary& s) {
   j["status"] = s.status;
   j["tracking"] = s.tracking;
   j["rep"] = s.rep;
+  if (!s.complete && !s.case_name.empty()) {  // (a record of a run that died: what it was)
+    j["case"] = s.case_name;
+    j["seed"] = s.seed;
+  }
   if (s.complete) {
     j["case"] = s.case_name;
     j["scenario"] = s.scenario;
@@ -327,7 +331,11 @@ RunSummary ReadRunSummary(const std::string& path) {
     s.tracking = j.value("tracking", std::string("ok"));
     s.rep = j.at("rep").get<int>();
     s.complete = j.contains("circle_error_rms_m");
-    if (!s.complete) return s;
+    if (!s.complete) {
+      s.case_name = j.value("case", std::string());
+      s.seed = j.value("seed", uint64_t{0});
+      return s;
+    }
     s.case_name = j.at("case").get<std::string>();
     s.scenario = j.at("scenario").get<std::string>();
     s.seed = j.at("seed").get<uint64_t>();

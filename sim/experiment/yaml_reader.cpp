@@ -68,6 +68,58 @@ std::string FlowText(const YAML::Node& node) {
   return e.c_str();
 }
 
+namespace {
+
+// whether `text` written plain reads as something other than that text
+bool PlainIsNotText(const std::string& text) {
+  YAML::Node plain;
+  try {
+    plain = YAML::Load(text);
+  } catch (const YAML::Exception&) {
+    return true;
+  }
+  double number;
+  bool truth;
+  return !plain.IsScalar() || plain.Scalar() != text ||
+         YAML::convert<double>::decode(plain, number) || YAML::convert<bool>::decode(plain, truth);
+}
+
+void EmitSource(YAML::Emitter& e, const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Sequence:
+      e << YAML::BeginSeq;
+      for (const YAML::Node& item : node) EmitSource(e, item);
+      e << YAML::EndSeq;
+      break;
+    case YAML::NodeType::Map:
+      e << YAML::BeginMap;
+      for (const auto& kv : node) {
+        e << YAML::Key << kv.first << YAML::Value;
+        EmitSource(e, kv.second);
+      }
+      e << YAML::EndMap;
+      break;
+    case YAML::NodeType::Scalar:
+      if (node.Tag() == "!" && PlainIsNotText(node.Scalar())) {
+        e << YAML::DoubleQuoted << node.Scalar();
+      } else {
+        e << node;
+      }
+      break;
+    default:
+      e << node;
+  }
+}
+
+}  // namespace
+
+std::string SourceText(const YAML::Node& node) {
+  YAML::Emitter e;
+  e << YAML::Flow;
+  EmitSource(e, node);
+  return e.c_str();
+}
+
 std::string Shortest(double v) {
   char text[32];
   const auto r = std::to_chars(text, text + sizeof(text), v);
@@ -126,9 +178,11 @@ std::string MapReader::WithValue(const YAML::Node& value, const std::string& wha
     if (!item.IsScalar()) return what;  // (a list of mappings, the tasks: the file shows it)
   }
   const std::string text = FlowText(value);
-  // (a long list is in the file, a line away; a message that shows it needs it no more)
+  // (a long list is in the file, a line away; a message that shows it needs it no more: "(60",
+  // "got 60", "of 60 N")
   if (text.empty() || text.size() > 80 || text.find('\n') != std::string::npos ||
-      what.find("(" + text) != std::string::npos || what.find("got ") != std::string::npos) {
+      what.find("(" + text) != std::string::npos || what.find("got ") != std::string::npos ||
+      what.find(" " + text + " ") != std::string::npos) {
     return what;
   }
   return what + ", got " + text;
@@ -200,8 +254,8 @@ YAML::Node MapReader::Raw(const std::string& key) {
 template <typename T>
 T MapReader::Convert(const YAML::Node& n, const std::string& key) const {
   // a number or a truth value in quotes is text (YAML's tag "!": a scalar not plain), in a
-  // scenario file or a --set value (a profile's and a sweep file's values come here written
-  // again by yaml-cpp's emitter, which drops the quotes)
+  // scenario file, a --set value, a profile's or a sweep file's (passed on by SourceText, which
+  // keeps such quotes)
   auto refuse_quoted = [&](const YAML::Node& scalar) {
     if (scalar.IsScalar() && scalar.Tag() == "!") {
       Fail(scalar, key,

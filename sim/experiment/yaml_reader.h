@@ -119,6 +119,11 @@ int EditDistance(const std::string& a, const std::string& b);
 
 // A node as YAML text on one line ("[0, 45, 0]", "own_model", "{a: 1}").
 std::string FlowText(const YAML::Node& node);
+// The same, to be read again as the value it is (a profile's or a sweep file's value, passed on
+// as a --set is): a scalar its file quotes keeps its quotes where without them it would read as
+// a number, a truth value or nothing ("60" stays "60", which a number's key refuses as text;
+// "own_model" is own_model). yaml-cpp's emitter writes such text plain.
+std::string SourceText(const YAML::Node& node);
 
 // A number in the shortest text that reads back to the same double (17.3, 29.97, 30): how the
 // resolved scenario records numbers, and the runs' command lines pass them.

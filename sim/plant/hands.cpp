@@ -58,8 +58,10 @@ void HandSpec::Validate() const {
                              "the hand",
                          {"mass_kg", "stiffness_n_m"});
   }
-  if (!(quasi_static_limit_n > 0.0) || !(transient_limit_n > 0.0))
-    throw ParameterError("quasi_static_limit_n", "expected limits > 0 N");
+  if (!(quasi_static_limit_n > 0.0))
+    throw ParameterError("quasi_static_limit_n", "expected a limit > 0 N");
+  if (!(transient_limit_n > 0.0))
+    throw ParameterError("transient_limit_n", "expected a limit > 0 N");
 }
 
 namespace {

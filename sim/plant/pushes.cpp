@@ -53,7 +53,16 @@ void ApplyPointForce(const mjModel* m, mjData* d, int b, const Eigen::Vector3d& 
 
 Pushes::Pushes(const mjModel* m, std::vector<PushSpec> specs)
     : model_(m), specs_(std::move(specs)), jacp_(3, m->nv) {
-  for (size_t k = 0; k < specs_.size(); ++k) links_.push_back(LinkBody(m, specs_[k].body, k));
+  for (size_t k = 0; k < specs_.size(); ++k) {
+    links_.push_back(LinkBody(m, specs_[k].body, k));
+    // (a link welded to the world, the base: the push would move nothing, and be seen by nothing)
+    if (m->body_weldid[links_.back().body] == 0) {
+      throw ParameterError(std::to_string(k) + ".body",
+                           "'" + specs_[k].body +
+                               "' is fixed to the world (no joint moves it): a push on it "
+                               "does nothing");
+    }
+  }
 }
 
 Eigen::Vector3d Pushes::PointOfApplication(const mjData* d, size_t k) const {

@@ -396,7 +396,7 @@ void FrameRenderer::Writer() {
       if (!png) png = std::make_unique<PngSequenceWriter>(kFramePngCompression);
       png->Write(job.path, options_.width, options_.height, job.rgb.data());
       // (a video whose ffmpeg stopped takes no more frames, and fails at Finish)
-      if (job.camera < videos_.size()) videos_[job.camera]->Write(job.rgb.data());
+      if (job.camera < videos_.size()) videos_[job.camera]->Write(std::move(job.rgb));
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lock(mutex_);
       writer_error_ = e.what();

@@ -165,11 +165,15 @@ TEST(BadInput, ABatchChecksItsFramesOptionsBeforeItsRuns) {
             "the scene has no camera 'fron'"},
         {"--render-dir /proc/testbed_cannot_write",
          "/proc/testbed_cannot_write: cannot create the output directory"}}) {
-    fs::remove_all(out);
-    const Outcome o = Shell(batch + extra);
-    EXPECT_EQ(o.code, 2) << extra << "\n" << o.output;
-    EXPECT_NE(o.output.find(expected), std::string::npos) << extra << "\n" << o.output;
-    EXPECT_FALSE(fs::exists(out)) << extra;
+    // (and when the jobs are only emitted: they would fail each alike)
+    for (const std::string& emit :
+         {std::string(""), " --emit-jobs " + testing_support::TempPath("frames_jobs").string()}) {
+      fs::remove_all(out);
+      const Outcome o = Shell(batch + extra + emit);
+      EXPECT_EQ(o.code, 2) << extra << emit << "\n" << o.output;
+      EXPECT_NE(o.output.find(expected), std::string::npos) << extra << "\n" << o.output;
+      EXPECT_FALSE(fs::exists(out)) << extra << emit;
+    }
   }
 }
 

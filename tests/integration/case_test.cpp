@@ -496,6 +496,36 @@ TEST(CommandLine, AShortRunRecordsOnlyThePushesThatStartedBeforeItEnded) {
   std::filesystem::remove_all(out);
 }
 
+// the pushes act at their times whatever their order in the file: the run, its figures and the
+// pushes' records (in time order) are the same for a file that lists them the other way round
+// (each push's settling and its predicted offset end at the next push in time, and its projector
+// is taken at its own end)
+TEST(CommandLine, PushesListedOutOfTimeOrderGiveTheSameRunAndFigures) {
+  const std::string early =
+      "{start_s: 0.4, duration_s: 0.3, body: iiwa_link_4, force_n: [0, 60, 0]}";
+  const std::string late =
+      "{start_s: 1.2, duration_s: 0.3, body: iiwa_link_3, force_n: [40, 0, 0]}";
+  auto run = [](const std::string& pushes) {
+    RunOptions options;
+    options.write = false;
+    const RunResult r =
+        RunScenario(LoadScenario(Scenario("case_3.yaml"),
+                                 {"simulation.duration_s=2.4",
+                                  "repetitions.jitter={time_s: 0, amplitude_fraction: 0, "
+                                  "direction_deg: 0}",
+                                  "pushes=[" + pushes + "]"}),
+                    options);
+    EXPECT_EQ(r.status, "ok");
+    nlohmann::json j = nlohmann::json::parse(SummaryJson(r.summary));
+    for (const char* timing : {"wall_time_s", "realtime_factor"}) j.erase(timing);
+    return j;
+  };
+  const nlohmann::json in_order = run(early + ", " + late), reversed = run(late + ", " + early);
+  ASSERT_EQ(in_order["pushes"].size(), 2u);
+  EXPECT_EQ(in_order["pushes"][0]["start_s"].get<double>(), 0.4);
+  EXPECT_EQ(reversed, in_order) << reversed.dump(1) << "\n" << in_order.dump(1);
+}
+
 // the pushes' figures are null where no push gave them, not 0: a run whose pushes all come after
 // its end, one whose only push is still acting at its end (it has no settled figures: what
 // follows it was not seen), one whose push moved no joint 1 mrad (no response delay); and the

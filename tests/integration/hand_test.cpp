@@ -37,7 +37,10 @@ TEST(Impact, PeaksAtTheHandsSpeedTimesTheRootOfItsStiffnessAndMass) {
   // same under every law
   const double v = 0.25, k = 75000.0, m = 0.6;
   for (const char* file : {"impact_stiff.yaml", "impact_voigt.yaml", "impact_maxwell.yaml"}) {
-    const ContactRecord c = RunHuman(file).contacts.at(0);
+    const RunSummary run = RunHuman(file);
+    const ContactRecord c = run.contacts.at(0);
+    // (an impact holds nothing: the run's hold figure is none, not 0 N)
+    EXPECT_TRUE(std::isnan(run.figures.contact_hold_end_force_max_n)) << file;
     EXPECT_TRUE(c.reached) << file;
     EXPECT_NEAR(c.peak_force_n, v * std::sqrt(k * m), 0.05 * v * std::sqrt(k * m)) << file;
     EXPECT_LT(c.peak_force_n, c.transient_limit_n) << file;

@@ -590,11 +590,12 @@ TEST(Render, AFrameRedrawnWhereItChangedIsTheFrameDrawnWhole) {
   }
 }
 
-// Fig. 11: each case on a board of its own, so that no case's ink hides another's
 // --mp4: a video of each camera beside its frames, one video frame per PNG (tools/setup.sh
 // installs ffmpeg), encoded as the frames are made: the same bytes as ffmpeg makes of the PNGs
+// converted to YUV 4:2:0 each whole, and the pictures of the PNGs within x264's loss
 TEST(Render, Mp4AssemblesOneVideoPerCameraFromItsFrames) {
   const fs::path dir = testing_support::TempPath("render_mp4");
+  constexpr int w = 320, h = 240, frames = 4;  // 0.4 s at 10 fps
   const auto run = testing_support::Shell(
       RunCommand("--out " + (dir / "results").string() +
                  " --set simulation.duration_s=0.4 --render --fps 10 --size 320x240 --mp4"
@@ -602,23 +603,52 @@ TEST(Render, Mp4AssemblesOneVideoPerCameraFromItsFrames) {
                  (dir / "renders").string()));
   ASSERT_EQ(run.code, 0) << run.output;
   for (const char* camera : {"overview", "top"}) {
+    SCOPED_TRACE(camera);
     const fs::path video = dir / "renders/case_I" / (std::string(camera) + ".mp4");
     ASSERT_TRUE(fs::exists(video)) << video << "\n" << run.output;
     const auto probe = testing_support::Shell(
         "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-        "stream=nb_read_frames,width,height -of csv=p=0 '" +
+        "stream=nb_read_frames,width,height,pix_fmt,color_space,color_range -of csv=p=0 '" +
         video.string() + "'");
     EXPECT_EQ(probe.code, 0) << probe.output;
-    EXPECT_EQ(probe.output, "320,240,4\n") << camera;  // 0.4 s at 10 fps
+    EXPECT_EQ(probe.output, "320,240,yuv420p,tv,smpte170m,4\n");
+    // the PNGs, each converted whole
+    const fs::path yuv = dir / (std::string(camera) + ".yuv");
+    std::string converted;
+    for (int k = 0; k < frames; ++k) {
+      char name[32];
+      std::snprintf(name, sizeof(name), "frame_%05d.png", k);
+      const Image png = ReadPng(dir / "renders/case_I" / camera / name);
+      ASSERT_EQ(png.width, w);
+      Yuv420Frames whole(w, h);
+      const std::vector<uint8_t>& planes = whole.Convert(png.pixels);
+      converted.append(planes.begin(), planes.end());
+    }
+    std::ofstream(yuv, std::ios::binary) << converted;
     const fs::path again = dir / (std::string(camera) + "_from_its_pngs.mp4");
     const auto encoded = testing_support::Shell(
-        "ffmpeg -loglevel error -y -framerate 10 -i '" +
-        (dir / "renders/case_I" / camera / "frame_%05d.png").string() +
-        "' -c:v libx264 -preset veryfast -threads 1 -pix_fmt yuv420p -f mp4 '" + again.string() +
-        "'");
+        "ffmpeg -loglevel error -y -f rawvideo -pix_fmt yuv420p -s 320x240 -framerate 10 -i '" +
+        yuv.string() +
+        "' -c:v libx264 -preset veryfast -threads 1 -colorspace smpte170m -color_range tv "
+        "-f mp4 '" +
+        again.string() + "'");
     ASSERT_EQ(encoded.code, 0) << encoded.output;
-    EXPECT_TRUE(testing_support::Slurp(video.string()) == testing_support::Slurp(again.string()))
-        << camera;
+    EXPECT_TRUE(testing_support::Slurp(video.string()) == testing_support::Slurp(again.string()));
+    // the video's pictures, decoded, against the frames': x264's loss alone
+    const fs::path decoded = dir / (std::string(camera) + "_decoded.yuv");
+    ASSERT_EQ(testing_support::Shell("ffmpeg -loglevel error -y -i '" + video.string() +
+                                     "' -f rawvideo -pix_fmt yuv420p '" + decoded.string() + "'")
+                  .code,
+              0);
+    const std::string pictures = Slurp(decoded);
+    ASSERT_EQ(pictures.size(), converted.size());
+    double squares = 0.0;
+    for (size_t i = 0; i < pictures.size(); ++i) {
+      const double e = static_cast<uint8_t>(pictures[i]) - static_cast<uint8_t>(converted[i]);
+      squares += e * e;
+    }
+    const double psnr = 10.0 * std::log10(255.0 * 255.0 * pictures.size() / squares);
+    EXPECT_GT(psnr, 38.0);
   }
   fs::remove_all(dir);
 }
@@ -752,6 +782,7 @@ TEST(Render, ASequenceReplacesTheLastOneWhole) {
   fs::remove_all(dir);
 }
 
+// Fig. 11: each case on a board of its own
 TEST(Whiteboard, TheCasesSideBySideEachShowItsOwnInkOverTheDesiredCircle) {
   const BoardView view;  // 0.3 m a panel at 2000 pixels a metre
   std::vector<Eigen::Vector3d> circle;
@@ -835,6 +866,103 @@ TEST(Png, ASequencesImagesReadBackByLibpngAsThePixelsTheyWereWrittenFrom) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2)
       << "a staging file left beside the folder taken.png";
   fs::remove_all(dir);
+}
+
+// BT.601's limited range, exactly: Y, Cb, Cr of a pixel (Cb and Cr of the mean of a 2 x 2 block)
+struct ExactYuv {
+  double y, cb, cr;
+};
+ExactYuv Bt601(double r, double g, double b) {
+  const double luma = 0.299 * r + 0.587 * g + 0.114 * b;
+  return {16.0 + 219.0 * luma / 255.0, 128.0 + 224.0 * (b - luma) / (1.772 * 255.0),
+          128.0 + 224.0 * (r - luma) / (1.402 * 255.0)};
+}
+
+TEST(Video, FramesInYuv420AreBt601LimitedRangeEachChromaSampleOfItsBlocksMean) {
+  constexpr int w = 64, h = 32;
+  std::vector<uint8_t> rgb(w * h * 3);
+  uint32_t noise = 777;
+  for (size_t i = 0; i < rgb.size(); ++i) {
+    noise = noise * 1664525u + 1013904223u;
+    rgb[i] = static_cast<uint8_t>(noise >> 24);
+  }
+  // the colour cube's corners in the first row (each 2 x 2 block one colour)
+  const uint8_t corners[8][3] = {{0, 0, 0},   {255, 255, 255}, {255, 0, 0},   {0, 255, 0},
+                                 {0, 0, 255}, {255, 255, 0},   {0, 255, 255}, {255, 0, 255}};
+  for (int k = 0; k < 8; ++k) {
+    for (int dy = 0; dy < 2; ++dy) {
+      for (int dx = 0; dx < 2; ++dx) std::copy_n(corners[k], 3, &rgb[(dy * w + 2 * k + dx) * 3]);
+    }
+  }
+  Yuv420Frames frames(w, h);
+  const std::vector<uint8_t> yuv = frames.Convert(rgb);
+  ASSERT_EQ(yuv.size(), static_cast<size_t>(w * h * 3 / 2));
+  const uint8_t* cb = yuv.data() + w * h;
+  const uint8_t* cr = cb + w * h / 4;
+  // each value the exact one rounded (the fixed point's coefficients are within 0.01 of a level)
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const uint8_t* p = &rgb[(y * w + x) * 3];
+      EXPECT_NEAR(yuv[y * w + x], Bt601(p[0], p[1], p[2]).y, 0.51) << x << ", " << y;
+    }
+  }
+  for (int y = 0; y < h / 2; ++y) {
+    for (int x = 0; x < w / 2; ++x) {
+      double mean[3] = {0, 0, 0};
+      for (const int at : {2 * y * w + 2 * x, 2 * y * w + 2 * x + 1, (2 * y + 1) * w + 2 * x,
+                           (2 * y + 1) * w + 2 * x + 1}) {
+        for (int c = 0; c < 3; ++c) mean[c] += rgb[at * 3 + c] / 4.0;
+      }
+      const ExactYuv exact = Bt601(mean[0], mean[1], mean[2]);
+      EXPECT_NEAR(cb[y * w / 2 + x], exact.cb, 0.51) << x << ", " << y;
+      EXPECT_NEAR(cr[y * w / 2 + x], exact.cr, 0.51) << x << ", " << y;
+    }
+  }
+  // black, white and red as the standard gives them
+  EXPECT_EQ(yuv[0], 16);
+  EXPECT_EQ(cb[0], 128);
+  EXPECT_EQ(cr[0], 128);
+  EXPECT_EQ(yuv[2], 235);
+  EXPECT_EQ(cb[1], 128);
+  EXPECT_EQ(cr[1], 128);
+  EXPECT_EQ(yuv[4], 81);
+  EXPECT_EQ(cb[2], 90);
+  EXPECT_EQ(cr[2], 240);
+  EXPECT_THROW(Yuv420Frames(63, 32), std::invalid_argument);
+  EXPECT_THROW(frames.Convert(std::vector<uint8_t>(10)), std::invalid_argument);
+}
+
+// a frame converted where it differs from the last is the frame converted whole: changes of one
+// pixel at either row of a pair, at odd and even columns, at the edges, in rectangles, none
+TEST(Video, AFrameConvertedWhereItChangedIsTheFrameConvertedWhole) {
+  constexpr int w = 96, h = 40;
+  std::vector<uint8_t> rgb(w * h * 3, 90);
+  uint32_t noise = 4242;
+  auto next = [&noise] { return noise = noise * 1664525u + 1013904223u; };
+  Yuv420Frames sequence(w, h);
+  sequence.Convert(rgb);
+  struct Change {
+    int x0, y0, x1, y1;  // the pixels [x0, x1) x [y0, y1) get new values
+  };
+  std::vector<Change> changes = {{0, 0, 1, 1},     {w - 1, h - 1, w, h}, {5, 7, 6, 8},
+                                 {6, 8, 7, 9},     {31, 2, 33, 3},       {0, 11, w, 12},
+                                 {10, 20, 70, 35}, {0, 0, 0, 0},         {w - 2, 0, w, h}};
+  for (int k = 0; k < 40; ++k) {
+    const int x0 = next() % w, y0 = next() % h;
+    changes.push_back({x0, y0, x0 + 1 + static_cast<int>(next() % (w - x0)),
+                       y0 + 1 + static_cast<int>(next() % (h - y0))});
+  }
+  for (const Change& c : changes) {
+    SCOPED_TRACE(std::to_string(c.x0) + "," + std::to_string(c.y0) + " to " + std::to_string(c.x1) +
+                 "," + std::to_string(c.y1));
+    for (int y = c.y0; y < c.y1; ++y) {
+      for (int x = c.x0; x < c.x1; ++x) {
+        for (int ch = 0; ch < 3; ++ch) rgb[(y * w + x) * 3 + ch] = next() >> 24;
+      }
+    }
+    Yuv420Frames whole(w, h);
+    EXPECT_TRUE(sequence.Convert(rgb) == whole.Convert(rgb));
+  }
 }
 
 TEST(Whiteboard, CaseOneInkFormsTheCircle) {

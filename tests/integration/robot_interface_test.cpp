@@ -337,6 +337,26 @@ TEST(Profiles, RefuseWhatTheyCannotApply) {
   } catch (const ScenarioError& e) {
     refused = e.what();
   }
+  // a number in quotes is text, refused as in a scenario (not read as the number); quoted text
+  // stays text
+  const std::string quoted =
+      WriteFile("profile_quoted.yaml",
+                "law:\n  tasks.1.Cd: \"60\"\n  interface.feedforward: \"own_model\"\n"
+                "list:\n  plant.link_mass_scale: [1, \"1.1\", 1, 1, 1, 1, 1]\n");
+  for (const auto& [group, key] :
+       {std::pair{"law", "tasks.1.Cd"}, std::pair{"list", "plant.link_mass_scale"}}) {
+    std::string said;
+    try {
+      LoadScenario(kSource + "/scenarios/case_3.yaml",
+                   WithProfile(ReadProfile(quoted + ":" + group), {}));
+    } catch (const ScenarioError& e) {
+      said = e.what();
+    }
+    EXPECT_NE(said.find(std::string("'") + key + "': expected"), std::string::npos) << said;
+    EXPECT_NE(said.find("in quotes, which YAML reads as text"), std::string::npos) << said;
+  }
+  const Profile text = ReadProfile(quoted + ":law");
+  EXPECT_EQ(text.assignments.back(), "interface.feedforward=own_model");
   // (its file, line and group)
   EXPECT_NE(refused.find("case_3.yaml: profile " + late +
                          ":2, group 'latency': 'interface.command_delay_periods': expected a "

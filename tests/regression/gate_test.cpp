@@ -497,6 +497,26 @@ TEST(Gate, NamesTheFirstRunThatStoppedAndTheCasesItDidNotJudge) {
                               "= 2 s: the state is not finite)"),
             std::string::npos)
       << check.output;
+  // a run that crashed leaves the batch's record of it alone in its folder (no scenario.yaml):
+  // it fails its case as any stopped run does, and no baseline is measured from it
+  const fs::path run = out / "case_I" / "rep_00";
+  for (const auto& e : fs::directory_iterator(run))
+    if (e.path().filename() != "summary.json") fs::remove_all(e.path());
+  Mark(run, "status", "crashed: signal 9");
+  check = Shell(kTestbed + " check " + out.string() + " --baseline " + one);
+  EXPECT_EQ(check.code, 1) << check.output;
+  EXPECT_NE(check.output.find("case I is worse: 1 run(s) did not finish ok (rep_00: crashed: "
+                              "signal 9)"),
+            std::string::npos)
+      << check.output;
+  const fs::path update = Fresh("gate_crashed_update") / "baseline.yaml";
+  check =
+      Shell(kTestbed + " check " + out.string() + " --baseline " + update.string() + " --update");
+  EXPECT_EQ(check.code, 2) << check.output;
+  EXPECT_NE(check.output.find("rep_00: crashed: signal 9: a baseline is measured from runs that "
+                              "finished ok"),
+            std::string::npos)
+      << check.output;
 }
 
 // tools/ablation.sh checks every variant before it replaces any: one the batch refuses (here all
@@ -651,6 +671,15 @@ TEST(Sweep, ABadValueOrKeyNamesTheSweepAndTheValue) {
             std::string::npos)
       << o.output;
   EXPECT_EQ(o.output.find("--set"), std::string::npos) << o.output;
+  // a number in quotes is text, refused as in a scenario (not read as the number)
+  std::ofstream(file) << "tasks.1.Cd: [30, \"60\"]\n";
+  o = Shell(batch + " --sweep-file " + file.string());
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("sweep file " + file.string() +
+                          ":1, its value \"60\" of 'tasks.1.Cd': expected a number, got \"60\" in "
+                          "quotes, which YAML reads as text"),
+            std::string::npos)
+      << o.output;
   // a sweep file that is not YAML: its line named
   std::ofstream(file) << "tasks.1.Cd: [30, 60\nsimulation.seed: [3]\n";
   o = Shell(batch + " --sweep-file " + file.string());
@@ -740,6 +769,12 @@ TEST(Sweep, AResumeWithNewValuesLeavesNoRunUnderAnotherValuesLabel) {
       Batch(scenario, 1, out,
             quick + "--resume --sweep tasks.0.gain_per_s=40,60 --emit-jobs " + jobs.string()));
   ASSERT_EQ(emitted.code, 0) << emitted.output;
+  // (the resumed job list holds the new value's run alone: point 0 has finished)
+  const std::string list = Slurp(jobs);
+  EXPECT_EQ(std::count(list.begin(), list.end(), '\n'), 1) << list;
+  EXPECT_NE(list.find("point_001"), std::string::npos) << list;
+  EXPECT_NE(emitted.output.find("resuming: 1 of 2 runs finished"), std::string::npos)
+      << emitted.output;
   const Outcome summary = Shell(kTestbed + " summary " + out.string());
   ASSERT_EQ(summary.code, 0) << summary.output;
   const std::string tidy = Slurp(out / "sweep.csv");
@@ -927,11 +962,22 @@ TEST(Batch, NeverMixesItsRunsWithOthers) {
   o = Shell(Batch(one, 1, swept, short_run));
   EXPECT_EQ(o.code, 2) << o.output;
   EXPECT_NE(o.output.find("is a sweep's"), std::string::npos) << o.output;
+  // not with --force either: the sweep's tables would leave the batch's own runs out, and a
+  // plain batch's would not hold the sweep's points
+  o = Shell(Batch(one, 1, swept, short_run + "--force"));
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("one folder's tables cannot count both"), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(swept / "case_I")) << "nothing is written";
+  EXPECT_EQ(Slurp(swept / "sweep.yaml"), grid);
 
   const fs::path plain = Fresh("mix_plain");
   ASSERT_EQ(Shell(Batch(one + " " + two, 3, plain, short_run)).code, 0);
   o = Shell(Batch(one, 1, plain, short_run + "--sweep simulation.seed=1,2"));
   EXPECT_EQ(o.code, 2) << o.output;
+  o = Shell(Batch(one, 1, plain, short_run + "--sweep simulation.seed=1,2 --force"));
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("one folder's tables cannot count both"), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(plain / "sweep.yaml")) << "nothing is written";
   // (refused before anything is made: not even the folder for its frames)
   const fs::path frames = Fresh("mix_plain_frames");
   o = Shell(Batch(one, 3, plain, short_run + "--render --render-dir " + frames.string()));
@@ -1003,6 +1049,40 @@ TEST(Batch, AResumeKeepsARunWhoseEndCutOffItsPush) {
       << o.output;
 }
 
+// a run with a hand made without its push-free twin (--no-push-free) lacks the twin's reference
+// in its time series (q_ref): a resume that wants the twin runs it again, as for a push
+TEST(Batch, AResumeRunsAgainAHandsRunMadeWithoutItsTwin) {
+  const fs::path out = Fresh("resume_hand");
+  const std::string hand = kSource + "/scenarios/human/press_stiff.yaml";
+  const std::string quick = "--set simulation.duration_s=3";
+  ASSERT_EQ(Shell(Batch(hand, 1, out, quick + " --no-push-free")).code, 0);
+  const fs::path series = out / "case_press_stiff" / "rep_00" / "timeseries.csv";
+  ASSERT_TRUE(fs::exists(series));
+  EXPECT_EQ(Slurp(series).find("q_ref"), std::string::npos);
+  const Outcome o = Shell(Batch(hand, 1, out, quick + " --resume"));
+  EXPECT_EQ(o.code, 0) << o.output;
+  EXPECT_NE(o.output.find("resuming: 0 of 1 runs finished, 1 to run"), std::string::npos)
+      << o.output;
+  EXPECT_NE(Slurp(series).find("q_ref"), std::string::npos);
+}
+
+// a resumed batch keeps the runs that failed (the same seed fails the same way) and exits as the
+// batch did: 3 where any of its runs failed, kept or run now, so a resumed CI step does not pass
+TEST(Batch, AResumeKeepingFailedRunsExitsThreeAndSaysSo) {
+  const fs::path out = Fresh("resume_failed");
+  const std::string failing =
+      "--set simulation.duration_s=1 --set robot.servo.kp=1e9 "
+      "--set robot.servo.kd=1";
+  ASSERT_EQ(Shell(Batch(kSource + "/scenarios/case_1.yaml", 2, out, failing)).code, 3);
+  const Outcome o = Shell(Batch(kSource + "/scenarios/case_1.yaml", 2, out, failing + " --resume"));
+  EXPECT_EQ(o.code, 3) << o.output;
+  EXPECT_NE(o.output.find("resuming: 2 of 2 runs finished (2 of them failed), 0 to run"),
+            std::string::npos)
+      << o.output;
+  EXPECT_NE(o.output.find("0 runs, 0 failed, and 2 failed runs kept"), std::string::npos)
+      << o.output;
+}
+
 TEST(Batch, AResumedOrForcedRunReplacesTheLastOneWhole) {
   const std::string one = kSource + "/scenarios/case_1.yaml";
   const fs::path out = Fresh("replace_run");
@@ -1026,6 +1106,9 @@ TEST(Batch, AResumedOrForcedRunReplacesTheLastOneWhole) {
       testing_support::ReadJson((out / "case_I" / "rep_00" / "summary.json").string());
   EXPECT_EQ(killed.at("status").get<std::string>().rfind("crashed: signal 9", 0), 0u) << killed;
   EXPECT_EQ(killed.at("tracking").get<std::string>(), "not judged: the run stopped") << killed;
+  // (the record names the run as the run would have: its case and its seed, for the tables)
+  EXPECT_EQ(killed.at("case").get<std::string>(), "I") << killed;
+  EXPECT_EQ(killed.at("seed").get<int>(), 1) << killed;  // (case_1.yaml's seed, repetition 0)
   EXPECT_FALSE(fs::exists(out / "case_I" / "rep_00" / "timeseries.csv"));
   EXPECT_NE(Slurp(out / "summary.csv").find("I,2,1,"), std::string::npos)
       << Slurp(out / "summary.csv");

@@ -75,7 +75,8 @@ constexpr Golden kGolden[] = {
     // the hands (mocap bodies in MuJoCo's contacts): added with the period's closing mj_step1
     // (which the next physics step then skips unless a hand moves), which left them identical
     {"human/press_maxwell.yaml", "press_maxwell", 0x0b7e3329df9dcacfULL, 0x4ae46bd2d954bb6dULL},
-    {"human/impact_voigt.yaml", "impact_voigt", 0x5dcd8bfe21f39916ULL, 0x8b5924e127559262ULL},
+    // (its summary: contact_hold_end_force_max_n null, not 0 N, since an impact holds nothing)
+    {"human/impact_voigt.yaml", "impact_voigt", 0x5dcd8bfe21f39916ULL, 0x317c86bfcda576cbULL},
 };
 
 TEST(Golden, TheSixCasesAndTheHandsWriteTheSameTimeSeriesAndFigures) {

@@ -175,11 +175,18 @@ TEST(Scenario, AValueOutOfRangeIsNamedWithWhatItGot) {
               {"'tasks.1.Cd': expected numbers > 0, got 0"});
   ExpectError(Case1(), {"board.friction=-1"},
               {"'board.friction': expected a friction coefficient in [0, 2], got -1"});
-  try {  // (a message that shows the value already: not twice)
-    LoadScenario(Case1(), {"simulation.physics_timestep_s=0.0007"});
-    ADD_FAILURE();
-  } catch (const ScenarioError& e) {
-    EXPECT_EQ(std::string(e.what()).find(", got"), std::string::npos) << e.what();
+  // (a message that shows the value already: not twice, nor a ", got" that reads as the
+  // figure it speaks of: "at most 50 mm, got 30" of a force of 30 N)
+  for (const std::string& shown :
+       {std::string("simulation.physics_timestep_s=0.0007"),
+        std::string("hands=[{kind: press, body: iiwa_link_4, direction: [0, 1, 0], start_s: 1, "
+                    "force_n: 30, stiffness_n_m: 500}]")}) {
+    try {
+      LoadScenario(Case1(), {shown});
+      ADD_FAILURE() << shown;
+    } catch (const ScenarioError& e) {
+      EXPECT_EQ(std::string(e.what()).find(", got"), std::string::npos) << e.what();
+    }
   }
 }
 

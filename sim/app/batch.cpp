@@ -456,12 +456,17 @@ int RunBatch(const BatchOptions& o) {
     const auto [first, fresh] = by_dir.emplace(job.dir, &job);
     if (fresh) continue;
     const Job& other = *first->second;
-    throw ScenarioError(
-        (other.source == job.source
-             ? job.source + " is given twice"
-             : other.source + " and " + job.source + " are both case '" + job.case_name + "'") +
-        ": their runs would write into one directory, " + job.dir.string() +
-        "; give each scenario its own case name (or run them into separate --out folders)");
+    std::error_code ec;  // (one file by two paths: scenarios/x.yaml and ./scenarios/x.yaml)
+    const bool same = other.source == job.source || fs::equivalent(other.source, job.source, ec);
+    if (same) {
+      throw ScenarioError(
+          (other.source == job.source ? job.source : other.source + " (as " + job.source + ")") +
+          " is given twice: give it once");
+    }
+    throw ScenarioError(other.source + " and " + job.source + " are both case '" + job.case_name +
+                        "': their runs would write into one directory, " + job.dir.string() +
+                        "; give each scenario its own case name (or run them into separate "
+                        "--out folders)");
   }
   // never mixed into what is there (--resume reruns what differs, --force runs regardless)
   auto refuse_mixing = [&] {

@@ -254,16 +254,16 @@ int main(int argc, char** argv) {
 
   CLI::App* summary =
       app.add_subcommand("summary", "write summary.csv (and sweep.csv) for the runs under DIR");
-  summary->add_option("dir", out_dir, "results directory")->required();
+  summary->add_option("dir", out_dir, "results directory")->required()->check(kNonEmpty);
 
   CLI::App* report = app.add_subcommand("report", "write DIR/report.md with figures and tables");
-  report->add_option("dir", out_dir, "results directory")->required();
+  report->add_option("dir", out_dir, "results directory")->required()->check(kNonEmpty);
   report->add_option("--render-dir", render_dir, "where the frames are (default renders)")
       ->check(kNonEmpty);
 
   CLI::App* check = app.add_subcommand("check", "compare a batch's figures with a baseline");
-  check->add_option("dir", out_dir, "results directory")->required();
-  check->add_option("--baseline", baseline, "baseline YAML file")->required();
+  check->add_option("dir", out_dir, "results directory")->required()->check(kNonEmpty);
+  check->add_option("--baseline", baseline, "baseline YAML file")->required()->check(kNonEmpty);
   check->add_option("--junit", junit, "JUnit XML output (default: DIR/junit.xml)")
       ->check(kNonEmpty);
   CLI::Option* update_flag =

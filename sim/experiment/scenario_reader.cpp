@@ -471,9 +471,17 @@ Scenario ParseScenarioTree(const std::string& text, const std::string& path,
 
 void SimulationSection::Validate() const {
   if (!(duration_s >= 1e-3 && duration_s <= 3600.0))
-    throw ParameterError("duration_s", "expected a duration in (0, 3600] s");
+    throw ParameterError("duration_s", "expected a duration in [0.001, 3600] s");
   if (!(control_period_s >= 1e-4 && control_period_s <= 0.1)) {
     throw ParameterError("control_period_s", "expected a period in [0.0001, 0.1] s");
+  }
+  // (a run shorter than its period would run no period, and pass with no figure measured)
+  if (duration_s < control_period_s) {
+    throw ParameterError("duration_s",
+                         "a run of " + controller::MessageNumber(duration_s) +
+                             " s is shorter than one control period (" +
+                             controller::MessageNumber(control_period_s) + " s, control_period_s)",
+                         {"control_period_s"});
   }
   if (!(physics_timestep_s >= 1e-5 && physics_timestep_s <= 0.01)) {
     throw ParameterError("physics_timestep_s", "expected a timestep in [1e-5, 0.01] s");

@@ -22,6 +22,9 @@ void PushSpec::Validate() const {
   }
   if (body.empty()) throw ParameterError("body", "expected the name of a link");
   if (!point_m.allFinite()) throw ParameterError("point_m", "expected a list of 3 numbers");
+  // (in the link's frame: a point metres away is a typing error, not a place on the arm)
+  if (point_m.norm() > 2.0)
+    throw ParameterError("point_m", "expected a point within 2 m of the link's frame");
   if (!force_n.allFinite()) throw ParameterError("force_n", "expected a list of 3 numbers");
   if (force_n.norm() > 2000.0)
     throw ParameterError("force_n", "expected a force of at most 2000 N");

@@ -177,6 +177,21 @@ TEST(BadInput, ABatchChecksItsFramesOptionsBeforeItsRuns) {
   }
 }
 
+// an empty folder or baseline (an unset shell variable) is refused as such, not looked for
+TEST(BadInput, AnEmptyResultsFolderOrBaselineIsNamedAsEmpty) {
+  const std::string testbed = testing_support::kTestbedBinary;
+  for (const auto& [args, expected] :
+       {std::pair<std::string, std::string>{"summary ''",
+                                            "dir: expected a path, got an empty value"},
+        {"report ''", "dir: expected a path, got an empty value"},
+        {"check '' --baseline b.yaml", "dir: expected a path, got an empty value"},
+        {"check /tmp --baseline ''", "--baseline: expected a path, got an empty value"}}) {
+    const Outcome o = Shell(testbed + " " + args);
+    EXPECT_EQ(o.code, 2) << args << "\n" << o.output;
+    EXPECT_NE(o.output.find(expected), std::string::npos) << args << "\n" << o.output;
+  }
+}
+
 // a batch (or its emitted jobs) into a folder it cannot create says so, as a run does
 TEST(BadInput, ABatchIntoAFolderItCannotCreateSaysSo) {
   const std::string batch = std::string(testing_support::kTestbedBinary) + " batch " +

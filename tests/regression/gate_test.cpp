@@ -1029,7 +1029,16 @@ TEST(Batch, RefusesTwoScenariosOfOneCaseName) {
   }
   const Outcome twice = Shell(Batch(voigt + " " + voigt, 1, out));
   EXPECT_EQ(twice.code, 2) << twice.output;
-  EXPECT_NE(twice.output.find(voigt + " is given twice"), std::string::npos) << twice.output;
+  EXPECT_NE(twice.output.find(voigt + " is given twice: give it once"), std::string::npos)
+      << twice.output;
+  EXPECT_FALSE(fs::exists(out));
+  // (the same file by another path)
+  const std::string again = kSource + "/scenarios/./case_3.yaml";
+  const Outcome by_two_paths = Shell(Batch(voigt + " " + again, 1, out));
+  EXPECT_EQ(by_two_paths.code, 2) << by_two_paths.output;
+  EXPECT_NE(by_two_paths.output.find(voigt + " (as " + again + ") is given twice"),
+            std::string::npos)
+      << by_two_paths.output;
   EXPECT_FALSE(fs::exists(out));
 }
 

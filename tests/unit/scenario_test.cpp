@@ -170,7 +170,7 @@ TEST(Scenario, EveryUnknownKeyOfAFileIsNamedAtOnce) {
 // a value out of its range is named with the value it got, where the message does not show it
 TEST(Scenario, AValueOutOfRangeIsNamedWithWhatItGot) {
   ExpectError(Case1(), {"simulation.duration_s=-1"},
-              {"'simulation.duration_s': expected a duration in (0, 3600] s, got -1"});
+              {"'simulation.duration_s': expected a duration in [0.001, 3600] s, got -1"});
   ExpectError(SourcePath("scenarios/case_3.yaml"), {"tasks.1.Cd=0"},
               {"'tasks.1.Cd': expected numbers > 0, got 0"});
   ExpectError(Case1(), {"board.friction=-1"},

@@ -475,6 +475,21 @@ int RunBatch(const BatchOptions& o) {
                                ": one folder's tables cannot count both; choose another "
                                "--out (--force does not mix them)");
     }
+    // (a run's folder the batch does not write, without its summary: its tables would refuse it
+    // once every run had run, --force or not)
+    std::set<fs::path> mine, tables;
+    for (const Job& job : jobs) {
+      mine.insert(job.dir);
+      tables.insert(job.dir.parent_path().parent_path());
+    }
+    for (const fs::path& table : tables) {
+      for (const RunLocation& run : FindRuns(table)) {
+        if (mine.count(run.dir) || fs::exists(run.dir / "summary.json")) continue;
+        throw std::runtime_error(run.dir.string() +
+                                 ": no summary.json (not a run of this batch, and its tables "
+                                 "would refuse it); remove the folder, or choose another --out");
+      }
+    }
     if (o.force) return;
     // (--resume is offered where it helps: it reruns another scenario's runs, never strangers)
     if (const std::string other = o.resume ? "" : OtherScenario(jobs); !other.empty()) {

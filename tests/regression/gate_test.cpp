@@ -1075,6 +1075,25 @@ TEST(Batch, AResumeRunsAgainAHandsRunMadeWithoutItsTwin) {
   EXPECT_NE(Slurp(series).find("q_ref"), std::string::npos);
 }
 
+// a run's folder that the batch does not write and that holds no summary.json (its tables would
+// refuse it) is said before anything runs, with --force too, not after every run has run
+TEST(Batch, AFolderWithoutASummaryItWouldNotWriteIsSaidBeforeItRuns) {
+  const fs::path out = Fresh("forced_stray");
+  const std::string one = kSource + "/scenarios/case_1.yaml";
+  const std::string quick = "--set simulation.duration_s=0.2";
+  ASSERT_EQ(Shell(Batch(one, 1, out, quick)).code, 0);
+  const std::string before = Slurp(out / "case_I" / "rep_00" / "summary.json");
+  fs::create_directories(out / "case_I" / "rep_05");
+  const Outcome o = Shell(Batch(one, 1, out, quick + " --force"));
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find((out / "case_I" / "rep_05").string() +
+                          ": no summary.json (not a run of this batch"),
+            std::string::npos)
+      << o.output;
+  EXPECT_EQ(o.output.find("[1/1]"), std::string::npos) << "nothing ran: " << o.output;
+  EXPECT_EQ(Slurp(out / "case_I" / "rep_00" / "summary.json"), before);
+}
+
 // a resumed batch keeps the runs that failed (the same seed fails the same way) and exits as the
 // batch did: 3 where any of its runs failed, kept or run now, so a resumed CI step does not pass
 TEST(Batch, AResumeKeepingFailedRunsExitsThreeAndSaysSo) {

@@ -27,9 +27,11 @@ void HandSpec::Validate() const {
     throw ParameterError("link_radius_m", "expected [0, 0.5] m");
   if (!(speed_m_s > 0.0 && speed_m_s <= 2.0))
     throw ParameterError("speed_m_s", "expected a speed in (0, 2] m/s");
-  if (!(force_n > 0.0 && force_n <= 1000.0))
+  // (a press's force and hold: an impact, thrown at its speed, has neither)
+  if (kind == HandKind::kPress && !(force_n > 0.0 && force_n <= 1000.0))
     throw ParameterError("force_n", "expected a force in (0, 1000] N");
-  if (!(hold_s >= 0.0 && hold_s <= 600.0)) throw ParameterError("hold_s", "expected [0, 600] s");
+  if (kind == HandKind::kPress && !(hold_s >= 0.0 && hold_s <= 600.0))
+    throw ParameterError("hold_s", "expected [0, 600] s");
   if (!(approach_limit_s > 0.0 && approach_limit_s <= 600.0))
     throw ParameterError("approach_limit_s", "expected (0, 600] s");
   if (!(stiffness_n_m > 0.0 && stiffness_n_m <= 1e7)) {

@@ -415,6 +415,10 @@ TEST(Hands, BadInputIsRefusedWithItsKey) {
   EXPECT_NE(message("hands.0.kind=slap").find("expected press (push and hold) or impact"),
             std::string::npos);
   EXPECT_NE(message("hands.0.direction=[0, 0, 0]").find("expected a direction"), std::string::npos);
+  // an impact has no force or hold of its own to refuse (it is thrown at its speed)
+  for (const char* unused : {"hands.0.force_n=5000", "hands.0.hold_s=-1"}) {
+    EXPECT_NO_THROW(LoadScenario(kHuman + "impact_voigt.yaml", {unused})) << unused;
+  }
 }
 
 }  // namespace hand_test

@@ -126,15 +126,25 @@ std::string OtherKind(const fs::path& out, bool is_sweep) {
   return "";
 }
 
+// the folders a batch writes: its runs', their cases', and its tables' (the results folder, or
+// a sweep's points)
+struct Places {
+  std::set<fs::path> mine, cases, tables;
+};
+Places PlacesOf(const std::vector<Job>& jobs) {
+  Places p;
+  for (const Job& job : jobs) {
+    p.mine.insert(job.dir);
+    p.cases.insert(job.dir.parent_path());
+    p.tables.insert(job.dir.parent_path().parent_path());
+  }
+  return p;
+}
+
 // runs the batch's tables would count and it does not make: repetitions beyond its own, cases it
 // does not run, a sweep's points beyond its grid
-std::string Strangers(const std::vector<Job>& jobs, const fs::path& out, bool is_sweep) {
-  std::set<fs::path> mine, cases, tables;
-  for (const Job& job : jobs) {
-    mine.insert(job.dir);
-    cases.insert(job.dir.parent_path());
-    tables.insert(job.dir.parent_path().parent_path());
-  }
+std::string Strangers(const Places& places, const fs::path& out, bool is_sweep) {
+  const auto& [mine, cases, tables] = places;
   if (!fs::is_directory(out)) return "";
   // the entries named `prefix`* in `dirs` that `known` does not hold
   auto stranger = [](const std::set<fs::path>& dirs, const char* prefix,
@@ -477,14 +487,10 @@ int RunBatch(const BatchOptions& o) {
     }
     // (a run's folder the batch does not write, without its summary: its tables would refuse it
     // once every run had run, --force or not)
-    std::set<fs::path> mine, tables;
-    for (const Job& job : jobs) {
-      mine.insert(job.dir);
-      tables.insert(job.dir.parent_path().parent_path());
-    }
-    for (const fs::path& table : tables) {
+    const Places places = PlacesOf(jobs);
+    for (const fs::path& table : places.tables) {
       for (const RunLocation& run : FindRuns(table)) {
-        if (mine.count(run.dir) || fs::exists(run.dir / "summary.json")) continue;
+        if (places.mine.count(run.dir) || fs::exists(run.dir / "summary.json")) continue;
         throw std::runtime_error(run.dir.string() +
                                  ": no summary.json (not a run of this batch, and its tables "
                                  "would refuse it); remove the folder, or choose another --out");
@@ -497,7 +503,7 @@ int RunBatch(const BatchOptions& o) {
                                "; choose another --out, or --resume (rerun what differs)"
                                " or --force");
     }
-    if (const std::string strangers = Strangers(jobs, out, is_sweep); !strangers.empty()) {
+    if (const std::string strangers = Strangers(places, out, is_sweep); !strangers.empty()) {
       throw std::runtime_error(strangers +
                                "; choose another --out, or --force to write there anyway "
                                "(the tables will count them)");
@@ -586,20 +592,19 @@ int RunBatch(const BatchOptions& o) {
   // with --resume, what already finished stays
   RemoveStagingDirectories(out);
   std::vector<const Job*> todo;
+  size_t kept_failed = 0;  // (the runs kept that failed: the batch's exit says them as its own)
   for (const Job& job : jobs) {
-    if (!(o.resume && Finished(job))) todo.push_back(&job);
-  }
-  // (the runs kept that failed: the batch's exit says them as its own)
-  size_t kept_failed = 0;
-  if (o.resume) {
-    for (const Job& job : jobs) {
-      if (std::find(todo.begin(), todo.end(), &job) != todo.end()) continue;
-      try {
-        if (ReadRunSummary((job.dir / "summary.json").string()).status != "ok") ++kept_failed;
-      } catch (const std::exception&) {
-        ++kept_failed;
-      }
+    if (!(o.resume && Finished(job))) {
+      todo.push_back(&job);
+      continue;
     }
+    try {
+      if (ReadRunSummary((job.dir / "summary.json").string()).status != "ok") ++kept_failed;
+    } catch (const std::exception&) {
+      ++kept_failed;
+    }
+  }
+  if (o.resume) {
     const std::string of_them =
         kept_failed == 0 ? "" : " (" + std::to_string(kept_failed) + " of them failed)";
     std::fprintf(stderr, "resuming: %zu of %zu runs finished%s, %zu to run\n",

@@ -28,8 +28,9 @@ constexpr int kCbR = -9714, kCbG = -19070, kCbB = 28784;
 constexpr int kCrR = 28784, kCrG = -24103, kCrB = -4681;
 
 // a span of pixels in which `a` and `b` (`pixels` x 3 bytes, `pixels` even) differ, from the
-// start of the first chunk of 32 that differs to the end of the last ((0, 0) where none does):
-// its ends are even, as a chroma sample's pixel pairs are
+// start of the first chunk of 32 that differs to the end of the last ((pixels, 0), empty, where
+// none does: the span of two rows is then their spans' min and max): its ends are even, as a
+// chroma sample's pixel pairs are
 std::pair<int, int> Differing(const uint8_t* a, const uint8_t* b, int pixels) {
   constexpr int kChunk = 32;  // pixels compared at once
   static_assert(kChunk % 2 == 0);
@@ -39,7 +40,7 @@ std::pair<int, int> Differing(const uint8_t* a, const uint8_t* b, int pixels) {
     if (std::memcmp(a + 3 * first, b + 3 * first, 3 * n) != 0) break;
     first += n;
   }
-  if (first == pixels) return {0, 0};
+  if (first == pixels) return {pixels, 0};
   int last = pixels;
   while (last > first) {
     const int n = std::min(kChunk, last - first);
@@ -98,9 +99,8 @@ const std::vector<uint8_t>& Yuv420Frames::Convert(std::vector<uint8_t> rgb) {
       const auto [top0, top1] = Differing(rgb.data() + y * row, last_.data() + y * row, width_);
       const auto [bottom0, bottom1] =
           Differing(rgb.data() + (y + 1) * row, last_.data() + (y + 1) * row, width_);
-      if (top0 == top1 && bottom0 == bottom1) continue;
-      x0 = top0 == top1 ? bottom0 : bottom0 == bottom1 ? top0 : std::min(top0, bottom0);
-      x1 = top0 == top1 ? bottom1 : bottom0 == bottom1 ? top1 : std::max(top1, bottom1);
+      x0 = std::min(top0, bottom0), x1 = std::max(top1, bottom1);
+      if (x0 >= x1) continue;
     }
     ConvertSpan(rgb.data(), y, x0, x1);
   }

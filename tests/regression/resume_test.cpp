@@ -98,6 +98,10 @@ TEST(Resume, AKilledBatchResumedEndsWithTheUninterruptedResults) {
   WaitFor(killed, 2);
   ::kill(-pid, SIGKILL);
   Wait(pid);
+  // (and its runs gone too, not only the batch: a run still exiting holds its staging as live)
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (::kill(-pid, 0) == 0 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   const int before = Finished(killed);
   ASSERT_GE(before, 2);
   ASSERT_LT(before, 6);

@@ -133,7 +133,7 @@ target_compile_definitions(experiment PUBLIC TESTBED_VERSION="${PROJECT_VERSION}
 
 # sim/app/: the testbed command, batches, the regression gate, the report
 testbed_layer(app
-  SOURCES sim/app/batch.cpp sim/app/gate.cpp sim/app/report.cpp sim/app/set_up.cpp
+  SOURCES sim/app/batch.cpp sim/app/gate.cpp sim/app/report.cpp sim/app/run_command.cpp sim/app/set_up.cpp
     sim/app/source_paths.cpp sim/app/sweep.cpp sim/app/tables.cpp
   LINKS PUBLIC experiment)
 # the checkout's paths in a source of their own, outside the unity sources: every other compile is

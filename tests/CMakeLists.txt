@@ -72,6 +72,7 @@ testbed_add_test(case_tests integration
 add_dependencies(case_tests testbed)
 
 testbed_add_test(regression_tests regression
+  regression/batch_runs_test.cpp
   regression/case_figures_test.cpp
   regression/gate_test.cpp
   regression/golden_test.cpp

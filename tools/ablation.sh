@@ -5,11 +5,15 @@
 # swept. Writes RESULTS_DIR/<variant>/ (a batch each) and RESULTS_DIR/ablation.md (the table).
 # The table's figures need no push-free run, so the runs skip it (--no-push-free: a quarter
 # less to simulate; their summaries leave out the displacements and response times).
-#   tools/ablation.sh [RESULTS_DIR] [REPS]        (default: results/ablation, 10)
+# IDEAL_FROM: a batch's results folder (tools/paper.sh gives its six cases') whose runs of cases
+# III-V the ideal variant takes where they are its runs (`testbed batch --reuse`: the same resolved
+# scenario and repetition), instead of running them again.
+#   tools/ablation.sh [RESULTS_DIR] [REPS] [IDEAL_FROM]     (default: results/ablation, 10, none)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-results/ablation}"
 reps="${2:-10}"
+ideal_from="${3:-}"
 testbed="${TESTBED:-build/testbed}"  # (a test gives its own build's)
 [ -x "$testbed" ] || tools/setup.sh
 real=scenarios/profiles/realistic.yaml
@@ -66,6 +70,7 @@ for v in "${variants[@]}"; do
   rm -rf "$dir"
   echo "== $name"
   # a batch whose runs stopped (exit 3) is the table's figure ("-"); any other failure is not
+  [ "$name" = ideal ] && [ -n "$ideal_from" ] && opts+=(--reuse "$ideal_from")
   rc=0
   batch --out "$dir" "${opts[@]}" || rc=$?
   if [ "$rc" -ne 0 ] && [ "$rc" -ne 3 ]; then

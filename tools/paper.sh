@@ -20,8 +20,10 @@ build/testbed batch scenarios/isolated/voigt_wag.yaml scenarios/isolated/maxwell
   --sweep tasks.2.Kd=100,200,400,800,1800,3600 || status=$?
 build/testbed batch scenarios/human/*.yaml --reps 1 --jobs "$(nproc)" --out "$out/human" --force \
   || status=$?
+# (the board's figures are the circle's, the observer's, the laws' and the contact's: none is
+# against a push-free twin, so its runs skip it, as the ablation's do)
 build/testbed batch scenarios/case_*.yaml --reps 10 --jobs "$(nproc)" --out "$out/board" --force \
-  --no-timeseries --set board.contact=true || status=$?
-tools/ablation.sh "$out/ablation" 10 >/dev/null || status=$?
+  --no-timeseries --no-push-free --set board.contact=true || status=$?
+tools/ablation.sh "$out/ablation" 10 "$out" >/dev/null || status=$?
 build/testbed report "$out" --render-dir "$renders"
 exit "$status"

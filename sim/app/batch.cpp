@@ -20,6 +20,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/app/run_command.h"
 #include "sim/experiment/figures.h"
 #include "sim/experiment/results.h"
 #include "sim/experiment/run.h"
@@ -37,6 +38,10 @@ namespace {
 
 struct Job {
   std::vector<std::string> args;  // the whole command line
+  // ... as what it runs: the scenario read, prepared once for all its repetitions, and the options
+  std::shared_ptr<const Scenario> loaded;
+  std::shared_ptr<const PreparedRun> prepared;
+  RunCommand command;
   std::string label;
   std::string source;  // the scenario file as given
   std::string case_name;
@@ -64,19 +69,20 @@ void OnInterrupt(int) { g_interrupted = 1; }
 
 // a finished run: its summary is there, it ran the same resolved scenario and, where the job
 // wants them, has the figures against its push-free twin (a run of --no-push-free has not)
-bool Finished(const Job& job) {
-  if (!fs::exists(job.dir / "summary.json") || !fs::exists(job.dir / "scenario.yaml")) return false;
-  if (job.timeseries && !fs::exists(job.dir / TimeseriesFile(job.format))) return false;
-  std::ifstream in(job.dir / "scenario.yaml");
+// (in `dir`: the job's own, or where another batch ran the same run)
+bool FinishedIn(const Job& job, const fs::path& dir) {
+  if (!fs::exists(dir / "summary.json") || !fs::exists(dir / "scenario.yaml")) return false;
+  if (job.timeseries && !fs::exists(dir / TimeseriesFile(job.format))) return false;
+  std::ifstream in(dir / "scenario.yaml");
   std::stringstream recorded;
   recorded << in.rdbuf();
   if (recorded.str() != job.scenario) return false;
   if (!job.push_free) return true;
   try {
-    const RunSummary s = ReadRunSummary((job.dir / "summary.json").string());
+    const RunSummary s = ReadRunSummary((dir / "summary.json").string());
     // (a run with hands writes its twin's reference in its time series: q_ref columns)
     if (job.timeseries && !s.contacts.empty() &&
-        !HoldsText(job.dir / TimeseriesFile(job.format), "q_ref")) {
+        !HoldsText(dir / TimeseriesFile(job.format), "q_ref")) {
       return false;
     }
     // (a push that ended has its figures against the twin where the twin ran; one the run's end
@@ -86,6 +92,29 @@ bool Finished(const Job& job) {
   } catch (const std::exception&) {
     return false;  // run it again
   }
+}
+bool Finished(const Job& job) { return FinishedIn(job, job.dir); }
+
+// --reuse: the jobs whose run `from` holds in the same place, finished as the job would finish it
+// (the same resolved scenario, and what the job writes), copied into theirs; never one that
+// draws frames (they are not in the run's folder)
+std::set<const Job*> Reuse(const std::vector<Job>& jobs, const fs::path& out,
+                           const fs::path& from) {
+  std::set<const Job*> reused;
+  for (const Job& job : jobs) {
+    const fs::path there = from / job.dir.lexically_relative(out);
+    if (job.command.options.render.enabled || !FinishedIn(job, there)) continue;
+    const std::string staging = BeginAtomicDirectory(job.dir.string());
+    try {
+      fs::copy(there, staging, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+      CommitAtomicDirectory(staging, job.dir.string());
+    } catch (...) {
+      AbandonAtomicDirectory(staging);
+      throw;
+    }
+    reused.insert(&job);
+  }
+  return reused;
 }
 
 std::string Recorded(const fs::path& dir) {
@@ -274,6 +303,44 @@ pid_t Spawn(const Job& job, const fs::path& log) {
   return pid;
 }
 
+// whether this process runs one thread (a process of several is not forked: the child would
+// hold the others' locks and none of their threads)
+bool SingleThreaded() {
+  std::error_code ec;
+  size_t threads = 0;
+  for (fs::directory_iterator t("/proc/self/task", ec), end; !ec && t != end; t.increment(ec))
+    ++threads;
+  return !ec && threads == 1;
+}
+
+// starts the run as Spawn does, in a fork of this process: the same run as its command line's,
+// without the program's start (its libraries loaded, the scenario read, its model compiled: a
+// third of a short run's time). `lock`: the batch's lock, which the run does not hold.
+pid_t Fork(const Job& job, const fs::path& log, int lock) {
+  const int err = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (err < 0) throw std::runtime_error(log.string() + ": cannot create a run's log");
+  std::fflush(nullptr);  // (nothing of ours said twice)
+  const pid_t pid = ::fork();
+  if (pid != 0) {
+    ::close(err);
+    if (pid < 0) throw std::runtime_error("cannot start a run (fork)");
+    return pid;
+  }
+  // the run, as `testbed run` with the job's command line would do it
+  ::signal(SIGINT, SIG_DFL);
+  ::close(lock);
+  ::dup2(err, STDERR_FILENO);
+  ::close(err);
+  int code = 1;
+  try {
+    code = RunOnce(*job.loaded, job.command, job.prepared.get());
+  } catch (const std::exception& e) {
+    code = SayError(e);
+  }
+  std::fflush(nullptr);
+  ::_exit(code);  // (the batch's own state is not this process's to tear down)
+}
+
 // what a run said on its standard error: passed on to ours, and its last line (the reason of a
 // failure: "error: ...")
 std::string PassOn(const fs::path& log) {
@@ -311,6 +378,7 @@ class BatchLock {
     }
   }
   ~BatchLock() { ::close(fd_); }
+  int fd() const { return fd_; }
   BatchLock(const BatchLock&) = delete;
   BatchLock& operator=(const BatchLock&) = delete;
 
@@ -323,6 +391,17 @@ class BatchLock {
 
 int RunBatch(const BatchOptions& o) {
   const fs::path out = fs::absolute(o.out_dir).lexically_normal();
+  const fs::path reuse = o.reuse.empty() ? fs::path() : fs::absolute(o.reuse).lexically_normal();
+  if (!reuse.empty()) {
+    std::error_code ec;
+    if (!fs::is_directory(reuse, ec)) {
+      throw ScenarioError("--reuse '" + o.reuse + "': no such folder; expected a batch's results");
+    }
+    if (fs::equivalent(reuse, out, ec)) {
+      throw ScenarioError("--reuse '" + o.reuse +
+                          "': the batch's own --out; --resume keeps the runs finished there");
+    }
+  }
   for (size_t i = 0; i < o.sweep.size(); ++i) {
     for (size_t j = 0; j < i; ++j) {
       if (o.sweep[i].key == o.sweep[j].key) {
@@ -392,9 +471,11 @@ int RunBatch(const BatchOptions& o) {
     const fs::path dir = is_sweep ? out / PointDirectoryName(p) : out;
     for (const std::string& path : o.scenarios) {
       Scenario s;
+      std::shared_ptr<const PreparedRun> prepared;
       try {
         s = LoadScenario(path, overrides);
-        CheckScenario(s);  // (a run's configuration error is the batch's, before anything runs)
+        // (a run's configuration error is the batch's, before anything runs)
+        prepared = PrepareRun(s);
       } catch (const std::exception& e) {
         // (every file's errors at once: one fixed a try is slow work for a batch of copies)
         std::string generic = e.what(), value;
@@ -415,14 +496,19 @@ int RunBatch(const BatchOptions& o) {
         }
         continue;
       }
+      // the scenario as the runs' command line reads it (the file by its absolute path, each
+      // --set without its origin), once for all their repetitions
+      const std::string absolute = fs::absolute(path).lexically_normal().string();
+      std::vector<std::string> sets;
+      for (const std::string& set : overrides) sets.push_back(SplitOrigin(set).second);
+      const auto loaded = std::make_shared<const Scenario>(LoadScenario(absolute, sets));
       for (int r = 0; r < o.reps; ++r) {
         Job job;
-        job.args = {o.executable,      "run",        fs::absolute(path).lexically_normal().string(),
-                    "--out",           dir.string(), "--rep",
-                    std::to_string(r), "--quiet"};
-        for (const std::string& set : overrides) {  // checked here: the runs need no origin
+        job.args = {o.executable, "run",   absolute,          "--out",
+                    dir.string(), "--rep", std::to_string(r), "--quiet"};
+        for (const std::string& set : sets) {  // checked here: the runs need no origin
           job.args.push_back("--set");
-          job.args.push_back(SplitOrigin(set).second);
+          job.args.push_back(set);
         }
         // (a resumed batch replaces what it runs again: a run of another scenario there)
         if (o.force || o.resume) job.args.push_back("--force");
@@ -439,6 +525,18 @@ int RunBatch(const BatchOptions& o) {
           job.args.push_back("--render");
           job.args.insert(job.args.end(), o.render_args.begin(), o.render_args.end());
         }
+        job.loaded = loaded;
+        job.prepared = prepared;
+        RunOptions& run = job.command.options;
+        run.out_dir = dir.string();
+        run.rep = r;
+        run.write_timeseries = o.timeseries;
+        run.timeseries_format = o.timeseries_format;
+        run.push_free = o.push_free;
+        run.render = o.render;
+        run.render.enabled = !o.render_args.empty() && (r == 0 || o.render_all);
+        job.command.force = o.force || o.resume;
+        job.command.quiet = true;
         job.rep = r;
         job.dir = RunDirectory(dir, s.case_name, r);
         job.label = (is_sweep ? PointDirectoryName(p) + "/" : "") + CaseDirectoryName(s.case_name) +
@@ -548,6 +646,15 @@ int RunBatch(const BatchOptions& o) {
     }
   };
 
+  // --reuse: the runs another batch made, copied (said, with how many)
+  auto reuse_runs = [&] {
+    if (reuse.empty()) return std::set<const Job*>();
+    const std::set<const Job*> reused = Reuse(jobs, out, reuse);
+    std::fprintf(stderr, "reused: %zu of %zu runs from %s\n", reused.size(), jobs.size(),
+                 reuse.string().c_str());
+    return reused;
+  };
+
   // emitted: one command per line, for another engine
   if (!o.emit_jobs.empty()) {
     CheckJobListPath(o.emit_jobs);  // (before anything is written)
@@ -558,11 +665,12 @@ int RunBatch(const BatchOptions& o) {
     make_render_dir(out_existed);  // (the jobs' frames go there: checked as for a run here)
     drop_replaced();
     write_sweep();
+    const std::set<const Job*> reused = reuse_runs();
     // with --resume, the runs that have not finished alone
     std::string lines;
     size_t emitted = 0;
     for (const Job& job : jobs) {
-      if (o.resume && Finished(job)) continue;
+      if (reused.count(&job) || (o.resume && Finished(job))) continue;
       for (size_t i = 0; i < job.args.size(); ++i) {
         if (i > 0) lines += ' ';
         lines += ShellQuote(job.args[i]);
@@ -591,10 +699,11 @@ int RunBatch(const BatchOptions& o) {
 
   // with --resume, what already finished stays
   RemoveStagingDirectories(out);
+  const std::set<const Job*> reused = reuse_runs();
   std::vector<const Job*> todo;
   size_t kept_failed = 0;  // (the runs kept that failed: the batch's exit says them as its own)
   for (const Job& job : jobs) {
-    if (!(o.resume && Finished(job))) {
+    if (!reused.count(&job) && !(o.resume && Finished(job))) {
       todo.push_back(&job);
       continue;
     }
@@ -624,6 +733,8 @@ int RunBatch(const BatchOptions& o) {
   fs::create_directories(logs);
   auto log_of = [&logs](pid_t pid) { return logs / (std::to_string(pid) + ".stderr"); };
   size_t started = 0;
+  // the runs forked from this process where it can be (one thread), or else started anew
+  const bool forked = SingleThreaded();
   size_t next = 0, done = 0, failed = 0, untracked = 0;
   while (done < todo.size()) {
     while (!g_interrupted && running.size() < static_cast<size_t>(std::max(1, o.jobs)) &&
@@ -633,7 +744,7 @@ int RunBatch(const BatchOptions& o) {
       const fs::path summary = todo[next]->dir / "summary.json";
       todo[next]->summary_before.reset();
       if (fs::exists(summary)) todo[next]->summary_before = fs::last_write_time(summary, ec);
-      const pid_t pid = Spawn(*todo[next], log);
+      const pid_t pid = forked ? Fork(*todo[next], log, lock.fd()) : Spawn(*todo[next], log);
       fs::rename(log, log_of(pid));
       running[pid] = todo[next];
       ++next;

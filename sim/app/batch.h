@@ -1,5 +1,6 @@
-// Batches: every scenario x repetition (x sweep point) as a separate `testbed run` process,
-// N at a time, then the tables.
+// Batches: every scenario x repetition (x sweep point) as a process of its own, N at a time, then
+// the tables. Each run is its `testbed run` command line's run, forked from the batch with its
+// scenario read and its model built once for all its repetitions.
 //
 // A run is a self-contained unit (one scenario, one seed, one output directory), so the same
 // command lines can be run by any engine: `--emit-jobs FILE` writes them, one per line, instead
@@ -20,6 +21,7 @@
 #include "sim/app/tables.h"
 #include "sim/experiment/scenario.h"
 #include "sim/experiment/trace.h"
+#include "sim/render/renderer.h"
 
 namespace sim {
 
@@ -32,10 +34,13 @@ struct BatchOptions {
   std::vector<SweepParameter> sweep;     // the grid is their product
   std::string emit_jobs;                 // if set: write the command lines here, run nothing
   std::vector<std::string> render_args;  // if set: `testbed run` rendering options, for rep 0
+  RenderOptions render;                  // ... as the runs read them (their folder absolute)
   bool render_all = false;               // ... or for every repetition
   std::string render_dir;  // where the runs' frames go: made once every job is checked, before
                            // any runs (a folder that cannot be made stops the batch, not each run)
   bool resume = false;     // skip the runs already finished with the same resolved scenario
+  std::string reuse;       // copy the runs that this folder holds in the same place, finished as
+                           // these would finish (the same resolved scenario), instead of running
   bool force = false;      // run even where out_dir holds runs this batch would mix with
   bool timeseries = true;  // false: the runs write no time series (--no-timeseries)
   bool push_free = true;   // false: the runs skip their push-free twin (--no-push-free)

@@ -31,6 +31,7 @@
 #include "sim/app/batch.h"
 #include "sim/app/gate.h"
 #include "sim/app/report.h"
+#include "sim/app/run_command.h"
 #include "sim/experiment/output_keys.h"
 #include "sim/experiment/profile.h"
 #include "sim/experiment/results.h"
@@ -144,7 +145,8 @@ int main(int argc, char** argv) {
       "Null-space compliance testbed: a redundant arm (by default the KUKA LBR iiwa 14) in MuJoCo"};
   app.require_subcommand(1);
 
-  std::string scenario_path, out_dir = "results", scene_out, emit_jobs, sweep_file, baseline, junit;
+  std::string scenario_path, out_dir = "results", scene_out, emit_jobs, sweep_file, baseline, junit,
+                             reuse;
   std::vector<std::string> overrides, scenarios, sweeps;
   std::string profile;
   std::vector<std::string> profiles;  // (as given: once at most)
@@ -237,6 +239,11 @@ int main(int argc, char** argv) {
                    "write the run commands to FILE, one per line, and run nothing")
       ->check(kNonEmpty);
   batch->add_flag("--resume", resume, "keep the runs that already finished, run the others");
+  batch
+      ->add_option("--reuse", reuse,
+                   "copy the runs that DIR (another batch's --out) holds in the same place, where "
+                   "they ran the same scenario with what these runs write, instead of running them")
+      ->check(kNonEmpty);
   batch->add_flag("--no-jitter", no_jitter,
                   "the pushes' start, size and direction as the files write them, in every "
                   "repetition (not jittered within repetitions.jitter)");
@@ -390,24 +397,17 @@ int main(int argc, char** argv) {
     if (*run) {
       if (*seed_opt) overrides.push_back("--seed\tsimulation.seed=" + std::to_string(seed));
       const sim::Scenario s = sim::LoadScenario(scenario_path, overrides);
-      if (!force) sim::RefuseOtherScenario(s, out_dir, rep);
-      sim::RunOptions options;
-      options.out_dir = out_dir;
-      options.rep = rep;
-      options.render = render_options;
-      options.render.enabled = render;
-      options.write_timeseries = !no_timeseries;
-      options.push_free = !no_push_free;
-      options.timeseries_format = TimeseriesFormatNamed(timeseries_format);
-      const sim::RunResult r = sim::RunScenario(s, options);
-      if (!quiet || !r.ok() || !r.summary.tracked()) {
-        std::printf("%s rep_%02d: %s%s  circle error rms %.3g m, max %.3g m  -> %s\n",
-                    sim::CaseDirectoryName(s.case_name).c_str(), rep, r.status.c_str(),
-                    r.summary.tracked() || !r.ok() ? "" : (", " + r.summary.tracking).c_str(),
-                    r.summary.figures.circle_error_rms_m, r.summary.figures.circle_error_max_m,
-                    r.directory.c_str());
-      }
-      return r.ok() ? 0 : 3;
+      sim::RunCommand command;
+      command.force = force;
+      command.quiet = quiet;
+      command.options.out_dir = out_dir;
+      command.options.rep = rep;
+      command.options.render = render_options;
+      command.options.render.enabled = render;
+      command.options.write_timeseries = !no_timeseries;
+      command.options.push_free = !no_push_free;
+      command.options.timeseries_format = TimeseriesFormatNamed(timeseries_format);
+      return sim::RunOnce(s, command);
     }
     if (*batch) {
       sim::BatchOptions options;
@@ -422,12 +422,15 @@ int main(int argc, char** argv) {
       }
       options.emit_jobs = emit_jobs;
       options.resume = resume;
+      options.reuse = reuse;
       options.force = force;
       options.timeseries = !no_timeseries;
       options.push_free = !no_push_free;
       options.timeseries_format = TimeseriesFormatNamed(timeseries_format);
       if (render || render_all) {
         options.render_args = render_args;
+        options.render = render_options;
+        options.render.dir = std::filesystem::absolute(render_dir).string();
         options.render_all = render_all;
         options.render_dir = render_dir;
       }
@@ -464,11 +467,8 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
-  } catch (const std::exception& e) {  // (a scenario's errors, one a line)
-    std::istringstream lines(e.what());
-    for (std::string line; std::getline(lines, line);)
-      std::fprintf(stderr, "error: %s\n", line.c_str());
-    return 2;
+  } catch (const std::exception& e) {
+    return sim::SayError(e);
   }
   return 1;
 }

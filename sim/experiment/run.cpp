@@ -107,18 +107,33 @@ std::string SceneXml(const Scenario& s, const controller::RobotModel& robot) {
   return WithContactParameters(xml, m.get());
 }
 
-namespace {
-
-// what a run needs before it simulates; every configuration error thrown here, as the scenario's
-struct Prepared {
+// every configuration error thrown where it is built, as the scenario's
+struct PreparedRun {
   controller::RobotModel robot;  // as the controller sees it
   Eigen::Vector3d p0;            // the tip's start
   std::unique_ptr<controller::Trajectory> reference;
   Plant plant;  // and the robot as it is simulated
+  // the frames it was built for: whether they are drawn, and their size
+  bool drawn = false;
+  int width = 0, height = 0;
 };
 
-Prepared Prepare(const Scenario& s, const RenderOptions& render) {
-  Prepared p;
+namespace {
+
+// what a run with the frames' options `render` may use (the size sets the model's offscreen
+// buffer, drawn or not)
+bool PreparedFor(const PreparedRun& p, const RenderOptions& render) {
+  return p.drawn == render.enabled && p.width == render.width && p.height == render.height;
+}
+
+}  // namespace
+
+std::shared_ptr<const PreparedRun> PrepareRun(const Scenario& s, const RenderOptions& render) {
+  auto prepared = std::make_shared<PreparedRun>();
+  PreparedRun& p = *prepared;
+  p.drawn = render.enabled;
+  p.width = render.width;
+  p.height = render.height;
   p.robot = controller::LoadUrdf(s.robot.urdf, s.robot.tool_link);
   controller::RobotData data(p.robot);
   p.p0 = StartTip(s, p.robot, &data);
@@ -140,16 +155,16 @@ Prepared Prepare(const Scenario& s, const RenderOptions& render) {
   } catch (const controller::ParameterError& e) {
     s.Fail(e.Within("hands").key(), e.what());
   }
-  return p;
+  return prepared;
 }
 
-}  // namespace
+void CheckScenario(const Scenario& s) { PrepareRun(s); }
 
-void CheckScenario(const Scenario& s) { Prepare(s, RenderOptions{}); }
-
-RunResult RunScenario(const Scenario& s, const RunOptions& options) {
+RunResult RunScenario(const Scenario& s, const RunOptions& options, const PreparedRun* given) {
   const auto wall_start = std::chrono::steady_clock::now();
-  const Prepared prepared = Prepare(s, options.render);
+  std::shared_ptr<const PreparedRun> own;
+  if (given == nullptr || !PreparedFor(*given, options.render)) own = PrepareRun(s, options.render);
+  const PreparedRun& prepared = own ? *own : *given;
   const controller::RobotModel& robot = prepared.robot;
   const Eigen::Vector3d& p0 = prepared.p0;
   const controller::Trajectory* const reference = prepared.reference.get();

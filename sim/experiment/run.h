@@ -6,6 +6,7 @@
 // scenario.yaml, summary.json.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -46,12 +47,24 @@ std::string SceneXml(const Scenario& s, const controller::RobotModel& robot);
 // Pushes of repetition `rep`: start times, magnitudes and directions jittered from the seed.
 std::vector<PushSpec> JitteredPushes(const Scenario& s, uint64_t seed);
 
-// Throws what RunScenario would throw on its configuration (a model that does not load, a path
-// the arm cannot reach, a push on a body the scene lacks) without simulating anything.
+// What a run of a scenario needs before it simulates: the robot as the controller sees it, the
+// tip's start, the reference and the simulated plant (its compiled model). It depends on the
+// scenario and on whether, and how large, frames are drawn; not on the repetition. A batch builds
+// it once for a scenario's repetitions and each run it starts uses it (batch.h).
+struct PreparedRun;
+
+// Builds it. Throws what RunScenario would throw on its configuration (a model that does not
+// load, a path the arm cannot reach, a push on a body the scene lacks) without simulating.
+std::shared_ptr<const PreparedRun> PrepareRun(const Scenario& s, const RenderOptions& render = {});
+
+// The same, the preparation dropped.
 void CheckScenario(const Scenario& s);
 
 // Runs a scenario headless. Throws on configuration errors (bad model, bad scenario) before
 // anything is simulated or written; a run that fails while simulating returns its status.
-RunResult RunScenario(const Scenario& s, const RunOptions& options);
+// `prepared`: PrepareRun's of the same scenario, used where it was built for the run's frames (or
+// their absence); otherwise the run prepares its own. The run is the same either way.
+RunResult RunScenario(const Scenario& s, const RunOptions& options,
+                      const PreparedRun* prepared = nullptr);
 
 }  // namespace sim

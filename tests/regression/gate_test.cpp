@@ -1125,10 +1125,9 @@ TEST(Batch, AResumedOrForcedRunReplacesTheLastOneWhole) {
   }
   // a run killed while it simulates, in place of an ok one: its record alone is left
   const std::string killer =
-      "for i in $(seq 100); do pkill -KILL -f -- '--out " + out.string() +
-      " --re[p] 0' && break; sleep 0.1; done";  // ([p]: not this shell's own line)
+      "batch=$!; for i in $(seq 100); do pkill -KILL -P $batch && break; sleep 0.1; done";
   o = Shell(Batch(one, 1, out, "--set simulation.duration_s=400 --force") + " & " + killer +
-            "; wait $!");
+            "; wait $batch");
   EXPECT_EQ(o.code, 3) << o.output;
   const nlohmann::json killed =
       testing_support::ReadJson((out / "case_I" / "rep_00" / "summary.json").string());

@@ -1,0 +1,147 @@
+// A batch's runs: each is the run its command line makes (the batch forks them, an engine of
+// emitted jobs starts them anew), and --reuse takes another batch's runs where they are the same.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "sim/experiment/run_summary.h"
+#include "support/process.h"
+#include "support/source_paths.h"
+
+namespace batch_runs_test {
+
+namespace fs = std::filesystem;
+
+using testing_support::Outcome;
+using testing_support::Shell;
+using testing_support::Slurp;
+
+const std::string kSource = testing_support::kSourceDir;
+const std::string kTestbed = testing_support::kTestbedBinary;
+// two cases, short: case I without pushes, case III with them
+const std::string kTwo = kSource + "/scenarios/case_1.yaml " + kSource + "/scenarios/case_3.yaml";
+const std::string kShort = " --set simulation.duration_s=4 --jobs 2 ";
+
+fs::path Fresh(const std::string& name) {
+  const fs::path dir = testing_support::TempPath(name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+Outcome Batch(const std::string& scenarios, int reps, const fs::path& out,
+              const std::string& extra = "") {
+  return Shell(kTestbed + " batch " + scenarios + " --reps " + std::to_string(reps) + kShort +
+               "--out " + out.string() + " " + extra);
+}
+
+// the run's summary without its timing
+nlohmann::json Figures(const fs::path& run) {
+  nlohmann::json j = testing_support::ReadJson((run / "summary.json").string());
+  for (const std::string& timing : sim::kTimingKeys) j.erase(timing);
+  return j;
+}
+
+// every file of a run the batch made is the one its emitted command line makes, a profile and a
+// --set among its options (a run's scenario as its command line reads it: the file by its
+// absolute path, the values without their origins)
+TEST(Batch, ItsRunsAreTheRunsOfTheirCommandLines) {
+  const fs::path builtin = Fresh("runs_builtin"), emitted = Fresh("runs_emitted");
+  const fs::path jobs = testing_support::TempPath("runs.jobs");
+  const std::string options =
+      "--profile " + kSource +
+      "/scenarios/profiles/realistic.yaml:latency --set tasks.0.gain_per_s=45";
+  ASSERT_EQ(Batch(kTwo, 2, builtin, options).code, 0);
+  ASSERT_EQ(Batch(kTwo, 2, emitted, options + " --emit-jobs " + jobs.string()).code, 0);
+  const Outcome ran = Shell("bash " + jobs.string());
+  ASSERT_EQ(ran.code, 0) << ran.output;
+  for (const char* run : {"case_I/rep_00", "case_I/rep_01", "case_III/rep_00", "case_III/rep_01"}) {
+    for (const char* file : {"timeseries.csv", "whiteboard.png", "scenario.yaml"}) {
+      EXPECT_TRUE(Slurp(builtin / run / file) == Slurp(emitted / run / file)) << run << " " << file;
+    }
+    EXPECT_EQ(Figures(builtin / run), Figures(emitted / run)) << run;
+  }
+  EXPECT_NE(Slurp(builtin / "case_III/rep_00/scenario.yaml").find("gain_per_s: 45"),
+            std::string::npos);
+  fs::remove(jobs);
+}
+
+// --reuse copies each run that another batch's folder holds in the same place where it ran the
+// same scenario with what this batch's runs write, and runs the others
+TEST(Reuse, CopiesTheRunsOfTheSameScenarioAndRunsTheOthers) {
+  const fs::path from = Fresh("reuse_from"), out = Fresh("reuse_out");
+  ASSERT_EQ(Batch(kTwo, 2, from).code, 0);
+  const Outcome o = Batch(kTwo, 3, out, "--no-timeseries --reuse " + from.string());
+  ASSERT_EQ(o.code, 0) << o.output;
+  EXPECT_NE(o.output.find("reused: 4 of 6 runs from " + from.string()), std::string::npos)
+      << o.output;
+  EXPECT_NE(o.output.find("2 runs, 0 failed"), std::string::npos) << o.output;
+  for (const char* run : {"case_I/rep_00", "case_I/rep_01", "case_III/rep_00", "case_III/rep_01"}) {
+    EXPECT_EQ(Slurp(out / run / "summary.json"), Slurp(from / run / "summary.json")) << run;
+  }
+  // the third repetition ran, as its own (no time series)
+  EXPECT_TRUE(fs::exists(out / "case_III/rep_02/summary.json"));
+  EXPECT_FALSE(fs::exists(out / "case_III/rep_02/timeseries.csv"));
+  EXPECT_NE(Slurp(out / "summary.csv").find("\nIII,3,0,"), std::string::npos);
+
+  // not another scenario's runs
+  const fs::path other = Fresh("reuse_other");
+  const Outcome changed =
+      Batch(kTwo, 2, other, "--set tasks.0.gain_per_s=40 --reuse " + from.string());
+  ASSERT_EQ(changed.code, 0) << changed.output;
+  EXPECT_NE(changed.output.find("reused: 0 of 4 runs"), std::string::npos) << changed.output;
+  EXPECT_NE(Figures(other / "case_I/rep_00"), Figures(from / "case_I/rep_00"));
+}
+
+// a run is reused only where it has what the batch's run would write: a time series if it
+// writes one, the figures against the push-free twin if it runs it (a run without pushes needs
+// none), the frames never (they are not in the run's folder)
+TEST(Reuse, OnlyARunThatHasWhatTheBatchsRunWouldWrite) {
+  const fs::path bare = Fresh("reuse_bare");
+  ASSERT_EQ(Batch(kTwo, 1, bare, "--no-timeseries --no-push-free").code, 0);
+  const Outcome series =
+      Batch(kTwo, 1, Fresh("reuse_series"), "--no-push-free --reuse " + bare.string());
+  EXPECT_NE(series.output.find("reused: 0 of 2 runs"), std::string::npos) << series.output;
+  const Outcome twin =
+      Batch(kTwo, 1, Fresh("reuse_twin"), "--no-timeseries --reuse " + bare.string());
+  EXPECT_NE(twin.output.find("reused: 1 of 2 runs"), std::string::npos) << twin.output;  // case I
+  const fs::path frames = Fresh("reuse_frames");
+  const Outcome drawn = Batch(kSource + "/scenarios/case_1.yaml", 2, frames / "results",
+                              "--no-timeseries --no-push-free --render --size 64x48 --render-dir " +
+                                  (frames / "renders").string() + " --reuse " + bare.string());
+  ASSERT_EQ(drawn.code, 0) << drawn.output;
+  EXPECT_NE(drawn.output.find("reused: 0 of 2 runs"), std::string::npos) << drawn.output;
+  EXPECT_TRUE(fs::exists(frames / "renders/case_I/overview/frame_00000.png"));
+}
+
+// a failed run reused is the batch's failure (exit 3), as a kept one is for --resume
+TEST(Reuse, AFailedRunReusedFailsTheBatch) {
+  const std::string failing = "--set robot.servo.kp=1e9 --set robot.servo.kd=1 ";
+  const fs::path from = Fresh("reuse_failed_from");
+  ASSERT_EQ(Batch(kSource + "/scenarios/case_1.yaml", 1, from, failing).code, 3);
+  const Outcome o = Batch(kSource + "/scenarios/case_1.yaml", 1, Fresh("reuse_failed"),
+                          failing + "--reuse " + from.string());
+  EXPECT_EQ(o.code, 3) << o.output;
+  EXPECT_NE(o.output.find("reused: 1 of 1 runs"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("and 1 failed runs kept"), std::string::npos) << o.output;
+}
+
+TEST(Reuse, ANoFolderOrTheBatchsOwnIsRefused) {
+  const fs::path out = Fresh("reuse_refused");
+  const Outcome none = Batch(kTwo, 1, out, "--reuse " + (out / "none").string());
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.output.find("--reuse '" + (out / "none").string() +
+                             "': no such folder; expected a batch's results"),
+            std::string::npos)
+      << none.output;
+  EXPECT_FALSE(fs::exists(out));
+  fs::create_directories(out);
+  const Outcome own = Batch(kTwo, 1, out, "--reuse " + out.string() + "/.");
+  EXPECT_EQ(own.code, 2);
+  EXPECT_NE(own.output.find("the batch's own --out; --resume keeps the runs finished there"),
+            std::string::npos)
+      << own.output;
+  EXPECT_FALSE(fs::exists(out / "case_I"));
+}
+
+}  // namespace batch_runs_test

@@ -38,9 +38,11 @@ namespace {
 
 struct Job {
   std::vector<std::string> args;  // the whole command line
-  // ... as what it runs: the scenario read, prepared once for all its repetitions, and the options
-  std::shared_ptr<const Scenario> loaded;
-  std::shared_ptr<const PreparedRun> prepared;
+  // ... as what it runs: the scenario's file by its absolute path, the --set values, the options;
+  // the jobs of one scenario (and sweep point) are one group, one after another
+  std::string file;
+  std::vector<std::string> sets;
+  size_t group = 0;
   RunCommand command;
   std::string label;
   std::string source;  // the scenario file as given
@@ -313,10 +315,34 @@ bool SingleThreaded() {
   return !ec && threads == 1;
 }
 
+// A job's scenario as its command line reads it, and its preparation for the runs that draw no
+// frames: made once for a group of jobs, as its first is started (none where that failed: the
+// run then reads it and says why, as its command line would).
+struct Ready {
+  size_t group = 0;
+  std::unique_ptr<const Scenario> scenario;
+  std::shared_ptr<const PreparedRun> prepared;
+};
+void MakeReady(const Job& job, const RenderOptions& frames, Ready* ready) {
+  if (ready->scenario && ready->group == job.group) return;
+  ready->group = job.group;
+  ready->scenario.reset();
+  ready->prepared.reset();
+  try {
+    auto s = std::make_unique<const Scenario>(LoadScenario(job.file, job.sets));
+    RenderOptions none = frames;
+    none.enabled = false;
+    ready->prepared = PrepareRun(*s, none);
+    ready->scenario = std::move(s);
+  } catch (const std::exception&) {
+    ready->prepared.reset();
+  }
+}
+
 // starts the run as Spawn does, in a fork of this process: the same run as its command line's,
 // without the program's start (its libraries loaded, the scenario read, its model compiled: a
 // third of a short run's time). `lock`: the batch's lock, which the run does not hold.
-pid_t Fork(const Job& job, const fs::path& log, int lock) {
+pid_t Fork(const Job& job, const Ready& ready, const fs::path& log, int lock) {
   const int err = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (err < 0) throw std::runtime_error(log.string() + ": cannot create a run's log");
   std::fflush(nullptr);  // (nothing of ours said twice)
@@ -333,7 +359,11 @@ pid_t Fork(const Job& job, const fs::path& log, int lock) {
   ::close(err);
   int code = 1;
   try {
-    code = RunOnce(*job.loaded, job.command, job.prepared.get());
+    if (ready.scenario) {
+      code = RunOnce(*ready.scenario, job.command, ready.prepared.get());
+    } else {
+      code = RunOnce(LoadScenario(job.file, job.sets), job.command);
+    }
   } catch (const std::exception& e) {
     code = SayError(e);
   }
@@ -442,6 +472,7 @@ int RunBatch(const BatchOptions& o) {
 
   // every job, each scenario and point checked before anything runs
   std::vector<Job> jobs;
+  size_t groups = 0;
   // the scenarios' errors, each once: one that a swept key's every value meets (a misspelt key)
   // is said once, with the values beside it
   struct Error {
@@ -471,11 +502,9 @@ int RunBatch(const BatchOptions& o) {
     const fs::path dir = is_sweep ? out / PointDirectoryName(p) : out;
     for (const std::string& path : o.scenarios) {
       Scenario s;
-      std::shared_ptr<const PreparedRun> prepared;
       try {
         s = LoadScenario(path, overrides);
-        // (a run's configuration error is the batch's, before anything runs)
-        prepared = PrepareRun(s);
+        CheckScenario(s);  // (a run's configuration error is the batch's, before anything runs)
       } catch (const std::exception& e) {
         // (every file's errors at once: one fixed a try is slow work for a batch of copies)
         std::string generic = e.what(), value;
@@ -496,12 +525,12 @@ int RunBatch(const BatchOptions& o) {
         }
         continue;
       }
-      // the scenario as the runs' command line reads it (the file by its absolute path, each
-      // --set without its origin), once for all their repetitions
+      // the scenario as the runs' command line reads it: the file by its absolute path, each --set
+      // without its origin
       const std::string absolute = fs::absolute(path).lexically_normal().string();
       std::vector<std::string> sets;
       for (const std::string& set : overrides) sets.push_back(SplitOrigin(set).second);
-      const auto loaded = std::make_shared<const Scenario>(LoadScenario(absolute, sets));
+      ++groups;
       for (int r = 0; r < o.reps; ++r) {
         Job job;
         job.args = {o.executable, "run",   absolute,          "--out",
@@ -525,8 +554,9 @@ int RunBatch(const BatchOptions& o) {
           job.args.push_back("--render");
           job.args.insert(job.args.end(), o.render_args.begin(), o.render_args.end());
         }
-        job.loaded = loaded;
-        job.prepared = prepared;
+        job.file = absolute;
+        job.sets = sets;
+        job.group = groups;
         RunOptions& run = job.command.options;
         run.out_dir = dir.string();
         run.rep = r;
@@ -733,8 +763,15 @@ int RunBatch(const BatchOptions& o) {
   fs::create_directories(logs);
   auto log_of = [&logs](pid_t pid) { return logs / (std::to_string(pid) + ".stderr"); };
   size_t started = 0;
-  // the runs forked from this process where it can be (one thread), or else started anew
+  // the runs of a scenario's repetitions forked from this process, which reads and prepares
+  // their scenario once, where it can be (one thread); a run alone in its group (a sweep point's
+  // one repetition) started anew: a fork of its own work costs more than a new process (the
+  // batch's pages it writes are copied, and the batch's that the work wrote after each fork:
+  // 100 points of a 10 ms run, 2.16 s started anew, 2.27 s forked, 2.47 s prepared here)
   const bool forked = SingleThreaded();
+  Ready ready;
+  std::map<size_t, size_t> in_group;  // the runs of each group to run
+  for (const Job* job : todo) ++in_group[job->group];
   size_t next = 0, done = 0, failed = 0, untracked = 0;
   while (done < todo.size()) {
     while (!g_interrupted && running.size() < static_cast<size_t>(std::max(1, o.jobs)) &&
@@ -744,7 +781,13 @@ int RunBatch(const BatchOptions& o) {
       const fs::path summary = todo[next]->dir / "summary.json";
       todo[next]->summary_before.reset();
       if (fs::exists(summary)) todo[next]->summary_before = fs::last_write_time(summary, ec);
-      const pid_t pid = forked ? Fork(*todo[next], log, lock.fd()) : Spawn(*todo[next], log);
+      pid_t pid = 0;
+      if (forked && in_group[todo[next]->group] > 1) {
+        MakeReady(*todo[next], o.render, &ready);
+        pid = Fork(*todo[next], ready, log, lock.fd());
+      } else {
+        pid = Spawn(*todo[next], log);
+      }
       fs::rename(log, log_of(pid));
       running[pid] = todo[next];
       ++next;

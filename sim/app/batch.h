@@ -1,6 +1,7 @@
 // Batches: every scenario x repetition (x sweep point) as a process of its own, N at a time, then
-// the tables. Each run is its `testbed run` command line's run, forked from the batch with its
-// scenario read and its model built once for all its repetitions.
+// the tables. Each run is its `testbed run` command line's run: forked from the batch, which reads
+// the scenario and builds its model once for all its repetitions, or, alone of its scenario,
+// started as that command line.
 //
 // A run is a self-contained unit (one scenario, one seed, one output directory), so the same
 // command lines can be run by any engine: `--emit-jobs FILE` writes them, one per line, instead

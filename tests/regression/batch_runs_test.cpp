@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "sim/experiment/run_summary.h"
@@ -51,7 +52,13 @@ TEST(Batch, ItsRunsAreTheRunsOfTheirCommandLines) {
   const std::string options =
       "--profile " + kSource +
       "/scenarios/profiles/realistic.yaml:latency --set tasks.0.gain_per_s=45";
-  ASSERT_EQ(Batch(kTwo, 2, builtin, options).code, 0);
+  // (the scenarios given as a user in the checkout gives them, by their relative paths)
+  const std::string relative = "cd " + kSource + " && ";
+  const std::string two = "scenarios/case_1.yaml scenarios/case_3.yaml";
+  ASSERT_EQ(Shell(relative + kTestbed + " batch " + two + " --reps 2" + kShort + "--out " +
+                  builtin.string() + " " + options)
+                .code,
+            0);
   ASSERT_EQ(Batch(kTwo, 2, emitted, options + " --emit-jobs " + jobs.string()).code, 0);
   const Outcome ran = Shell("bash " + jobs.string());
   ASSERT_EQ(ran.code, 0) << ran.output;
@@ -64,6 +71,53 @@ TEST(Batch, ItsRunsAreTheRunsOfTheirCommandLines) {
   EXPECT_NE(Slurp(builtin / "case_III/rep_00/scenario.yaml").find("gain_per_s: 45"),
             std::string::npos);
   fs::remove(jobs);
+}
+
+// and the first repetition's frames are its command line's run's (it prepares its own scene, one
+// that draws)
+TEST(Batch, ItsFramesAreTheFramesOfTheirCommandLinesRun) {
+  const fs::path builtin = Fresh("frames_builtin"), emitted = Fresh("frames_emitted");
+  const fs::path jobs = testing_support::TempPath("frames.jobs");
+  auto batch = [&](const fs::path& dir, const std::string& extra) {
+    return Shell(kTestbed + " batch " + kSource +
+                 "/scenarios/case_1.yaml --reps 2 --jobs 2 --set simulation.duration_s=1 --out " +
+                 (dir / "results").string() + " --render --size 64x48 --render-dir " +
+                 (dir / "renders").string() + extra);
+  };
+  ASSERT_EQ(batch(builtin, "").code, 0);
+  ASSERT_EQ(batch(emitted, " --emit-jobs " + jobs.string()).code, 0);
+  const Outcome ran = Shell("bash " + jobs.string());
+  ASSERT_EQ(ran.code, 0) << ran.output;
+  size_t frames = 0;
+  for (const auto& e : fs::recursive_directory_iterator(builtin / "renders")) {
+    if (e.path().extension() != ".png") continue;
+    ++frames;
+    const fs::path other = emitted / "renders" / e.path().lexically_relative(builtin / "renders");
+    EXPECT_TRUE(Slurp(e.path()) == Slurp(other)) << other;
+  }
+  EXPECT_EQ(frames, 30u);  // (1 s at 30 frames a second)
+  EXPECT_EQ(Figures(builtin / "results/case_I/rep_00"), Figures(emitted / "results/case_I/rep_00"));
+  fs::remove(jobs);
+}
+
+// a run that stops with an error before it writes its summary (here: its frames' folder is a
+// file) leaves a record whose status is what it said, as a run started anew would
+TEST(Batch, ARunsErrorIsItsRecordsStatus) {
+  const fs::path dir = Fresh("run_error");
+  fs::create_directories(dir / "renders");
+  std::ofstream(dir / "renders" / "case_I") << "not a folder\n";
+  const Outcome o = Shell(kTestbed + " batch " + kSource +
+                          "/scenarios/case_1.yaml --reps 2 --jobs 2 --set simulation.duration_s=1 "
+                          "--render --size 64x48 --render-dir " +
+                          (dir / "renders").string() + " --out " + (dir / "results").string());
+  EXPECT_EQ(o.code, 3) << o.output;
+  const nlohmann::json failed =
+      testing_support::ReadJson((dir / "results/case_I/rep_00/summary.json").string());
+  EXPECT_EQ(failed.at("status").get<std::string>(),
+            "error: filesystem error: cannot create directories: Not a directory [" +
+                (dir / "renders" / "case_I").string() + "]")
+      << failed;
+  EXPECT_EQ(Figures(dir / "results/case_I/rep_01").at("status"), "ok");
 }
 
 // --reuse copies each run that another batch's folder holds in the same place where it ran the

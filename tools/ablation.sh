@@ -4,7 +4,8 @@
 # all of them, the paper's own variants, and the elastic joints' assumed stiffness and damping
 # swept. Writes RESULTS_DIR/<variant>/ (a batch each) and RESULTS_DIR/ablation.md (the table).
 # The table's figures need no push-free run, so the runs skip it (--no-push-free: a quarter
-# less to simulate; their summaries leave out the displacements and response times).
+# less to simulate; their summaries leave out the displacements and response times, but for
+# the ideal runs taken from IDEAL_FROM, below, which keep theirs).
 # IDEAL_FROM: a batch's results folder (tools/paper.sh gives its six cases') whose runs of cases
 # III-V the ideal variant takes where they are its runs (`testbed batch --reuse`: the same resolved
 # scenario and repetition), instead of running them again.
@@ -16,6 +17,11 @@ reps="${2:-10}"
 ideal_from="${3:-}"
 testbed="${TESTBED:-build/testbed}"  # (a test gives its own build's)
 [ -x "$testbed" ] || tools/setup.sh
+if [ -n "$ideal_from" ] && [ ! -d "$ideal_from" ]; then
+  echo "tools/ablation.sh: IDEAL_FROM '$ideal_from': no such folder (a batch's results):" \
+    "nothing run, nothing replaced" >&2
+  exit 2
+fi
 real=scenarios/profiles/realistic.yaml
 paper=scenarios/profiles/paper_variants.yaml
 # name | --profile (or -) | extra --set options

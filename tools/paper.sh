@@ -11,8 +11,10 @@ tools/setup.sh
 out="${1:-results}"
 renders="${2:-renders}"
 status=0
+cases=0
 build/testbed batch scenarios/case_*.yaml --reps 10 --jobs "$(nproc)" --out "$out" --force \
-  --render --render-dir "$renders" --mp4 || status=$?
+  --render --render-dir "$renders" --mp4 || cases=$?
+status=$cases
 build/testbed batch scenarios/isolated/*.yaml --reps 1 --jobs "$(nproc)" --out "$out/isolated" --force \
   || status=$?
 build/testbed batch scenarios/isolated/voigt_wag.yaml scenarios/isolated/maxwell_wag.yaml \
@@ -24,6 +26,10 @@ build/testbed batch scenarios/human/*.yaml --reps 1 --jobs "$(nproc)" --out "$ou
 # against a push-free twin, so its runs skip it, as the ablation's do)
 build/testbed batch scenarios/case_*.yaml --reps 10 --jobs "$(nproc)" --out "$out/board" --force \
   --no-timeseries --no-push-free --set board.contact=true || status=$?
-tools/ablation.sh "$out/ablation" 10 "$out" >/dev/null || status=$?
+# (the ablation's ideal runs are the six cases' own, where their batch ran them: not where it
+# was refused (exit 2) and its folder still holds an earlier job's)
+ideal=()
+if [ "$cases" -eq 0 ] || [ "$cases" -eq 3 ]; then ideal=("$out"); fi
+tools/ablation.sh "$out/ablation" 10 "${ideal[@]}" >/dev/null || status=$?
 build/testbed report "$out" --render-dir "$renders"
 exit "$status"

@@ -98,17 +98,23 @@ bool FinishedIn(const Job& job, const fs::path& dir) {
 bool Finished(const Job& job) { return FinishedIn(job, job.dir); }
 
 // --reuse: the jobs whose run `from` holds in the same place, finished as the job would finish it
-// (the same resolved scenario, and what the job writes), copied into theirs; never one that
-// draws frames (they are not in the run's folder)
+// (the same resolved scenario, and what the job writes), copied into theirs: the files the job's
+// run writes (its summary as it is, with the figures against its twin where the source has them);
+// never one that draws frames (they are not in the run's folder)
 std::set<const Job*> Reuse(const std::vector<Job>& jobs, const fs::path& out,
                            const fs::path& from) {
   std::set<const Job*> reused;
   for (const Job& job : jobs) {
     const fs::path there = from / job.dir.lexically_relative(out);
     if (job.command.options.render.enabled || !FinishedIn(job, there)) continue;
+    std::vector<std::string> files = {"summary.json", "scenario.yaml", "whiteboard.png"};
+    if (job.timeseries) files.push_back(TimeseriesFile(job.format));
     const std::string staging = BeginAtomicDirectory(job.dir.string());
     try {
-      fs::copy(there, staging, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+      for (const std::string& file : files) {
+        std::error_code ec;  // (a run that stopped early may lack its whiteboard)
+        if (fs::exists(there / file, ec)) fs::copy_file(there / file, fs::path(staging) / file);
+      }
       CommitAtomicDirectory(staging, job.dir.string());
     } catch (...) {
       AbandonAtomicDirectory(staging);
@@ -346,14 +352,22 @@ pid_t Fork(const Job& job, const Ready& ready, const fs::path& log, int lock) {
   const int err = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (err < 0) throw std::runtime_error(log.string() + ": cannot create a run's log");
   std::fflush(nullptr);  // (nothing of ours said twice)
+  // (SIGINT held until the run has its own handling back: a Ctrl-C meanwhile stops it, as it
+  // stops a run started anew, not only the batch's copy of the flag)
+  sigset_t interrupt, before;
+  sigemptyset(&interrupt);
+  sigaddset(&interrupt, SIGINT);
+  sigprocmask(SIG_BLOCK, &interrupt, &before);
   const pid_t pid = ::fork();
   if (pid != 0) {
+    sigprocmask(SIG_SETMASK, &before, nullptr);
     ::close(err);
     if (pid < 0) throw std::runtime_error("cannot start a run (fork)");
     return pid;
   }
   // the run, as `testbed run` with the job's command line would do it
   ::signal(SIGINT, SIG_DFL);
+  sigprocmask(SIG_SETMASK, &before, nullptr);
   ::close(lock);
   ::dup2(err, STDERR_FILENO);
   ::close(err);
@@ -425,7 +439,9 @@ int RunBatch(const BatchOptions& o) {
   if (!reuse.empty()) {
     std::error_code ec;
     if (!fs::is_directory(reuse, ec)) {
-      throw ScenarioError("--reuse '" + o.reuse + "': no such folder; expected a batch's results");
+      throw ScenarioError("--reuse '" + o.reuse +
+                          "': " + (fs::exists(reuse, ec) ? "not a folder" : "no such folder") +
+                          "; expected a batch's results");
     }
     if (fs::equivalent(reuse, out, ec)) {
       throw ScenarioError("--reuse '" + o.reuse +
@@ -773,6 +789,7 @@ int RunBatch(const BatchOptions& o) {
   std::map<size_t, size_t> in_group;  // the runs of each group to run
   for (const Job* job : todo) ++in_group[job->group];
   size_t next = 0, done = 0, failed = 0, untracked = 0;
+  bool stopping = false;  // (the runs under way told to stop)
   while (done < todo.size()) {
     while (!g_interrupted && running.size() < static_cast<size_t>(std::max(1, o.jobs)) &&
            next < todo.size()) {
@@ -793,6 +810,11 @@ int RunBatch(const BatchOptions& o) {
       ++next;
     }
     if (g_interrupted && running.empty()) break;
+    // (interrupted while it started runs, not while it waited: they are stopped all the same)
+    if (g_interrupted && !stopping) {
+      for (const auto& [child, job] : running) ::kill(child, SIGTERM);
+      stopping = true;
+    }
     int status = 0;
     const pid_t pid = ::wait(&status);
     if (pid < 0) {

@@ -125,6 +125,7 @@ TEST(Batch, ARunsErrorIsItsRecordsStatus) {
 TEST(Reuse, CopiesTheRunsOfTheSameScenarioAndRunsTheOthers) {
   const fs::path from = Fresh("reuse_from"), out = Fresh("reuse_out");
   ASSERT_EQ(Batch(kTwo, 2, from).code, 0);
+  std::ofstream(from / "case_III/rep_00/notes.txt") << "a user's file beside the run\n";
   const Outcome o = Batch(kTwo, 3, out, "--no-timeseries --reuse " + from.string());
   ASSERT_EQ(o.code, 0) << o.output;
   EXPECT_NE(o.output.find("reused: 4 of 6 runs from " + from.string()), std::string::npos)
@@ -133,6 +134,11 @@ TEST(Reuse, CopiesTheRunsOfTheSameScenarioAndRunsTheOthers) {
   for (const char* run : {"case_I/rep_00", "case_I/rep_01", "case_III/rep_00", "case_III/rep_01"}) {
     EXPECT_EQ(Slurp(out / run / "summary.json"), Slurp(from / run / "summary.json")) << run;
   }
+  // (the files this batch's run writes: no time series, nothing else of the folder)
+  EXPECT_TRUE(fs::exists(out / "case_III/rep_00/whiteboard.png"));
+  EXPECT_TRUE(fs::exists(out / "case_III/rep_00/scenario.yaml"));
+  EXPECT_FALSE(fs::exists(out / "case_III/rep_00/timeseries.csv"));
+  EXPECT_FALSE(fs::exists(out / "case_III/rep_00/notes.txt"));
   // the third repetition ran, as its own (no time series)
   EXPECT_TRUE(fs::exists(out / "case_III/rep_02/summary.json"));
   EXPECT_FALSE(fs::exists(out / "case_III/rep_02/timeseries.csv"));
@@ -196,6 +202,11 @@ TEST(Reuse, ANoFolderOrTheBatchsOwnIsRefused) {
             std::string::npos)
       << own.output;
   EXPECT_FALSE(fs::exists(out / "case_I"));
+  std::ofstream(out / "file") << "not a folder\n";
+  const Outcome file = Batch(kTwo, 1, out, "--reuse " + (out / "file").string());
+  EXPECT_EQ(file.code, 2);
+  EXPECT_NE(file.output.find("': not a folder; expected a batch's results"), std::string::npos)
+      << file.output;
 }
 
 }  // namespace batch_runs_test

@@ -539,6 +539,22 @@ TEST(Ablation, ARefusedVariantStopsItBeforeAnythingIsReplaced) {
   EXPECT_FALSE(fs::exists(out / "ablation.md"));
 }
 
+// an IDEAL_FROM that is no folder is refused before anything is replaced, as a refused variant is
+TEST(Ablation, AnIdealFromThatIsNoFolderStopsItBeforeAnythingIsReplaced) {
+  const fs::path out = Fresh("ablation_ideal_from");
+  fs::create_directories(out / "ideal");
+  std::ofstream(out / "ideal" / "summary.csv") << "the last ablation's\n";
+  const Outcome o = Shell("TESTBED=" + kTestbed + " bash " + kSource + "/tools/ablation.sh " +
+                          out.string() + " 1 " + (out / "none").string());
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("IDEAL_FROM '" + (out / "none").string() +
+                          "': no such folder (a batch's results): nothing run, nothing replaced"),
+            std::string::npos)
+      << o.output;
+  EXPECT_EQ(Slurp(out / "ideal" / "summary.csv"), "the last ablation's\n");
+  EXPECT_FALSE(fs::exists(out / "ablation.md"));
+}
+
 // A run that fails before it can write its own summary (here: a push on a link the robot does
 // not have, found when the scene is built) is recorded by the batch with the reason it gave.
 // a push on a link the robot lacks is the batch's error (exit 2, the field named, nothing

@@ -37,22 +37,19 @@ namespace sim {
 namespace {
 
 struct Job {
-  std::vector<std::string> args;  // the whole command line
-  // ... as what it runs: the scenario's file by its absolute path, the --set values, the options;
-  // the jobs of one scenario (and sweep point) are one group, one after another
+  // what it runs: the scenario's file by its absolute path, the --set values, the options (its
+  // repetition, what it writes, its frames); the jobs of one scenario (and sweep point) are one
+  // group, one after another
   std::string file;
   std::vector<std::string> sets;
   size_t group = 0;
   RunCommand command;
+  std::vector<std::string> args;  // ... as a `testbed run` command line (CommandLine)
   std::string label;
   std::string source;  // the scenario file as given
   std::string case_name;
-  fs::path dir;  // the run's directory
-  int rep = 0;
-  std::string scenario;                              // its resolved scenario, as the run records it
-  bool timeseries = true;                            // the run writes its time series ...
-  TimeseriesFormat format = TimeseriesFormat::kCsv;  // ... in this format
-  bool push_free = true;                             // ... and runs its push-free twin
+  fs::path dir;          // the run's directory
+  std::string scenario;  // its resolved scenario, as the run records it
   // when it was started: the write time of the summary.json its directory held (none: none)
   mutable std::optional<fs::file_time_type> summary_before;
 };
@@ -73,18 +70,19 @@ void OnInterrupt(int) { g_interrupted = 1; }
 // wants them, has the figures against its push-free twin (a run of --no-push-free has not)
 // (in `dir`: the job's own, or where another batch ran the same run)
 bool FinishedIn(const Job& job, const fs::path& dir) {
+  const RunOptions& run = job.command.options;
+  const std::string timeseries = TimeseriesFile(run.timeseries_format);
   if (!fs::exists(dir / "summary.json") || !fs::exists(dir / "scenario.yaml")) return false;
-  if (job.timeseries && !fs::exists(dir / TimeseriesFile(job.format))) return false;
+  if (run.write_timeseries && !fs::exists(dir / timeseries)) return false;
   std::ifstream in(dir / "scenario.yaml");
   std::stringstream recorded;
   recorded << in.rdbuf();
   if (recorded.str() != job.scenario) return false;
-  if (!job.push_free) return true;
+  if (!run.push_free) return true;
   try {
     const RunSummary s = ReadRunSummary((dir / "summary.json").string());
     // (a run with hands writes its twin's reference in its time series: q_ref columns)
-    if (job.timeseries && !s.contacts.empty() &&
-        !HoldsText(dir / TimeseriesFile(job.format), "q_ref")) {
+    if (run.write_timeseries && !s.contacts.empty() && !HoldsText(dir / timeseries, "q_ref")) {
       return false;
     }
     // (a push that ended has its figures against the twin where the twin ran; one the run's end
@@ -106,9 +104,11 @@ std::set<const Job*> Reuse(const std::vector<Job>& jobs, const fs::path& out,
   std::set<const Job*> reused;
   for (const Job& job : jobs) {
     const fs::path there = from / job.dir.lexically_relative(out);
-    if (job.command.options.render.enabled || !FinishedIn(job, there)) continue;
+    const RunOptions& run = job.command.options;
+    if (run.render.enabled) continue;  // (its frames are not in the run's folder)
+    if (!FinishedIn(job, there)) continue;
     std::vector<std::string> files = {"summary.json", "scenario.yaml", "whiteboard.png"};
-    if (job.timeseries) files.push_back(TimeseriesFile(job.format));
+    if (run.write_timeseries) files.push_back(TimeseriesFile(run.timeseries_format));
     const std::string staging = BeginAtomicDirectory(job.dir.string());
     try {
       for (const std::string& file : files) {
@@ -240,11 +240,12 @@ void RecordCrash(const Job& job, int status, const std::string& said) {
                 (reason.empty() ? "" : " (" + reason + ")")
           : "error: " +
                 (reason.empty() ? "exit code " + std::to_string(WEXITSTATUS(status)) : reason);
-  record.rep = job.rep;
+  const int rep = job.command.options.rep;
+  record.rep = rep;
   record.case_name = job.case_name;
   try {  // (the seed it ran with, as a run records its own)
-    record.seed = YAML::Load(job.scenario)["simulation"]["seed"].as<uint64_t>() +
-                  static_cast<uint64_t>(job.rep);
+    record.seed =
+        YAML::Load(job.scenario)["simulation"]["seed"].as<uint64_t>() + static_cast<uint64_t>(rep);
   } catch (const YAML::Exception&) {
   }
   // in place of the whole directory: nothing of an earlier run stays beside the record
@@ -292,6 +293,27 @@ void CheckJobListPath(const std::string& path) {
     throw ScenarioError(option + "cannot write into " + parent.string() +
                         " (no such folder, or not writable)");
   }
+}
+
+// the job's `testbed run` command line, the options its run is given (`render_args`: the frames'
+// options as the batch was given them, for a run that draws them)
+std::vector<std::string> CommandLine(const std::string& executable, const Job& job,
+                                     const std::vector<std::string>& render_args) {
+  const RunOptions& run = job.command.options;
+  std::vector<std::string> args = {
+      executable, "run", job.file, "--out", run.out_dir, "--rep", std::to_string(run.rep)};
+  if (job.command.quiet) args.push_back("--quiet");
+  for (const std::string& set : job.sets) args.insert(args.end(), {"--set", set});
+  if (job.command.force) args.push_back("--force");
+  if (!run.write_timeseries) args.push_back("--no-timeseries");
+  if (!run.push_free) args.push_back("--no-push-free");
+  if (run.write_timeseries && run.timeseries_format == TimeseriesFormat::kNpy)
+    args.insert(args.end(), {"--timeseries-format", "npy"});
+  if (run.render.enabled) {
+    args.push_back("--render");
+    args.insert(args.end(), render_args.begin(), render_args.end());
+  }
+  return args;
 }
 
 // starts the run with its standard error into `log`, for the reason of a failure
@@ -549,29 +571,8 @@ int RunBatch(const BatchOptions& o) {
       ++groups;
       for (int r = 0; r < o.reps; ++r) {
         Job job;
-        job.args = {o.executable, "run",   absolute,          "--out",
-                    dir.string(), "--rep", std::to_string(r), "--quiet"};
-        for (const std::string& set : sets) {  // checked here: the runs need no origin
-          job.args.push_back("--set");
-          job.args.push_back(set);
-        }
-        // (a resumed batch replaces what it runs again: a run of another scenario there)
-        if (o.force || o.resume) job.args.push_back("--force");
-        job.timeseries = o.timeseries;
-        job.format = o.timeseries_format;
-        job.push_free = o.push_free;
-        if (!o.timeseries) job.args.push_back("--no-timeseries");
-        if (!o.push_free) job.args.push_back("--no-push-free");
-        if (o.timeseries && o.timeseries_format == TimeseriesFormat::kNpy) {
-          job.args.push_back("--timeseries-format");
-          job.args.push_back("npy");
-        }
-        if (!o.render_args.empty() && (r == 0 || o.render_all)) {
-          job.args.push_back("--render");
-          job.args.insert(job.args.end(), o.render_args.begin(), o.render_args.end());
-        }
         job.file = absolute;
-        job.sets = sets;
+        job.sets = sets;  // (checked here: the runs need no origin)
         job.group = groups;
         RunOptions& run = job.command.options;
         run.out_dir = dir.string();
@@ -581,9 +582,10 @@ int RunBatch(const BatchOptions& o) {
         run.push_free = o.push_free;
         run.render = o.render;
         run.render.enabled = !o.render_args.empty() && (r == 0 || o.render_all);
+        // (a resumed batch replaces what it runs again: a run of another scenario there)
         job.command.force = o.force || o.resume;
         job.command.quiet = true;
-        job.rep = r;
+        job.args = CommandLine(o.executable, job, o.render_args);
         job.dir = RunDirectory(dir, s.case_name, r);
         job.label = (is_sweep ? PointDirectoryName(p) + "/" : "") + CaseDirectoryName(s.case_name) +
                     "/" + RepDirectoryName(r);

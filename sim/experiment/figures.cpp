@@ -45,11 +45,9 @@ void ContactFigures(const std::vector<ContactRecord>& contacts, RunFigures* out)
   out->contact_hold_end_force_max_n = std::nan("");
   for (const ContactRecord& c : contacts) {
     out->contact_peak_force_max_n = std::max(out->contact_peak_force_max_n, c.peak_force_n);
-    if (c.kind == "press") {
+    if (c.kind == "press") {  // (fmax: the first press's where none came before, NaN)
       out->contact_hold_end_force_max_n =
-          std::isnan(out->contact_hold_end_force_max_n)
-              ? c.hold_end_force_n
-              : std::max(out->contact_hold_end_force_max_n, c.hold_end_force_n);
+          std::fmax(out->contact_hold_end_force_max_n, c.hold_end_force_n);
     }
     const double limit = c.kind == "impact" ? c.transient_limit_n : c.quasi_static_limit_n;
     out->contact_limit_ratio_max = std::max(out->contact_limit_ratio_max, c.peak_force_n / limit);

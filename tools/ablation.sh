@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The robot interface ablation (README, "Robot interface profiles"): Cases III, IV and V, ten
-# repetitions each, under the ideal robot, each effect of scenarios/profiles/realistic.yaml alone,
-# all of them, the paper's own variants, and the elastic joints' assumed stiffness and damping
+# The robot interface ablation (README, "Robot interface profiles"): Cases III, IV and V, five
+# repetitions each (REPS: ten move its means by 1.4 %, the median, far less than its variants
+# differ; README), under the ideal robot, each effect of scenarios/profiles/realistic.yaml
+# alone, all of them, the paper's own variants, and the elastic joints' assumed stiffness and damping
 # swept. Writes RESULTS_DIR/<variant>/ (a batch each) and RESULTS_DIR/ablation.md (the table).
 # The table's figures need no push-free run, so the runs skip it (--no-push-free: a quarter
 # less to simulate; their summaries leave out the displacements and response times, but for
@@ -9,11 +10,11 @@
 # IDEAL_FROM: a batch's results folder (tools/paper.sh gives its six cases') whose runs of cases
 # III-V the ideal variant takes where they are its runs (`testbed batch --reuse`: the same resolved
 # scenario and repetition), instead of running them again.
-#   tools/ablation.sh [RESULTS_DIR] [REPS] [IDEAL_FROM]     (default: results/ablation, 10, none)
+#   tools/ablation.sh [RESULTS_DIR] [REPS] [IDEAL_FROM]     (default: results/ablation, 5, none)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-results/ablation}"
-reps="${2:-10}"
+reps="${2:-5}"
 ideal_from="${3:-}"
 testbed="${TESTBED:-build/testbed}"  # (a test gives its own build's)
 [ -x "$testbed" ] || tools/setup.sh

@@ -30,6 +30,6 @@ build/testbed batch scenarios/case_*.yaml --reps 10 --jobs "$(nproc)" --out "$ou
 # was refused (exit 2) and its folder still holds an earlier job's)
 ideal=()
 if [ "$cases" -eq 0 ] || [ "$cases" -eq 3 ]; then ideal=("$out"); fi
-tools/ablation.sh "$out/ablation" 10 "${ideal[@]}" >/dev/null || status=$?
+tools/ablation.sh "$out/ablation" 5 "${ideal[@]}" >/dev/null || status=$?
 build/testbed report "$out" --render-dir "$renders"
 exit "$status"

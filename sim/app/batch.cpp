@@ -407,13 +407,13 @@ pid_t Fork(const Job& job, const Ready& ready, const fs::path& log, int lock) {
   ::_exit(code);  // (the batch's own state is not this process's to tear down)
 }
 
-// what a run said on its standard error: passed on to ours, and its last line (the reason of a
-// failure: "error: ...")
-std::string PassOn(const fs::path& log) {
+// what a run said on its standard error: passed on to ours but the lines the batch has said for
+// all its runs (`said`), and its last line (the reason of a failure: "error: ...")
+std::string PassOn(const fs::path& log, const std::set<std::string>& said) {
   std::ifstream in(log);
   std::string line, last;
   while (std::getline(in, line)) {
-    std::fprintf(stderr, "%s\n", line.c_str());
+    if (!said.count(line)) std::fprintf(stderr, "%s\n", line.c_str());
     if (!line.empty()) last = line;
   }
   std::error_code ec;
@@ -519,6 +519,9 @@ int RunBatch(const BatchOptions& o) {
   };
   std::vector<Error> errors;
   std::map<std::string, size_t> error_of;  // its text with the swept value's origin taken out
+  // the runs' notes (pushes that never act), said once here, not by each run (PassOn)
+  std::vector<std::string> notes;
+  std::set<std::string> runs_notes;
   YAML::Node sweep_record(YAML::NodeType::Sequence);
   for (size_t p = 0; p < points.size(); ++p) {
     // a profile's setting of a swept key gives way to the sweep, as to a --set
@@ -566,6 +569,10 @@ int RunBatch(const BatchOptions& o) {
       // the scenario as the runs' command line reads it: the file by its absolute path, each --set
       // without its origin
       const std::string absolute = fs::absolute(path).lexically_normal().string();
+      if (const std::string note = PushesAfterTheEnd(s); !note.empty()) {
+        notes.push_back((is_sweep ? PointDirectoryName(p) + ": " : "") + path + ": " + note);
+        runs_notes.insert("note: " + absolute + ": " + note);  // (each run's, RunOnce)
+      }
       std::vector<std::string> sets;
       for (const std::string& set : overrides) sets.push_back(SplitOrigin(set).second);
       ++groups;
@@ -606,6 +613,7 @@ int RunBatch(const BatchOptions& o) {
     }
     throw ScenarioError(text);
   }
+  for (const std::string& note : notes) std::fprintf(stderr, "note: %s\n", note.c_str());
   // one run a directory: two scenarios of one case name would write over each other's runs
   std::map<fs::path, const Job*> by_dir;
   for (const Job& job : jobs) {
@@ -828,7 +836,7 @@ int RunBatch(const BatchOptions& o) {
     }
     auto it = running.find(pid);
     if (it == running.end()) continue;
-    const std::string said = PassOn(log_of(pid));
+    const std::string said = PassOn(log_of(pid), runs_notes);
     if (g_interrupted && !(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
       running.erase(it);  // stopped by the interruption: not a result
       continue;

@@ -12,6 +12,8 @@ namespace sim {
 int RunOnce(const Scenario& s, const RunCommand& command, const PreparedRun* prepared) {
   const RunOptions& options = command.options;
   if (!command.force) RefuseOtherScenario(s, options.out_dir, options.rep);
+  if (const std::string note = PushesAfterTheEnd(s); !note.empty())
+    std::fprintf(stderr, "note: %s: %s\n", s.file.c_str(), note.c_str());
   const RunResult r = RunScenario(s, options, prepared);
   if (!command.quiet || !r.ok() || !r.summary.tracked()) {
     std::printf("%s rep_%02d: %s%s  circle error rms %.3g m, max %.3g m  -> %s\n",

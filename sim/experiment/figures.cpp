@@ -109,7 +109,15 @@ std::vector<PushRecord> PushFigures(const Trace& trace, const Trace* reference,
     if (N == 0 || spec.start_s >= trace.t(N - 1)) continue;
     const int k0 = index_at(spec.start_s);
     const int k1 = index_at(spec.start_s + spec.duration_s);
-    const double next_start = p + 1 < pushes.size() ? pushes[p + 1].start_s : trace.t(N - 1);
+    // its settling runs until the next push that starts once it has ended (the pushes are in
+    // time order): one that starts with it or while it acts is measured together with it
+    double next_start = trace.t(N - 1);
+    for (size_t q = p + 1; q < pushes.size(); ++q) {
+      if (pushes[q].start_s >= spec.start_s + spec.duration_s) {
+        next_start = pushes[q].start_s;
+        break;
+      }
+    }
     const int k2 = std::max(k1, index_at(next_start) - 1);
 
     // peak torques (signed, largest magnitude per joint) and the observer's error in the push

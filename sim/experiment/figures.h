@@ -34,7 +34,8 @@ void ContactFigures(const std::vector<ContactRecord>& contacts, RunFigures* out)
 // Per push. `reference` is the same run without pushes (may be null: the figures against it, its
 // displacements and responses, are then none, NaN in `out`), `projectors[k]` the compliance
 // level's null-space projector at the end of push k, and `Cd` the compliance law's damping (empty
-// without a compliance level). Fills the max_* figures of `out`.
+// without a compliance level). `pushes` in time order: a push's settling runs until the next
+// that starts after it has ended. Fills the max_* figures of `out`.
 std::vector<PushRecord> PushFigures(const Trace& trace, const Trace* reference,
                                     const std::vector<PushSpec>& pushes,
                                     const std::vector<Eigen::MatrixXd>& projectors,

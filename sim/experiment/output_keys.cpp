@@ -49,7 +49,9 @@ const std::vector<KeyInfo> kPushKeys = {
     {"peak_displacement_rad", "rad",
      "largest |q - q_ref| change from the push's start until the next push (q_ref: the push-free "
      "run)"},
-    {"settled_displacement_rad", "rad", "|q - q_ref| change just before the next push"},
+    {"settled_displacement_rad", "rad",
+     "|q - q_ref| change just before the next push that starts after this one ends (pushes that "
+     "overlap are measured together)"},
     {"settled_offset_rad", "rad", "per joint: the same, signed"},
     {"settle_time_s", "s", "from the push's end to the moment settled_* is taken"},
     {"tau_ext_hat_range_nm", "N m", "smallest and largest estimated torque of any joint in it"},
@@ -76,7 +78,8 @@ const std::vector<KeyInfo> kContactKeys = {
     {"peak_force_n", "N", "largest force on the hand"},
     {"peak_time_s", "s", "its time"},
     {"max_penetration_m", "m", "deepest penetration of the hand's surface"},
-    {"hold_start_force_n", "N", "press: the force when the hand stopped"},
+    {"hold_start_force_n", "N",
+     "press: the force when the hand stopped (this key and the next three: a press's alone)"},
     {"hold_end_force_n", "N", "press: the force a person still feels at the end of the hold"},
     {"decay_time_s", "s", "press: time to 1/e of the way to the end force (-1: none)"},
     {"returns", "", "press: times the arm came back at the held hand"},

@@ -76,10 +76,26 @@ std::vector<PushSpec> JitteredPushes(const Scenario& s, uint64_t seed) {
     p.force_n = gain * (Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()) * p.force_n);
     out.push_back(p);
   }
-  // in time order, as they act (a push's figures end at the next one's start)
+  // in time order, as they act (a push settles until the next that starts after it ends)
   std::stable_sort(out.begin(), out.end(),
                    [](const PushSpec& a, const PushSpec& b) { return a.start_s < b.start_s; });
   return out;
+}
+
+std::string PushesAfterTheEnd(const Scenario& s) {
+  std::vector<std::string> keys;
+  for (size_t p = 0; p < s.pushes.size(); ++p) {
+    if (s.pushes[p].start_s >= s.simulation.duration_s)
+      keys.push_back("pushes." + std::to_string(p));
+  }
+  if (keys.empty()) return "";
+  std::string list = keys[0];
+  for (size_t k = 1; k < keys.size(); ++k)
+    list += (k + 1 == keys.size() ? " and " : ", ") + keys[k];
+  return list + (keys.size() == 1 ? " starts" : " start") +
+         " at or after the run's end (simulation.duration_s: " +
+         controller::MessageNumber(s.simulation.duration_s) +
+         " s): " + (keys.size() == 1 ? "it never acts" : "they never act");
 }
 
 SceneParams SceneFor(const Scenario& s, const controller::RobotModel& robot) {

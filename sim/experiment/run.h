@@ -47,6 +47,10 @@ std::string SceneXml(const Scenario& s, const controller::RobotModel& robot);
 // Pushes of repetition `rep`: start times, magnitudes and directions jittered from the seed.
 std::vector<PushSpec> JitteredPushes(const Scenario& s, uint64_t seed);
 
+// The pushes of `s` that start at or after the run's end, and so never act, as a note for the
+// user ("pushes.2 and pushes.3 start at or after the run's end ..."); "" where none does.
+std::string PushesAfterTheEnd(const Scenario& s);
+
 // What a run of a scenario needs before it simulates: the robot as the controller sees it, the
 // tip's start, the reference and the simulated plant (its compiled model). It depends on the
 // scenario and on whether, and how large, frames are drawn; not on the repetition. A batch builds

@@ -129,10 +129,12 @@ json ContactJson(const ContactRecord& c) {
   j["peak_force_n"] = c.peak_force_n;
   j["peak_time_s"] = c.peak_time_s;
   j["max_penetration_m"] = c.max_penetration_m;
-  j["hold_start_force_n"] = c.hold_start_force_n;
-  j["hold_end_force_n"] = c.hold_end_force_n;
-  j["decay_time_s"] = c.decay_time_s;
-  j["returns"] = c.returns;
+  if (c.kind == "press") {  // (an impact does not hold: its record has none of the hold's keys)
+    j["hold_start_force_n"] = c.hold_start_force_n;
+    j["hold_end_force_n"] = c.hold_end_force_n;
+    j["decay_time_s"] = c.decay_time_s;
+    j["returns"] = c.returns;
+  }
   j["impulse_after_peak_n_s"] = c.impulse_after_peak_n_s;
   j["energy_returned_j"] = c.energy_returned_j;
   j["quasi_static_limit_n"] = c.quasi_static_limit_n;

@@ -526,6 +526,48 @@ TEST(CommandLine, PushesListedOutOfTimeOrderGiveTheSameRunAndFigures) {
   EXPECT_EQ(reversed, in_order) << reversed.dump(1) << "\n" << in_order.dump(1);
 }
 
+// a push that starts at or after the run's end never acts: a run says so (the run's line aside,
+// on standard error), naming each such push by its key, and a batch says it once for all its
+// repetitions; a run whose pushes all act says nothing of them
+TEST(CommandLine, PushesThatStartAfterTheRunsEndAreSaid) {
+  const std::string out = (testing_support::TempPath("pushes_after_the_end")).string();
+  std::filesystem::remove_all(out);
+  const std::string testbed = testing_support::kTestbedBinary, file = Scenario("case_4.yaml");
+  const std::string quick = " --no-timeseries --no-push-free --no-jitter";
+  const testing_support::Outcome four =
+      testing_support::Shell(testbed + " run " + file + " --out " + out +
+                             "/run --set simulation.duration_s=5 --quiet" + quick);
+  EXPECT_EQ(four.code, 0) << four.output;
+  EXPECT_NE(four.output.find("note: " + file +
+                             ": pushes.2, pushes.3, pushes.4 and pushes.5 start at or after the "
+                             "run's end (simulation.duration_s: 5 s): they never act\n"),
+            std::string::npos)
+      << four.output;
+  const testing_support::Outcome one =
+      testing_support::Shell(testbed + " run " + file + " --out " + out +
+                             "/one --set simulation.duration_s=15.08 --quiet" + quick);
+  EXPECT_NE(one.output.find(": pushes.5 starts at or after the run's end (simulation.duration_s: "
+                            "15.08 s): it never acts\n"),
+            std::string::npos)
+      << one.output;
+  EXPECT_EQ(one.output.find("pushes.4"), std::string::npos) << one.output;
+  // (the scenario as given, here by a relative path: the runs read it by its absolute one)
+  const testing_support::Outcome batch =
+      testing_support::Shell("cd " + std::string(testing_support::kSourceDir) + " && " + testbed +
+                             " batch scenarios/case_4.yaml --reps 3 --jobs 2 --out " + out +
+                             "/batch --set simulation.duration_s=5" + quick);
+  EXPECT_EQ(batch.code, 0) << batch.output;
+  const size_t first = batch.output.find("note: scenarios/case_4.yaml: pushes.2, ");
+  ASSERT_NE(first, std::string::npos) << batch.output;
+  EXPECT_EQ(batch.output.find("note: ", first + 1), std::string::npos) << batch.output;
+  const testing_support::Outcome all =
+      testing_support::Shell(testbed + " run " + file + " --out " + out +
+                             "/all --set simulation.duration_s=15.1 --quiet" + quick);
+  EXPECT_EQ(all.code, 0) << all.output;
+  EXPECT_EQ(all.output.find("never act"), std::string::npos) << all.output;
+  std::filesystem::remove_all(out);
+}
+
 // the pushes' figures are null where no push gave them, not 0: a run whose pushes all come after
 // its end, one whose only push is still acting at its end (it has no settled figures: what
 // follows it was not seen), one whose push moved no joint 1 mrad (no response delay); and the

@@ -39,8 +39,13 @@ TEST(Impact, PeaksAtTheHandsSpeedTimesTheRootOfItsStiffnessAndMass) {
   for (const char* file : {"impact_stiff.yaml", "impact_voigt.yaml", "impact_maxwell.yaml"}) {
     const RunSummary run = RunHuman(file);
     const ContactRecord c = run.contacts.at(0);
-    // (an impact holds nothing: the run's hold figure is none, not 0 N)
+    // (an impact holds nothing: the run's hold figure is none, not 0 N, and its record in
+    // summary.json has none of the hold's keys)
     EXPECT_TRUE(std::isnan(run.figures.contact_hold_end_force_max_n)) << file;
+    const nlohmann::json written = nlohmann::json::parse(SummaryJson(run)).at("contacts").at(0);
+    for (const char* key : {"hold_start_force_n", "hold_end_force_n", "decay_time_s", "returns"})
+      EXPECT_FALSE(written.contains(key)) << file << ": " << key;
+    EXPECT_TRUE(written.contains("peak_force_n")) << file;
     EXPECT_TRUE(c.reached) << file;
     EXPECT_NEAR(c.peak_force_n, v * std::sqrt(k * m), 0.05 * v * std::sqrt(k * m)) << file;
     EXPECT_LT(c.peak_force_n, c.transient_limit_n) << file;
@@ -55,9 +60,14 @@ TEST(Impact, PeaksAtTheHandsSpeedTimesTheRootOfItsStiffnessAndMass) {
 }
 
 TEST(Press, TheStiffArmPushesBackHardestThenVoigtThenMaxwell) {
-  const ContactRecord stiff = RunHuman("press_stiff.yaml").contacts.at(0);
+  const RunSummary stiff_run = RunHuman("press_stiff.yaml");
+  const ContactRecord stiff = stiff_run.contacts.at(0);
   const ContactRecord voigt = RunHuman("press_voigt.yaml").contacts.at(0);
   const ContactRecord maxwell = RunHuman("press_maxwell.yaml").contacts.at(0);
+  // (a press's record in summary.json has the hold's keys, that an impact's lacks)
+  const nlohmann::json written = nlohmann::json::parse(SummaryJson(stiff_run)).at("contacts").at(0);
+  for (const char* key : {"hold_start_force_n", "hold_end_force_n", "decay_time_s", "returns"})
+    EXPECT_TRUE(written.contains(key)) << key;
   for (const ContactRecord* c : {&stiff, &voigt, &maxwell}) {
     EXPECT_TRUE(c->reached);
     EXPECT_GE(c->hold_start_force_n, 30.0);

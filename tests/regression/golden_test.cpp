@@ -75,8 +75,9 @@ constexpr Golden kGolden[] = {
     // the hands (mocap bodies in MuJoCo's contacts): added with the period's closing mj_step1
     // (which the next physics step then skips unless a hand moves), which left them identical
     {"human/press_maxwell.yaml", "press_maxwell", 0x0b7e3329df9dcacfULL, 0x4ae46bd2d954bb6dULL},
-    // (its summary: contact_hold_end_force_max_n null, not 0 N, since an impact holds nothing)
-    {"human/impact_voigt.yaml", "impact_voigt", 0x5dcd8bfe21f39916ULL, 0x317c86bfcda576cbULL},
+    // (its summary: contact_hold_end_force_max_n null, not 0 N, since an impact holds nothing;
+    // and its contact's record without the hold's keys, which were 0: the rest the same)
+    {"human/impact_voigt.yaml", "impact_voigt", 0x5dcd8bfe21f39916ULL, 0x945507e6e595f4e5ULL},
 };
 
 TEST(Golden, TheSixCasesAndTheHandsWriteTheSameTimeSeriesAndFigures) {

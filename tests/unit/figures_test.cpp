@@ -148,6 +148,43 @@ TEST(Figures, APushsFiguresOfAKnownTrace) {
   EXPECT_NEAR(alone.observer_rms_error_fraction, 0.1, 1e-12);
 }
 
+// Pushes that overlap in time, in time order: two that start together (A, B) and one that starts
+// while A acts (C), then a last one (E). A push settles until the next push that starts after
+// it has ended, so A, which C overlaps, settles until E, as C does, and B until C.
+TEST(Figures, OverlappingPushesSettleUntilTheNextPushAfterTheirEnd) {
+  Trace tr = Synthetic(), reference = Synthetic();
+  auto push = [](double start, double duration, const char* body) {
+    PushSpec p;
+    p.start_s = start;
+    p.duration_s = duration;
+    p.body = body;
+    p.force_n = Eigen::Vector3d(0.0, 50.0, 0.0);
+    return p;
+  };
+  const std::vector<PushSpec> pushes = {
+      push(0.5, 0.4, "iiwa_link_4"), push(0.5, 0.2, "iiwa_link_3"), push(0.8, 0.4, "iiwa_link_4"),
+      push(1.5, 0.2, "iiwa_link_4")};
+  for (int k = 250; k < kN; ++k) {
+    tr.tau_ext_true(k, 0) = k < 600 ? 5.0 : 0.0;
+    tr.q_true(k, 0) = 1e-4 * (k - 249);  // (a different displacement at every sample)
+  }
+  RunFigures f;
+  const std::vector<PushRecord> records = PushFigures(tr, &reference, pushes, {}, {}, &f);
+  ASSERT_EQ(records.size(), 4u);
+  for (const PushRecord& r : records) ASSERT_TRUE(r.displacement) << r.start_s;
+  // A: from its end (0.9 s, k = 450) to the sample before E's start (k = 749)
+  EXPECT_NEAR(records[0].displacement->settle_time_s, (749 - 450) * kDt, 1e-12);
+  EXPECT_NEAR(records[0].displacement->settled_rad, 1e-4 * (749 - 250), 1e-12);
+  // B: from its end (0.7 s, k = 350) to the sample before C's start (k = 399)
+  EXPECT_NEAR(records[1].displacement->settle_time_s, (399 - 350) * kDt, 1e-12);
+  EXPECT_NEAR(records[1].displacement->settled_rad, 1e-4 * (399 - 250), 1e-12);
+  // C: from its end (1.2 s, k = 600) to the same sample as A
+  EXPECT_NEAR(records[2].displacement->settle_time_s, (749 - 600) * kDt, 1e-12);
+  EXPECT_NEAR(records[2].displacement->settled_rad, 1e-4 * (749 - 400), 1e-12);
+  // E, the last: until the run's last sample but one
+  EXPECT_NEAR(records[3].displacement->settle_time_s, (kN - 2 - 850) * kDt, 1e-12);
+}
+
 TEST(Figures, TheSpreadOfAFigureOverRuns) {
   RunSummary a, b, c, crashed;
   a.figures.circle_error_rms_m = 1.0, b.figures.circle_error_rms_m = 2.0,

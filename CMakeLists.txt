@@ -66,6 +66,8 @@ if(TESTBED_COMPILER_CACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   endif()
 endif()
 add_compile_options(-ffile-prefix-map=${PROJECT_SOURCE_DIR}/=)
+# every executable names its build (sim/files/build_id.h), whatever the toolchain's default
+add_link_options("LINKER:--build-id=sha1")
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)  # read by a test (and by editors)
 
 set(TESTBED_WARNINGS -Wall -Wextra -Wpedantic)
@@ -104,8 +106,8 @@ testbed_layer(plant
   LINKS PUBLIC Eigen3::Eigen mujoco::mujoco PRIVATE PkgConfig::URDFDOM)
 
 # sim/files/: outputs written whole (staged beside their place, renamed into it), for the layers
-# that write them, and a file's content by a short name (its digest)
-testbed_layer(files SOURCES sim/files/atomic.cpp sim/files/digest.cpp)
+# that write them, a file's content by a short name (its digest), and which build is running
+testbed_layer(files SOURCES sim/files/atomic.cpp sim/files/build_id.cpp sim/files/digest.cpp)
 
 # sim/render/: frames (OSMesa, loaded at run time by a run that renders), ink, whiteboards, PNG
 testbed_layer(render

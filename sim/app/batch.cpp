@@ -28,6 +28,7 @@
 #include "sim/experiment/scenario_reader.h"
 #include "sim/experiment/yaml_reader.h"
 #include "sim/files/atomic.h"
+#include "sim/files/build_id.h"
 
 extern char** environ;
 
@@ -66,10 +67,11 @@ bool HoldsText(const fs::path& path, const std::string& text) {
 volatile std::sig_atomic_t g_interrupted = 0;
 void OnInterrupt(int) { g_interrupted = 1; }
 
-// a finished run: its summary is there, it ran the same resolved scenario and, where the job
-// wants them, has the figures against its push-free twin (a run of --no-push-free has not)
-// (in `dir`: the job's own, or where another batch ran the same run)
-bool FinishedIn(const Job& job, const fs::path& dir) {
+// a finished run: its summary is there, this build of the testbed made it (sim/files/build_id.h)
+// running the same resolved scenario and, where the job wants them, it has the figures against
+// its push-free twin (a run of --no-push-free has not) (in `dir`: the job's own, or where another
+// batch ran the same run). `*other_build` counts a run of the same scenario by another build.
+bool FinishedIn(const Job& job, const fs::path& dir, size_t* other_build = nullptr) {
   const RunOptions& run = job.command.options;
   const std::string timeseries = TimeseriesFile(run.timeseries_format);
   if (!fs::exists(dir / "summary.json") || !fs::exists(dir / "scenario.yaml")) return false;
@@ -78,9 +80,13 @@ bool FinishedIn(const Job& job, const fs::path& dir) {
   std::stringstream recorded;
   recorded << in.rdbuf();
   if (recorded.str() != job.scenario) return false;
-  if (!run.push_free) return true;
   try {
     const RunSummary s = ReadRunSummary((dir / "summary.json").string());
+    if (s.testbed_build != ThisBuild()) {  // (another experiment: other code ran it)
+      if (other_build != nullptr) ++*other_build;
+      return false;
+    }
+    if (!run.push_free) return true;
     // (a run with hands writes its twin's reference in its time series: q_ref columns)
     if (run.write_timeseries && !s.contacts.empty() && !HoldsText(dir / timeseries, "q_ref")) {
       return false;
@@ -93,20 +99,23 @@ bool FinishedIn(const Job& job, const fs::path& dir) {
     return false;  // run it again
   }
 }
-bool Finished(const Job& job) { return FinishedIn(job, job.dir); }
+bool Finished(const Job& job, size_t* other_build = nullptr) {
+  return FinishedIn(job, job.dir, other_build);
+}
 
 // --reuse: the jobs whose run `from` holds in the same place, finished as the job would finish it
-// (the same resolved scenario, and what the job writes), copied into theirs: the files the job's
-// run writes (its summary as it is, with the figures against its twin where the source has them);
-// never one that draws frames (they are not in the run's folder)
-std::set<const Job*> Reuse(const std::vector<Job>& jobs, const fs::path& out,
-                           const fs::path& from) {
+// (this build, the same resolved scenario, and what the job writes), copied into theirs: the
+// files the job's run writes (its summary as it is, with the figures against its twin where the
+// source has them); never one that draws frames (they are not in the run's folder).
+// `*other_build`: how many were runs of the same scenario by another build.
+std::set<const Job*> Reuse(const std::vector<Job>& jobs, const fs::path& out, const fs::path& from,
+                           size_t* other_build) {
   std::set<const Job*> reused;
   for (const Job& job : jobs) {
     const fs::path there = from / job.dir.lexically_relative(out);
     const RunOptions& run = job.command.options;
     if (run.render.enabled) continue;  // (its frames are not in the run's folder)
-    if (!FinishedIn(job, there)) continue;
+    if (!FinishedIn(job, there, other_build)) continue;
     std::vector<std::string> files = {"summary.json", "scenario.yaml", "whiteboard.png"};
     if (run.write_timeseries) files.push_back(TimeseriesFile(run.timeseries_format));
     const std::string staging = BeginAtomicDirectory(job.dir.string());
@@ -123,6 +132,13 @@ std::set<const Job*> Reuse(const std::vector<Job>& jobs, const fs::path& out,
     reused.insert(&job);
   }
   return reused;
+}
+
+// " (N of them made by another build of the testbed: <what>)", or "" for none
+std::string OfAnotherBuild(size_t n, const char* what) {
+  if (n == 0) return "";
+  return " (" + std::to_string(n) + (n == 1 ? " run" : " runs") +
+         " of the same scenario made by another build of the testbed: " + what + ")";
 }
 
 std::string Recorded(const fs::path& dir) {
@@ -243,7 +259,8 @@ void RecordCrash(const Job& job, int status, const std::string& said) {
   const int rep = job.command.options.rep;
   record.rep = rep;
   record.case_name = job.case_name;
-  try {  // (the seed it ran with, as a run records its own)
+  record.testbed_build = ThisBuild();  // (the batch's: the run's own executable)
+  try {                                // (the seed it ran with, as a run records its own)
     record.seed =
         YAML::Load(job.scenario)["simulation"]["seed"].as<uint64_t>() + static_cast<uint64_t>(rep);
   } catch (const YAML::Exception&) {
@@ -705,9 +722,10 @@ int RunBatch(const BatchOptions& o) {
   // --reuse: the runs another batch made, copied (said, with how many)
   auto reuse_runs = [&] {
     if (reuse.empty()) return std::set<const Job*>();
-    const std::set<const Job*> reused = Reuse(jobs, out, reuse);
-    std::fprintf(stderr, "reused: %zu of %zu runs from %s\n", reused.size(), jobs.size(),
-                 reuse.string().c_str());
+    size_t other_build = 0;
+    const std::set<const Job*> reused = Reuse(jobs, out, reuse, &other_build);
+    std::fprintf(stderr, "reused: %zu of %zu runs from %s%s\n", reused.size(), jobs.size(),
+                 reuse.string().c_str(), OfAnotherBuild(other_build, "not taken").c_str());
     return reused;
   };
 
@@ -724,9 +742,9 @@ int RunBatch(const BatchOptions& o) {
     const std::set<const Job*> reused = reuse_runs();
     // with --resume, the runs that have not finished alone
     std::string lines;
-    size_t emitted = 0;
+    size_t emitted = 0, other_build = 0;
     for (const Job& job : jobs) {
-      if (reused.count(&job) || (o.resume && Finished(job))) continue;
+      if (reused.count(&job) || (o.resume && Finished(job, &other_build))) continue;
       for (size_t i = 0; i < job.args.size(); ++i) {
         if (i > 0) lines += ' ';
         lines += ShellQuote(job.args[i]);
@@ -736,8 +754,8 @@ int RunBatch(const BatchOptions& o) {
     }
     WriteFileAtomic(o.emit_jobs, lines);
     if (o.resume) {
-      std::fprintf(stderr, "resuming: %zu of %zu runs finished\n", jobs.size() - emitted,
-                   jobs.size());
+      std::fprintf(stderr, "resuming: %zu of %zu runs finished%s\n", jobs.size() - emitted,
+                   jobs.size(), OfAnotherBuild(other_build, "listed again").c_str());
     }
     std::fprintf(stderr, "%zu jobs written to %s; then: %s summary %s\n", emitted,
                  o.emit_jobs.c_str(), o.executable.c_str(), out.string().c_str());
@@ -758,8 +776,9 @@ int RunBatch(const BatchOptions& o) {
   const std::set<const Job*> reused = reuse_runs();
   std::vector<const Job*> todo;
   size_t kept_failed = 0;  // (the runs kept that failed: the batch's exit says them as its own)
+  size_t other_build = 0;
   for (const Job& job : jobs) {
-    if (!reused.count(&job) && !(o.resume && Finished(job))) {
+    if (!reused.count(&job) && !(o.resume && Finished(job, &other_build))) {
       todo.push_back(&job);
       continue;
     }
@@ -772,8 +791,9 @@ int RunBatch(const BatchOptions& o) {
   if (o.resume) {
     const std::string of_them =
         kept_failed == 0 ? "" : " (" + std::to_string(kept_failed) + " of them failed)";
-    std::fprintf(stderr, "resuming: %zu of %zu runs finished%s, %zu to run\n",
-                 jobs.size() - todo.size(), jobs.size(), of_them.c_str(), todo.size());
+    std::fprintf(stderr, "resuming: %zu of %zu runs finished%s, %zu to run%s\n",
+                 jobs.size() - todo.size(), jobs.size(), of_them.c_str(), todo.size(),
+                 OfAnotherBuild(other_build, "run again").c_str());
   }
 
   // run them, --jobs at a time; SIGINT stops the batch cleanly

@@ -16,6 +16,9 @@ const std::vector<KeyInfo> kSummaryKeys = {
     {"scenario", "", "the scenario file as given"},
     {"seed", "", "the seed of the noise and the pushes' jitter"},
     {"testbed_version", "", "the testbed's version that wrote the file"},
+    {"testbed_build", "",
+     "the build of the testbed that wrote it (its executable's GNU build ID): batch --resume and "
+     "--reuse keep a run of this build alone"},
     {"duration_s", "s", "simulated time (shorter than the scenario's if the run stopped)"},
     {"pushes", "",
      "one record per push that started before the run ended, in time order (see below)"},

@@ -18,6 +18,7 @@
 #include "sim/experiment/rollout.h"
 #include "sim/experiment/scenario_reader.h"
 #include "sim/files/atomic.h"
+#include "sim/files/build_id.h"
 #include "sim/files/digest.h"
 #include "sim/render/whiteboard.h"
 
@@ -263,6 +264,7 @@ RunResult RunScenario(const Scenario& s, const RunOptions& options, const Prepar
   summary.seed = seed;
   summary.status = status;
   summary.testbed_version = TESTBED_VERSION;
+  summary.testbed_build = ThisBuild();
   summary.duration_s = run.trace.size * s.simulation.control_period_s;
   RunFigures& f = summary.figures;
   TrackingFigures(run.trace, *reference, &f);

@@ -264,12 +264,14 @@ std::string SummaryJson(const RunSummary& s) {
   if (!s.complete && !s.case_name.empty()) {  // (a record of a run that died: what it was)
     j["case"] = s.case_name;
     j["seed"] = s.seed;
+    j["testbed_build"] = s.testbed_build;
   }
   if (s.complete) {
     j["case"] = s.case_name;
     j["scenario"] = s.scenario;
     j["seed"] = s.seed;
     j["testbed_version"] = s.testbed_version;
+    j["testbed_build"] = s.testbed_build;
     j["duration_s"] = s.duration_s;
     for (const FigureInfo& f : kFigures) {
       const double v = s.figures.*f.value;
@@ -333,6 +335,7 @@ RunSummary ReadRunSummary(const std::string& path) {
     s.tracking = j.value("tracking", std::string("ok"));
     s.rep = j.at("rep").get<int>();
     s.complete = j.contains("circle_error_rms_m");
+    s.testbed_build = j.value("testbed_build", std::string());
     if (!s.complete) {
       s.case_name = j.value("case", std::string());
       s.seed = j.value("seed", uint64_t{0});

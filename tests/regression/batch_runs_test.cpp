@@ -118,6 +118,8 @@ TEST(Batch, ARunsErrorIsItsRecordsStatus) {
                 (dir / "renders" / "case_I").string() + "]")
       << failed;
   EXPECT_EQ(Figures(dir / "results/case_I/rep_01").at("status"), "ok");
+  // (the record names the build that ran it, as a run's own summary does)
+  EXPECT_EQ(failed.at("testbed_build"), Figures(dir / "results/case_I/rep_01").at("testbed_build"));
 }
 
 // --reuse copies each run that another batch's folder holds in the same place where it ran the
@@ -207,6 +209,53 @@ TEST(Reuse, ANoFolderOrTheBatchsOwnIsRefused) {
   EXPECT_EQ(file.code, 2);
   EXPECT_NE(file.output.find("': not a folder; expected a batch's results"), std::string::npos)
       << file.output;
+}
+
+// A run records the build that made it, its executable's GNU build ID; --resume and --reuse keep
+// only runs of this build: a run of the same scenario by another build (other code, or an older
+// testbed that recorded none) is run again, not taken
+TEST(AnotherBuild, ItsRunsAreNeitherResumedNorReused) {
+  const Outcome elf = Shell("readelf -n " + kTestbed + " | sed -n 's/.*Build ID: *//p'");
+  std::string id = elf.output.substr(0, elf.output.find('\n'));
+  ASSERT_EQ(id.size(), 40u) << elf.output;
+  const fs::path from = Fresh("build_from");
+  ASSERT_EQ(Batch(kTwo, 1, from, "--no-timeseries").code, 0);
+  auto build_of = [](const fs::path& run) {
+    return testing_support::ReadJson(run / "summary.json").value("testbed_build", std::string());
+  };
+  EXPECT_EQ(build_of(from / "case_I/rep_00"), id);
+  EXPECT_EQ(build_of(from / "case_III/rep_00"), id);
+  auto made_by = [](const fs::path& run, const char* build) {  // (nullptr: none recorded)
+    nlohmann::json j = testing_support::ReadJson(run / "summary.json");
+    if (build == nullptr) {
+      j.erase("testbed_build");
+    } else {
+      j["testbed_build"] = build;
+    }
+    std::ofstream(run / "summary.json") << j.dump(2);
+  };
+  made_by(from / "case_III/rep_00", "0123456789abcdef0123456789abcdef01234567");
+  const Outcome reuse =
+      Batch(kTwo, 1, Fresh("build_reuse"), "--no-timeseries --reuse " + from.string());
+  ASSERT_EQ(reuse.code, 0) << reuse.output;
+  EXPECT_NE(reuse.output.find("reused: 1 of 2 runs from " + from.string() +
+                              " (1 run of the same scenario made by another build of the "
+                              "testbed: not taken)"),
+            std::string::npos)
+      << reuse.output;
+  const Outcome resume = Batch(kTwo, 1, from, "--no-timeseries --resume");
+  ASSERT_EQ(resume.code, 0) << resume.output;
+  EXPECT_NE(resume.output.find("resuming: 1 of 2 runs finished, 1 to run (1 run of the same "
+                               "scenario made by another build of the testbed: run again)"),
+            std::string::npos)
+      << resume.output;
+  EXPECT_EQ(build_of(from / "case_III/rep_00"), id);
+  // one that an older testbed made, with no build recorded
+  made_by(from / "case_I/rep_00", nullptr);
+  const Outcome older = Batch(kTwo, 1, from, "--no-timeseries --resume");
+  EXPECT_NE(older.output.find("resuming: 1 of 2 runs finished, 1 to run (1 run"), std::string::npos)
+      << older.output;
+  EXPECT_EQ(build_of(from / "case_I/rep_00"), id);
 }
 
 }  // namespace batch_runs_test

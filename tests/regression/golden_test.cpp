@@ -95,6 +95,7 @@ TEST(Golden, TheSixCasesAndTheHandsWriteTheSameTimeSeriesAndFigures) {
     nlohmann::json summary = nlohmann::json::parse(Slurp(run / "summary.json"));
     for (const std::string& key : kTimingKeys) summary.erase(key);
     summary.erase("scenario");
+    summary.erase("testbed_build");  // (which build ran it: each commit's own)
     const uint64_t figures = Fnv1a64(summary.dump());
     if (print) {
       std::printf("    {\"%s\", \"%s\", 0x%016" PRIx64 "ULL, 0x%016" PRIx64 "ULL},\n", g.file,

@@ -71,7 +71,7 @@ void OnInterrupt(int) { g_interrupted = 1; }
 // running the same resolved scenario and, where the job wants them, it has the figures against
 // its push-free twin (a run of --no-push-free has not) (in `dir`: the job's own, or where another
 // batch ran the same run). `*other_build` counts a run of the same scenario by another build.
-bool FinishedIn(const Job& job, const fs::path& dir, size_t* other_build = nullptr) {
+bool FinishedIn(const Job& job, const fs::path& dir, size_t* other_build) {
   const RunOptions& run = job.command.options;
   const std::string timeseries = TimeseriesFile(run.timeseries_format);
   if (!fs::exists(dir / "summary.json") || !fs::exists(dir / "scenario.yaml")) return false;
@@ -83,7 +83,7 @@ bool FinishedIn(const Job& job, const fs::path& dir, size_t* other_build = nullp
   try {
     const RunSummary s = ReadRunSummary((dir / "summary.json").string());
     if (s.testbed_build != ThisBuild()) {  // (another experiment: other code ran it)
-      if (other_build != nullptr) ++*other_build;
+      ++*other_build;
       return false;
     }
     if (!run.push_free) return true;
@@ -99,9 +99,7 @@ bool FinishedIn(const Job& job, const fs::path& dir, size_t* other_build = nullp
     return false;  // run it again
   }
 }
-bool Finished(const Job& job, size_t* other_build = nullptr) {
-  return FinishedIn(job, job.dir, other_build);
-}
+bool Finished(const Job& job, size_t* other_build) { return FinishedIn(job, job.dir, other_build); }
 
 // --reuse: the jobs whose run `from` holds in the same place, finished as the job would finish it
 // (this build, the same resolved scenario, and what the job writes), copied into theirs: the
@@ -259,8 +257,9 @@ void RecordCrash(const Job& job, int status, const std::string& said) {
   const int rep = job.command.options.rep;
   record.rep = rep;
   record.case_name = job.case_name;
-  record.testbed_build = ThisBuild();  // (the batch's: the run's own executable)
-  try {                                // (the seed it ran with, as a run records its own)
+  // (as a run records them: the build that ran it, the batch's own executable, and its seed)
+  record.testbed_build = ThisBuild();
+  try {
     record.seed =
         YAML::Load(job.scenario)["simulation"]["seed"].as<uint64_t>() + static_cast<uint64_t>(rep);
   } catch (const YAML::Exception&) {

@@ -261,17 +261,16 @@ std::string SummaryJson(const RunSummary& s) {
   j["status"] = s.status;
   j["tracking"] = s.tracking;
   j["rep"] = s.rep;
+  j["testbed_build"] = s.testbed_build;
   if (!s.complete && !s.case_name.empty()) {  // (a record of a run that died: what it was)
     j["case"] = s.case_name;
     j["seed"] = s.seed;
-    j["testbed_build"] = s.testbed_build;
   }
   if (s.complete) {
     j["case"] = s.case_name;
     j["scenario"] = s.scenario;
     j["seed"] = s.seed;
     j["testbed_version"] = s.testbed_version;
-    j["testbed_build"] = s.testbed_build;
     j["duration_s"] = s.duration_s;
     for (const FigureInfo& f : kFigures) {
       const double v = s.figures.*f.value;

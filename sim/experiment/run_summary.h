@@ -87,8 +87,8 @@ extern const size_t kFigureCount;
 
 struct RunSummary {
   std::string case_name, scenario, status = "ok", testbed_version;
-  std::string
-      testbed_build;  // the build that made it (sim/files/build_id.h); "": before it was kept
+  // the build that made it (sim/files/build_id.h); "" in a file from before it was kept
+  std::string testbed_build;
   // whether the run did its job, beside whether it kept its limits (status): "ok", or
   // "tracking_failed: ..." (the main task scaled, or the circle error past the scenario's bound);
   // "not judged" for a run that stopped
